@@ -1,0 +1,25 @@
+//! trackvib: vertical vibration of a ballasted railway track (Mazilu, "On vertical analysis of
+//! railway track vibrations"): an infinite Timoshenko rail on periodic discrete supports,
+//! solved exactly in the frequency domain.
+//!
+//! Modules follow the physics: [`rail`] (Timoshenko beam transfer matrix), [`support`]
+//! (5-dof support, eq. 2.3–2.4), [`periodic`] (exact infinite periodic track, Floquet waves),
+//! [`finite`] (the paper's truncated N-bay track), [`receptance`] (tables over frequency and
+//! position). The CLI (`src/bin/trackvib.rs`) and the wasm API (`wasm`) are thin layers on top.
+//!
+//! Conventions (design.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
+//! SI units throughout.
+
+pub mod error;
+pub mod finite;
+pub mod grid;
+pub mod params;
+pub mod periodic;
+pub mod rail;
+pub mod receptance;
+pub mod support;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use error::Error;
+pub use params::Params;

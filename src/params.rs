@@ -1,0 +1,384 @@
+//! The track model's parameter set (paper §2–3, design.md): paper symbols, SI units.
+//!
+//! One table (`PARAMS`) describes every parameter once — name, unit, group, what it is,
+//! the allowed range — and drives validation, `--set NAME=VALUE`, JSON in/out and the web
+//! page's input form, so none of them can disagree.
+
+use crate::error::Error;
+use serde_json::{Map, Value};
+
+/// What values a parameter accepts. Every value must be finite unless `Rigid` allows +∞.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Range {
+    /// > 0
+    Positive,
+    /// ≥ 0
+    NonNegative,
+    /// ≥ 0, or "rigid" (+∞)
+    NonNegativeOrRigid,
+    /// 0 < value ≤ max
+    PositiveAtMost(u32),
+}
+
+impl Range {
+    fn check(self, name: &str, v: f64) -> Result<(), Error> {
+        let ok = match self {
+            Range::Positive => v.is_finite() && v > 0.0,
+            Range::NonNegative => v.is_finite() && v >= 0.0,
+            Range::NonNegativeOrRigid => v == f64::INFINITY || (v.is_finite() && v >= 0.0),
+            Range::PositiveAtMost(max) => v.is_finite() && v > 0.0 && v <= f64::from(max),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(Error::param(
+                name,
+                format!("= {} is out of range: {}", fmt_value(v), self.describe()),
+            ))
+        }
+    }
+
+    pub fn describe(self) -> String {
+        match self {
+            Range::Positive => "must be a finite number > 0".into(),
+            Range::NonNegative => "must be a finite number ≥ 0".into(),
+            Range::NonNegativeOrRigid => "must be a finite number ≥ 0 or \"rigid\"".into(),
+            Range::PositiveAtMost(m) => format!("must be a finite number in (0, {m}]"),
+        }
+    }
+}
+
+fn fmt_value(v: f64) -> String {
+    if v == f64::INFINITY {
+        "rigid".into()
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Description of one parameter, for validation, the CLI and the web form.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct ParamInfo {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub group: &'static str,
+    pub description: &'static str,
+    pub range: Range,
+}
+
+macro_rules! params {
+    ($( $field:ident : $unit:literal, $group:literal, $range:expr, $desc:literal; )*) => {
+        /// All model parameters, SI units, named as in the paper (design.md table).
+        #[derive(Clone, Debug, PartialEq)]
+        #[allow(non_snake_case)]
+        pub struct Params { $( pub $field: f64, )* }
+
+        /// The parameter table, in display order.
+        pub const PARAMS: &[ParamInfo] = &[
+            $( ParamInfo { name: stringify!($field), unit: $unit, group: $group,
+                           description: $desc, range: $range }, )*
+        ];
+
+        impl Params {
+            /// Value of the parameter called `name`.
+            pub fn get(&self, name: &str) -> Option<f64> {
+                match name { $( stringify!($field) => Some(self.$field), )* _ => None }
+            }
+            fn slot(&mut self, name: &str) -> Option<&mut f64> {
+                match name { $( stringify!($field) => Some(&mut self.$field), )* _ => None }
+            }
+        }
+    };
+}
+
+use Range::*;
+params! {
+    m: "kg/m", "rail", Positive, "rail mass per unit length";
+    S: "m²", "rail", Positive, "rail cross-section area";
+    I: "m⁴", "rail", Positive, "rail second moment of area";
+    rho: "kg/m³", "rail", NonNegative, "rail density (rotary inertia ρI)";
+    E: "Pa", "rail", Positive, "rail Young's modulus";
+    G: "Pa", "rail", Positive, "rail shear modulus (paper μ)";
+    kappa: "–", "rail", PositiveAtMost(1), "shear coefficient κ";
+    h: "m", "rail", NonNegative, "neutral fibre to rail foot (paper h, h0)";
+    d: "m", "rail", PositiveAtMost(2), "sleeper bay (support spacing)";
+    kr: "N/m", "pad", NonNegative, "pad vertical stiffness (paper kz)";
+    cr: "N s/m", "pad", NonNegative, "pad vertical damping (paper cz)";
+    kx: "N/m", "pad", NonNegative, "pad longitudinal stiffness";
+    cx: "N s/m", "pad", NonNegative, "pad longitudinal damping";
+    ka: "N m/rad", "pad", NonNegative, "pad rotational stiffness (paper kα)";
+    ca: "N m s/rad", "pad", NonNegative, "pad rotational damping (paper cα)";
+    Ms: "kg", "sleeper", NonNegative, "semi-sleeper mass";
+    Js: "kg m²", "sleeper", NonNegative, "semi-sleeper mass moment of inertia";
+    h1: "m", "sleeper", NonNegative, "pad above the sleeper centroid";
+    Mb: "kg", "ballast", NonNegative, "vibrating ballast mass";
+    kb: "N/m", "ballast", NonNegative, "ballast vertical stiffness";
+    cb: "N s/m", "ballast", NonNegative, "ballast vertical damping";
+    kl: "N/m", "ballast", NonNegative, "ballast longitudinal resistance (paper ku)";
+    cl: "N s/m", "ballast", NonNegative, "ballast longitudinal damping (paper cu)";
+    kbeta: "N m/rad", "ballast", NonNegative, "ballast rotational resistance";
+    cbeta: "N m s/rad", "ballast", NonNegative, "ballast rotational damping";
+    ks: "N/m", "subgrade", NonNegativeOrRigid, "subgrade stiffness (\"rigid\" = rigid ground)";
+    cs: "N s/m", "subgrade", NonNegative, "subgrade damping";
+    ks1: "N/m", "subgrade", NonNegative, "subgrade Maxwell spring";
+    cs1: "N s/m", "subgrade", NonNegative, "subgrade Maxwell dashpot";
+    eta_rail: "–", "loss factors", NonNegative, "rail loss factor on E and G";
+    eta_kr: "–", "loss factors", NonNegative, "loss factor of kr";
+    eta_kx: "–", "loss factors", NonNegative, "loss factor of kx";
+    eta_ka: "–", "loss factors", NonNegative, "loss factor of ka";
+    eta_kb: "–", "loss factors", NonNegative, "loss factor of kb";
+    eta_kl: "–", "loss factors", NonNegative, "loss factor of kl";
+    eta_kbeta: "–", "loss factors", NonNegative, "loss factor of kbeta";
+    eta_ks: "–", "loss factors", NonNegative, "loss factor of ks";
+    eta_ks1: "–", "loss factors", NonNegative, "loss factor of ks1";
+}
+
+/// Named parameter sets.
+pub const PRESETS: &[(&str, &str)] = &[
+    (
+        "mazilu2010",
+        "the paper's track (§3): 3-directional pad, 3-dof sleeper, ballast mass, Kelvin–Voigt/Maxwell subgrade",
+    ),
+    (
+        "classic",
+        "textbook track: rail on vertical pad, sleeper mass, ballast spring on rigid ground (hysteretic damping)",
+    ),
+];
+
+impl Default for Params {
+    fn default() -> Self {
+        Params::mazilu2010()
+    }
+}
+
+impl Params {
+    /// The paper's §3 values with design.md's open points: kl = ku, cl = cu, kbeta = cbeta = 0.
+    pub fn mazilu2010() -> Self {
+        Params {
+            m: 60.0,
+            S: 7.69e-3,
+            I: 30.55e-6,
+            rho: 7850.0,
+            E: 210e9,
+            G: 81e9,
+            kappa: 0.4,
+            h: 0.08,
+            d: 0.6,
+            kr: 280e6,
+            cr: 30e3,
+            kx: 50e6,
+            cx: 10e3,
+            ka: 597e3,
+            ca: 64.0,
+            Ms: 145.0,
+            Js: 1.28,
+            h1: 0.116,
+            Mb: 2500.0,
+            kb: 120e6,
+            cb: 70e3,
+            kl: 39.6e6,
+            cl: 52e3,
+            kbeta: 0.0,
+            cbeta: 0.0,
+            ks: 60e6,
+            cs: 150e3,
+            ks1: 100e6,
+            cs1: 600e3,
+            eta_rail: 0.0,
+            eta_kr: 0.0,
+            eta_kx: 0.0,
+            eta_ka: 0.0,
+            eta_kb: 0.0,
+            eta_kl: 0.0,
+            eta_kbeta: 0.0,
+            eta_ks: 0.0,
+            eta_ks1: 0.0,
+        }
+    }
+
+    /// Rail on a vertical pad, sleeper mass and ballast spring on rigid ground, with
+    /// hysteretic damping (values typical of rolling-noise work: pad loss 0.25, ballast
+    /// loss 1.0, rail loss 0.02). The pad's rotational/longitudinal parts are off.
+    pub fn classic() -> Self {
+        Params {
+            kr: 280e6,
+            cr: 0.0,
+            kx: 0.0,
+            cx: 0.0,
+            ka: 0.0,
+            ca: 0.0,
+            Ms: 145.0,
+            Js: 0.0,
+            Mb: 0.0,
+            kb: 50e6,
+            cb: 0.0,
+            kl: 0.0,
+            cl: 0.0,
+            ks: f64::INFINITY,
+            cs: 0.0,
+            ks1: 0.0,
+            cs1: 0.0,
+            eta_rail: 0.02,
+            eta_kr: 0.25,
+            eta_kb: 1.0,
+            ..Params::mazilu2010()
+        }
+    }
+
+    pub fn preset(name: &str) -> Result<Self, Error> {
+        match name {
+            "mazilu2010" => Ok(Params::mazilu2010()),
+            "classic" => Ok(Params::classic()),
+            _ => Err(Error::param(
+                "preset",
+                format!(
+                    "'{name}' is unknown; known presets: {}",
+                    PRESETS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
+                ),
+            )),
+        }
+    }
+
+    /// Checks every parameter against its range.
+    pub fn validate(&self) -> Result<(), Error> {
+        for p in PARAMS {
+            p.range.check(p.name, self.get(p.name).unwrap_or(f64::NAN))?;
+        }
+        Ok(())
+    }
+
+    /// Sets `name` to `value` after checking its range (the model stays unchanged on error).
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), Error> {
+        let info = info(name)?;
+        info.range.check(name, value)?;
+        if let Some(slot) = self.slot(name) {
+            *slot = value;
+        }
+        Ok(())
+    }
+
+    /// Applies `NAME=VALUE` (VALUE a number, or `rigid` where allowed).
+    pub fn set_str(&mut self, assignment: &str) -> Result<(), Error> {
+        let (name, value) = assignment.split_once('=').ok_or_else(|| {
+            Error::param("--set", format!("'{assignment}' is not of the form NAME=VALUE"))
+        })?;
+        let name = name.trim();
+        info(name)?;
+        let value = parse_value(name, value.trim())?;
+        self.set(name, value)
+    }
+
+    /// The model as a JSON object {name: value}; rigid values are written as "rigid".
+    pub fn to_json(&self) -> Value {
+        let mut map = Map::new();
+        for p in PARAMS {
+            let v = self.get(p.name).unwrap_or(f64::NAN);
+            let j = if v == f64::INFINITY {
+                Value::String("rigid".into())
+            } else {
+                serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number)
+            };
+            map.insert(p.name.to_string(), j);
+        }
+        Value::Object(map)
+    }
+
+    /// Reads a model from JSON: an optional "preset" gives the base (default mazilu2010), the
+    /// other keys override it. Unknown keys and bad values are errors naming the key.
+    pub fn from_json(value: &Value) -> Result<Self, Error> {
+        let obj = value
+            .as_object()
+            .ok_or_else(|| Error::param("model", "must be a JSON object {\"name\": value, ...}"))?;
+        let mut params = match obj.get("preset") {
+            None => Params::default(),
+            Some(Value::String(s)) => Params::preset(s)?,
+            Some(_) => return Err(Error::param("preset", "must be a string")),
+        };
+        for (key, v) in obj {
+            if key == "preset" {
+                continue;
+            }
+            info(key)?;
+            let value = match v {
+                Value::Number(n) => n.as_f64().unwrap_or(f64::NAN),
+                Value::String(s) => parse_value(key, s)?,
+                _ => {
+                    return Err(Error::param(
+                        key,
+                        "must be a number (or \"rigid\" where allowed)",
+                    ))
+                }
+            };
+            params.set(key, value)?;
+        }
+        Ok(params)
+    }
+
+    pub fn from_json_str(text: &str) -> Result<Self, Error> {
+        let v: Value = serde_json::from_str(text)
+            .map_err(|e| Error::param("model", format!("is not valid JSON: {e}")))?;
+        Params::from_json(&v)
+    }
+}
+
+/// Looks up a parameter's description.
+pub fn info(name: &str) -> Result<&'static ParamInfo, Error> {
+    PARAMS.iter().find(|p| p.name == name).ok_or_else(|| {
+        Error::param(
+            name,
+            "is not a model parameter (see `trackvib params` or the README table)",
+        )
+    })
+}
+
+fn parse_value(name: &str, text: &str) -> Result<f64, Error> {
+    if text.eq_ignore_ascii_case("rigid") || text.eq_ignore_ascii_case("inf") {
+        return Ok(f64::INFINITY);
+    }
+    text.parse::<f64>()
+        .map_err(|_| Error::param(name, format!("value '{text}' is not a number")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_are_valid_and_round_trip_through_json() {
+        for (name, _) in PRESETS {
+            let p = Params::preset(name).unwrap();
+            p.validate().unwrap();
+            let back = Params::from_json(&p.to_json()).unwrap();
+            assert_eq!(p, back, "{name}");
+        }
+    }
+
+    #[test]
+    fn bad_values_name_the_parameter() {
+        let mut p = Params::default();
+        for bad in ["kr=-1", "E=0", "d=0", "d=nan", "kb=rigid", "ks=-3", "kappa=2"] {
+            let err = p.set_str(bad).unwrap_err().to_string();
+            let name = bad.split('=').next().unwrap();
+            assert!(err.contains(name), "{bad}: {err}");
+        }
+        assert!(p.set_str("nosuch=1").unwrap_err().to_string().contains("nosuch"));
+        assert!(p.set_str("kr").unwrap_err().to_string().contains("NAME=VALUE"));
+        assert_eq!(p, Params::default(), "failed sets leave the model unchanged");
+        p.set_str("ks=rigid").unwrap();
+        assert_eq!(p.ks, f64::INFINITY);
+    }
+
+    #[test]
+    fn json_errors_name_the_key() {
+        let e = Params::from_json_str(r#"{"kr": "soft"}"#).unwrap_err().to_string();
+        assert!(e.contains("kr"), "{e}");
+        let e = Params::from_json_str(r#"{"preset": "classic", "xyz": 1}"#)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("xyz"), "{e}");
+        let p = Params::from_json_str(r#"{"preset": "classic", "kr": 1e8}"#).unwrap();
+        assert_eq!(p.kr, 1e8);
+        assert_eq!(p.ks, f64::INFINITY);
+    }
+}

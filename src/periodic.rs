@@ -1,0 +1,333 @@
+//! The infinite periodically supported rail, solved exactly with Floquet waves.
+//!
+//! Plan once per frequency, evaluate cheaply per source/receiver (like an FFT planner):
+//! [`Frequency::new`] builds the support stiffness, the rail transfer over one bay and the
+//! cell transfer P (x = 0⁺ → d⁺: rail then support). P is symplectic (reciprocal track), so its
+//! eigenvalues come in pairs λ, 1/λ with y = λ + 1/λ the roots of y² − tr P · y + (e₂ − 2) = 0
+//! (e₂ the second invariant). The two |λ| < 1 waves decay to the right, the other two to the
+//! left; their invariant subspaces give the exact semi-infinite impedances at 0⁺:
+//! (Q, M) = Z_R (w, θ) for the track to the right, Z_L for the track to the left. A point load
+//! g at ξ then gives (w, θ)(ξ) = (Z_L(ξ) − Z_R(ξ))⁻¹ g, and the response anywhere is the
+//! decaying Floquet solution carried from ξ: cost independent of the distance.
+//!
+//! Positions are measured along the rail from a support (0 = above a sleeper, d/2 = mid-span);
+//! any real position is accepted and mapped to its bay by periodicity.
+
+use crate::error::Error;
+use crate::params::Params;
+use crate::rail::{Rail, M2, M4};
+use crate::support::Support;
+use num_complex::Complex64 as C64;
+use std::f64::consts::PI;
+
+/// The solved track at one frequency.
+#[derive(Clone, Debug)]
+pub struct Frequency {
+    pub f: f64,
+    pub d: f64,
+    pub rail: Rail,
+    pub support: Support,
+    /// Impedances at 0⁺ (just right of a support): right track, left track incl. the support.
+    z_r: M2,
+    z_l: M2,
+    /// u(d) = r_r u(0⁺) for the right-decaying solution; u(0) = r_l_inv u(d) for the left one.
+    r_r: M2,
+    r_l_inv: M2,
+    /// Floquet multipliers of the right-decaying waves, |λ| < 1, per bay.
+    pub multipliers: [C64; 2],
+}
+
+/// A unit source at ξ: the decaying solutions either side, per unit (force, moment).
+#[derive(Clone, Debug)]
+pub struct Source {
+    bay: i64,
+    local: f64,
+    /// u(ξ) per unit g.
+    pub u: M2,
+    a_r: M2,
+    a_l: M2,
+}
+
+/// Splits a position into bay index and local coordinate in [0, d).
+pub fn split(x: f64, d: f64) -> (i64, f64) {
+    let n = (x / d).floor();
+    let mut r = x - n * d;
+    let mut n = n as i64;
+    if r >= d {
+        r -= d;
+        n += 1;
+    }
+    if r < 0.0 {
+        r = 0.0;
+    }
+    (n, r)
+}
+
+fn blocks(t: &M4) -> (M2, M2, M2, M2) {
+    (
+        t.fixed_view::<2, 2>(0, 0).into_owned(),
+        t.fixed_view::<2, 2>(0, 2).into_owned(),
+        t.fixed_view::<2, 2>(2, 0).into_owned(),
+        t.fixed_view::<2, 2>(2, 2).into_owned(),
+    )
+}
+
+fn inv(m: &M2, what: &str, f: f64) -> Result<M2, Error> {
+    m.try_inverse()
+        .filter(|i| i.iter().all(|v| v.is_finite()))
+        .ok_or_else(|| {
+            Error::param(
+                "model",
+                format!(
+                    "{what} is singular at f = {f} Hz (an undamped resonance of the track?)"
+                ),
+            )
+        })
+}
+
+/// Roots of λ² − yλ + 1 = 0 as (inner, outer), |inner| ≤ |outer|.
+fn reciprocal_pair(y: C64) -> (C64, C64) {
+    let s = (y * y - 4.0).sqrt();
+    let big = if (y + s).norm() >= (y - s).norm() {
+        (y + s) / 2.0
+    } else {
+        (y - s) / 2.0
+    };
+    (1.0 / big, big)
+}
+
+/// Floquet multipliers of the cell transfer `p`: two right-decaying (inner), two outer.
+fn multipliers(p: &M4, p2: &M4) -> ([C64; 2], [C64; 2]) {
+    let t1 = p.trace();
+    let e2 = (t1 * t1 - p2.trace()) / 2.0;
+    // y² + b y + c = 0, b = −tr P, c = e₂ − 2.
+    let (b, c) = (-t1, e2 - 2.0);
+    let s = (b * b - 4.0 * c).sqrt();
+    let q = if (b + s).norm() >= (b - s).norm() {
+        -(b + s) / 2.0
+    } else {
+        -(b - s) / 2.0
+    };
+    let ys = if q.norm() == 0.0 {
+        [q, q]
+    } else {
+        [q, c / q]
+    };
+    let (i0, o0) = reciprocal_pair(ys[0]);
+    let (i1, o1) = reciprocal_pair(ys[1]);
+    ([i0, i1], [o0, o1])
+}
+
+/// Range of Π = (P − a)(P − b) = P² − (a + b) P + ab as an impedance: every column of Π lies
+/// in the wanted invariant subspace {(u, Z u)}, so Z = Π_f Π_u⁺ (least squares over columns).
+fn subspace_impedance(p: &M4, p2: &M4, [a, b]: [C64; 2], f: f64) -> Result<M2, Error> {
+    let pi = p2 - p * (a + b) + M4::identity() * (a * b);
+    let pu = pi.fixed_view::<2, 4>(0, 0).into_owned();
+    let pf = pi.fixed_view::<2, 4>(2, 0).into_owned();
+    let puh = pu.adjoint();
+    let gram = pu * puh;
+    Ok(pf * puh * inv(&gram, "the Floquet wave basis", f)?)
+}
+
+impl Frequency {
+    /// Solves the track at frequency `f` (Hz, f ≥ 0; f = 0 is the static case).
+    pub fn new(p: &Params, f: f64) -> Result<Self, Error> {
+        let omega = C64::new(2.0 * PI * f, 0.0);
+        let sgn = if f > 0.0 { 1.0 } else { 0.0 };
+        let rail = Rail::new(p, omega, sgn);
+        let support = Support::new(p, omega, sgn)?;
+        check_wavenumber(&rail, p.d, f)?;
+        let (pc, pc2) = scaled_cell(p, &rail, &support);
+        let (mut inner, mut outer) = multipliers(&pc, &pc2);
+        // An undamped track has |λ| = 1 waves: pick the outgoing (causal) ones from the
+        // limit of a slightly growing excitation, ω → ω(1 − iε).
+        if inner.iter().any(|l| (1.0 - l.norm()).abs() < 1e-9) {
+            let om = omega * C64::new(1.0, -1e-7);
+            let s2 = Support::new(p, om, sgn)?;
+            let r2 = Rail::new(p, om, sgn);
+            let (q, q2) = scaled_cell(p, &r2, &s2);
+            let (target, _) = multipliers(&q, &q2);
+            for k in 0..2 {
+                let (a, b) = (inner[k], outer[k]);
+                let da = target.iter().map(|t| (a - t).norm()).fold(f64::MAX, f64::min);
+                let db = target.iter().map(|t| (b - t).norm()).fold(f64::MAX, f64::min);
+                if db < da {
+                    inner[k] = b;
+                    outer[k] = a;
+                }
+            }
+        }
+        let scale = Scale::new(p);
+        let z_r = scale.unscale(&subspace_impedance(&pc, &pc2, outer, f)?);
+        let z_l = scale.unscale(&subspace_impedance(&pc, &pc2, inner, f)?);
+        let (tuu, tuf, _, _) = blocks(&rail.transfer(p.d));
+        let r_r = tuu + tuf * z_r;
+        let r_l_inv = inv(&(tuu + tuf * z_l), "the left Floquet propagator", f)?;
+        Ok(Frequency {
+            f,
+            d: p.d,
+            rail,
+            support,
+            z_r,
+            z_l,
+            r_r,
+            r_l_inv,
+            multipliers: inner,
+        })
+    }
+
+    /// (u, f) ↦ u-part of the state at local position r ∈ [0, d) of the Floquet solution with
+    /// impedance z at 0⁺, and its impedance there.
+    fn carry(&self, z: &M2, r: f64) -> (M2, M2) {
+        let (tuu, tuf, tfu, tff) = blocks(&self.rail.transfer(r));
+        (tuu + tuf * z, tfu + tff * z)
+    }
+
+    /// Unit source at ξ (any position; mapped to its bay).
+    pub fn source(&self, xi: f64) -> Result<Source, Error> {
+        let (bay, local) = split(xi, self.d);
+        let (ur, fr) = self.carry(&self.z_r, local);
+        let (ul, fl) = self.carry(&self.z_l, local);
+        let ur_inv = inv(&ur, "the right Floquet basis", self.f)?;
+        let ul_inv = inv(&ul, "the left Floquet basis", self.f)?;
+        // Impedances at ξ, then the jump (Q, M)(ξ⁺) − (Q, M)(ξ⁻) = −g.
+        let zr = fr * ur_inv;
+        let zl = fl * ul_inv;
+        let u = inv(&(zl - zr), "the point impedance", self.f)?;
+        Ok(Source {
+            bay,
+            local,
+            a_r: ur_inv * u,
+            a_l: ul_inv * u,
+            u,
+        })
+    }
+
+    /// Rail displacement (w, θ) at x per unit (force, moment) at the source: a 2×2 matrix.
+    pub fn response(&self, src: &Source, x: f64) -> M2 {
+        let (bay, local) = split(x, self.d);
+        let n = bay - src.bay;
+        if n > 0 || (n == 0 && local >= src.local) {
+            self.carry(&self.z_r, local).0 * mat_pow(&self.r_r, n as u64) * src.a_r
+        } else {
+            self.carry(&self.z_l, local).0 * mat_pow(&self.r_l_inv, n.unsigned_abs()) * src.a_l
+        }
+    }
+
+    /// Receptance H(x, ξ): rail w at x per unit vertical force at ξ, m/N.
+    pub fn receptance(&self, x: f64, xi: f64) -> Result<C64, Error> {
+        let src = self.source(xi)?;
+        Ok(self.response(&src, x)[(0, 0)])
+    }
+
+    /// Driving-point receptance H(x, x), m/N.
+    pub fn driving_point(&self, x: f64) -> Result<C64, Error> {
+        Ok(self.source(x)?.u[(0, 0)])
+    }
+}
+
+/// Non-dimensional state (w/d, θ, Q d²/EI, M d/EI) for the Floquet algebra.
+struct Scale {
+    su: [f64; 2],
+    sf: [f64; 2],
+}
+
+impl Scale {
+    fn new(p: &Params) -> Self {
+        let ei = p.E * p.I;
+        Scale {
+            su: [1.0 / p.d, 1.0],
+            sf: [p.d * p.d / ei, p.d / ei],
+        }
+    }
+    fn diag(&self) -> [f64; 4] {
+        [self.su[0], self.su[1], self.sf[0], self.sf[1]]
+    }
+    /// Z̃ = S_f Z S_u⁻¹ ↦ Z.
+    fn unscale(&self, zt: &M2) -> M2 {
+        let mut z = *zt;
+        for i in 0..2 {
+            for j in 0..2 {
+                z[(i, j)] *= self.su[j] / self.sf[i];
+            }
+        }
+        z
+    }
+}
+
+/// Cell transfer 0⁺ → d⁺ (rail over d, then the support jump (Q, M) += K (w, θ)) in
+/// non-dimensional variables, and its square.
+fn scaled_cell(p: &Params, rail: &Rail, support: &Support) -> (M4, M4) {
+    let t = rail.transfer(p.d);
+    let mut j = M4::identity();
+    j.fixed_view_mut::<2, 2>(2, 0).copy_from(&support.k);
+    let mut pc = j * t;
+    let s = Scale::new(p).diag();
+    for r in 0..4 {
+        for c in 0..4 {
+            pc[(r, c)] *= s[r] / s[c];
+        }
+    }
+    (pc, pc * pc)
+}
+
+/// Rejects frequencies where the transfer over one bay would lose precision (the evanescent
+/// wave grows by e^{|γ| d} across a bay; e^18 ≈ 7e7 keeps ≥ 8 significant digits).
+fn check_wavenumber(rail: &Rail, d: f64, f: f64) -> Result<(), Error> {
+    let g = rail.gamma2.iter().map(|g| g.sqrt().re.abs()).fold(0.0, f64::max);
+    if g * d > 18.0 {
+        return Err(Error::param(
+            "frequency",
+            format!(
+                "{f} Hz is too high for bay d = {d} m: decay exponent |γ|d = {:.1} > 18 \
+                 (the Timoshenko rail model is meant for f below a few kHz)",
+                g * d
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// m^n by repeated squaring.
+pub fn mat_pow(m: &M2, mut n: u64) -> M2 {
+    let mut result = M2::identity();
+    let mut base = *m;
+    while n > 0 {
+        if n & 1 == 1 {
+            result *= base;
+        }
+        base = base * base;
+        n >>= 1;
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cell transfer is symplectic: its eigenvalues pair as λ, 1/λ (det P = 1 and
+    /// tr P⁻¹ = tr P), which the Floquet solution relies on.
+    #[test]
+    fn cell_transfer_is_reciprocal() {
+        let p = Params::default();
+        for f in [0.0, 5.0, 250.0, 1074.0, 1600.0] {
+            let om = C64::new(2.0 * PI * f, 0.0);
+            let rail = Rail::new(&p, om, 1.0);
+            let sup = Support::new(&p, om, 1.0).unwrap();
+            let (pc, _) = scaled_cell(&p, &rail, &sup);
+            let det = pc.determinant();
+            assert!((det - 1.0).norm() < 1e-9, "f={f}: det={det}");
+            let tinv = pc.try_inverse().unwrap().trace();
+            assert!((tinv - pc.trace()).norm() < 1e-9 * pc.trace().norm().max(1.0));
+        }
+    }
+
+    #[test]
+    fn split_positions() {
+        assert_eq!(split(0.0, 0.6), (0, 0.0));
+        assert_eq!(split(-0.3, 0.6).0, -1);
+        assert!((split(-0.3, 0.6).1 - 0.3).abs() < 1e-15);
+        assert_eq!(split(1.2, 0.6).0, 2);
+    }
+}

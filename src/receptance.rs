@@ -1,0 +1,55 @@
+//! Receptance tables: H(x, x, f) over a frequency grid at several positions, by either method.
+
+use crate::error::Error;
+use crate::params::Params;
+use crate::{finite, grid, periodic};
+use num_complex::Complex64 as C64;
+
+/// How the track is represented.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Exact infinite periodic track (Floquet waves): the default.
+    Periodic,
+    /// Finite track of N bays with free rail ends (the paper's route).
+    Finite { bays: usize },
+}
+
+/// Driving-point receptances, one row per frequency, one column per position, m/N.
+pub fn table(p: &Params, freqs: &[f64], at: &[f64], method: Method) -> Result<Vec<Vec<C64>>, Error> {
+    p.validate()?;
+    grid::positions(at, "--at")?;
+    if let Some(f) = freqs.iter().find(|f| !f.is_finite() || **f < 0.0 || **f > grid::F_MAX) {
+        return Err(Error::param("--freqs", format!("frequency {f} Hz is outside [0, {}] Hz", grid::F_MAX)));
+    }
+    if let Method::Finite { bays: 0 } = method {
+        return Err(Error::param("--bays", "must be at least 1"));
+    }
+    freqs
+        .iter()
+        .map(|&f| {
+            let row = match method {
+                Method::Periodic => {
+                    let plan = periodic::Frequency::new(p, f)?;
+                    at.iter().map(|&x| plan.driving_point(x)).collect::<Result<Vec<_>, _>>()?
+                }
+                Method::Finite { bays } => at
+                    .iter()
+                    .map(|&x| finite::driving_point(p, f, x, bays))
+                    .collect::<Result<Vec<_>, _>>()?,
+            };
+            finite_or_error(row, f)
+        })
+        .collect()
+}
+
+/// A result that is not finite (an undamped resonance hit exactly) is an error, never NaN.
+pub fn finite_or_error(row: Vec<C64>, f: f64) -> Result<Vec<C64>, Error> {
+    if row.iter().all(|h| h.is_finite()) {
+        Ok(row)
+    } else {
+        Err(Error::param(
+            "model",
+            format!("response is unbounded at f = {f} Hz (undamped resonance or no static support); add damping or change f"),
+        ))
+    }
+}
