@@ -11,34 +11,66 @@ pub const MAX_POINTS: usize = 1_000_000;
 pub fn frequencies(fmin: f64, fmax: f64, df: f64) -> Result<Vec<f64>, Error> {
     let flag = "--freqs";
     if !fmin.is_finite() || fmin < 0.0 {
-        return Err(Error::param(flag, format!("FMIN = {fmin} must be a finite number ≥ 0 Hz (0 is the static case)")));
+        return Err(Error::param(
+            flag,
+            format!("FMIN = {fmin} must be a finite number ≥ 0 Hz (0 is the static case)"),
+        ));
     }
     if !fmax.is_finite() || fmax < fmin {
-        return Err(Error::param(flag, format!("FMAX = {fmax} must be finite and ≥ FMIN = {fmin} Hz")));
+        return Err(Error::param(
+            flag,
+            format!("FMAX = {fmax} must be finite and ≥ FMIN = {fmin} Hz"),
+        ));
     }
     if fmax > F_MAX {
-        return Err(Error::param(flag, format!("FMAX = {fmax} Hz exceeds the limit of {F_MAX} Hz")));
+        return Err(Error::param(
+            flag,
+            format!("FMAX = {fmax} Hz exceeds the limit of {F_MAX} Hz"),
+        ));
     }
     if !df.is_finite() || df <= 0.0 {
-        return Err(Error::param(flag, format!("DF = {df} must be a finite number > 0 Hz")));
+        return Err(Error::param(
+            flag,
+            format!("DF = {df} must be a finite number > 0 Hz"),
+        ));
     }
     let steps = ((fmax - fmin) / df + 1e-9).floor();
     if steps + 1.0 > MAX_POINTS as f64 {
-        return Err(Error::param(flag, format!("gives {} points, more than {MAX_POINTS}", steps + 1.0)));
+        return Err(Error::param(
+            flag,
+            format!("gives {} points, more than {MAX_POINTS}", steps + 1.0),
+        ));
     }
     Ok((0..=steps as usize).map(|i| fmin + i as f64 * df).collect())
 }
 
-/// Parses "FMIN:FMAX:DF".
+/// Parses "FMIN:FMAX:DF" into the grid.
 pub fn parse_frequencies(text: &str) -> Result<Vec<f64>, Error> {
+    let (a, b, c) = parse_range(text)?;
+    frequencies(a, b, c)
+}
+
+/// Parses "FMIN:FMAX:DF" into its three numbers (checked).
+pub fn parse_range(text: &str) -> Result<(f64, f64, f64), Error> {
     let parts: Vec<&str> = text.split(':').collect();
     if parts.len() != 3 {
-        return Err(Error::param("--freqs", format!("'{text}' is not of the form FMIN:FMAX:DF")));
+        return Err(Error::param(
+            "--freqs",
+            format!("'{text}' is not of the form FMIN:FMAX:DF"),
+        ));
     }
     let num = |s: &str, what: &str| {
-        s.trim().parse::<f64>().map_err(|_| Error::param("--freqs", format!("{what} '{s}' is not a number")))
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| Error::param("--freqs", format!("{what} '{s}' is not a number")))
     };
-    frequencies(num(parts[0], "FMIN")?, num(parts[1], "FMAX")?, num(parts[2], "DF")?)
+    let r = (
+        num(parts[0], "FMIN")?,
+        num(parts[1], "FMAX")?,
+        num(parts[2], "DF")?,
+    );
+    frequencies(r.0, r.1, r.2)?;
+    Ok(r)
 }
 
 /// Checks a list of positions along the rail, m.
@@ -47,7 +79,10 @@ pub fn positions(xs: &[f64], flag: &str) -> Result<(), Error> {
         return Err(Error::param(flag, "needs at least one position"));
     }
     if let Some(x) = xs.iter().find(|x| !x.is_finite()) {
-        return Err(Error::param(flag, format!("position {x} is not a finite number")));
+        return Err(Error::param(
+            flag,
+            format!("position {x} is not a finite number"),
+        ));
     }
     Ok(())
 }
@@ -56,7 +91,11 @@ pub fn positions(xs: &[f64], flag: &str) -> Result<(), Error> {
 pub fn parse_positions(text: &str, flag: &str) -> Result<Vec<f64>, Error> {
     let xs = text
         .split(',')
-        .map(|s| s.trim().parse::<f64>().map_err(|_| Error::param(flag, format!("position '{s}' is not a number"))))
+        .map(|s| {
+            s.trim()
+                .parse::<f64>()
+                .map_err(|_| Error::param(flag, format!("position '{s}' is not a number")))
+        })
         .collect::<Result<Vec<_>, _>>()?;
     positions(&xs, flag)?;
     Ok(xs)
@@ -71,7 +110,9 @@ mod tests {
         assert_eq!(parse_frequencies("1:1600:1").unwrap().len(), 1600);
         assert_eq!(parse_frequencies("0:1:0.1").unwrap().len(), 11);
         assert_eq!(parse_frequencies("5:5:1").unwrap(), vec![5.0]);
-        for bad in ["10:1:1", "-1:5:1", "1:5:0", "1:5", "a:5:1", "1:5:-1", "1:nan:1", "0:1e6:1"] {
+        for bad in [
+            "10:1:1", "-1:5:1", "1:5:0", "1:5", "a:5:1", "1:5:-1", "1:nan:1", "0:1e6:1",
+        ] {
             let e = parse_frequencies(bad).unwrap_err();
             assert_eq!(e.param, "--freqs", "{bad}");
         }

@@ -10,6 +10,7 @@
 //! Conventions (design.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
 //! SI units throughout.
 
+pub mod api;
 pub mod error;
 pub mod finite;
 pub mod grid;

@@ -243,7 +243,8 @@ impl Params {
     /// Checks every parameter against its range.
     pub fn validate(&self) -> Result<(), Error> {
         for p in PARAMS {
-            p.range.check(p.name, self.get(p.name).unwrap_or(f64::NAN))?;
+            p.range
+                .check(p.name, self.get(p.name).unwrap_or(f64::NAN))?;
         }
         Ok(())
     }
@@ -261,7 +262,10 @@ impl Params {
     /// Applies `NAME=VALUE` (VALUE a number, or `rigid` where allowed).
     pub fn set_str(&mut self, assignment: &str) -> Result<(), Error> {
         let (name, value) = assignment.split_once('=').ok_or_else(|| {
-            Error::param("--set", format!("'{assignment}' is not of the form NAME=VALUE"))
+            Error::param(
+                "--set",
+                format!("'{assignment}' is not of the form NAME=VALUE"),
+            )
         })?;
         let name = name.trim();
         info(name)?;
@@ -357,21 +361,37 @@ mod tests {
     #[test]
     fn bad_values_name_the_parameter() {
         let mut p = Params::default();
-        for bad in ["kr=-1", "E=0", "d=0", "d=nan", "kb=rigid", "ks=-3", "kappa=2"] {
+        for bad in [
+            "kr=-1", "E=0", "d=0", "d=nan", "kb=rigid", "ks=-3", "kappa=2",
+        ] {
             let err = p.set_str(bad).unwrap_err().to_string();
             let name = bad.split('=').next().unwrap();
             assert!(err.contains(name), "{bad}: {err}");
         }
-        assert!(p.set_str("nosuch=1").unwrap_err().to_string().contains("nosuch"));
-        assert!(p.set_str("kr").unwrap_err().to_string().contains("NAME=VALUE"));
-        assert_eq!(p, Params::default(), "failed sets leave the model unchanged");
+        assert!(p
+            .set_str("nosuch=1")
+            .unwrap_err()
+            .to_string()
+            .contains("nosuch"));
+        assert!(p
+            .set_str("kr")
+            .unwrap_err()
+            .to_string()
+            .contains("NAME=VALUE"));
+        assert_eq!(
+            p,
+            Params::default(),
+            "failed sets leave the model unchanged"
+        );
         p.set_str("ks=rigid").unwrap();
         assert_eq!(p.ks, f64::INFINITY);
     }
 
     #[test]
     fn json_errors_name_the_key() {
-        let e = Params::from_json_str(r#"{"kr": "soft"}"#).unwrap_err().to_string();
+        let e = Params::from_json_str(r#"{"kr": "soft"}"#)
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("kr"), "{e}");
         let e = Params::from_json_str(r#"{"preset": "classic", "xyz": 1}"#)
             .unwrap_err()

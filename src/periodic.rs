@@ -78,9 +78,7 @@ fn inv(m: &M2, what: &str, f: f64) -> Result<M2, Error> {
         .ok_or_else(|| {
             Error::param(
                 "model",
-                format!(
-                    "{what} is singular at f = {f} Hz (an undamped resonance of the track?)"
-                ),
+                format!("{what} is singular at f = {f} Hz (an undamped resonance of the track?)"),
             )
         })
 }
@@ -108,11 +106,7 @@ fn multipliers(p: &M4, p2: &M4) -> ([C64; 2], [C64; 2]) {
     } else {
         -(b - s) / 2.0
     };
-    let ys = if q.norm() == 0.0 {
-        [q, q]
-    } else {
-        [q, c / q]
-    };
+    let ys = if q.norm() == 0.0 { [q, q] } else { [q, c / q] };
     let (i0, o0) = reciprocal_pair(ys[0]);
     let (i1, o1) = reciprocal_pair(ys[1]);
     ([i0, i1], [o0, o1])
@@ -149,8 +143,14 @@ impl Frequency {
             let (target, _) = multipliers(&q, &q2);
             for k in 0..2 {
                 let (a, b) = (inner[k], outer[k]);
-                let da = target.iter().map(|t| (a - t).norm()).fold(f64::MAX, f64::min);
-                let db = target.iter().map(|t| (b - t).norm()).fold(f64::MAX, f64::min);
+                let da = target
+                    .iter()
+                    .map(|t| (a - t).norm())
+                    .fold(f64::MAX, f64::min);
+                let db = target
+                    .iter()
+                    .map(|t| (b - t).norm())
+                    .fold(f64::MAX, f64::min);
                 if db < da {
                     inner[k] = b;
                     outer[k] = a;
@@ -274,7 +274,11 @@ fn scaled_cell(p: &Params, rail: &Rail, support: &Support) -> (M4, M4) {
 /// Rejects frequencies where the transfer over one bay would lose precision (the evanescent
 /// wave grows by e^{|γ| d} across a bay; e^18 ≈ 7e7 keeps ≥ 8 significant digits).
 fn check_wavenumber(rail: &Rail, d: f64, f: f64) -> Result<(), Error> {
-    let g = rail.gamma2.iter().map(|g| g.sqrt().re.abs()).fold(0.0, f64::max);
+    let g = rail
+        .gamma2
+        .iter()
+        .map(|g| g.sqrt().re.abs())
+        .fold(0.0, f64::max);
     if g * d > 18.0 {
         return Err(Error::param(
             "frequency",

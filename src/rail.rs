@@ -135,7 +135,11 @@ mod tests {
     fn rail(f: f64) -> Rail {
         let mut p = Params::default();
         p.eta_rail = 0.01;
-        Rail::new(&p, C64::new(2.0 * std::f64::consts::PI * f, 0.0), f.signum())
+        Rail::new(
+            &p,
+            C64::new(2.0 * std::f64::consts::PI * f, 0.0),
+            f.signum(),
+        )
     }
 
     /// Largest entry of a − b in non-dimensional state units (w/d, θ, Q d²/EI, M d/EI),
@@ -157,7 +161,11 @@ mod tests {
             for (l1, l2) in [(0.2, 0.4), (0.05, 0.55), (0.6, 0.6), (0.3, -0.1)] {
                 let lhs = r.transfer(l1) * r.transfer(l2);
                 let rhs = r.transfer(l1 + l2);
-                assert!(rel(&lhs, &rhs) < 1e-11, "f={f} {l1}+{l2}: {}", rel(&lhs, &rhs));
+                assert!(
+                    rel(&lhs, &rhs) < 1e-11,
+                    "f={f} {l1}+{l2}: {}",
+                    rel(&lhs, &rhs)
+                );
             }
             let id = r.transfer(0.6) * r.transfer(-0.6);
             assert!(rel(&id, &M4::identity()) < 1e-11, "f={f}");

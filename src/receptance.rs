@@ -15,11 +15,22 @@ pub enum Method {
 }
 
 /// Driving-point receptances, one row per frequency, one column per position, m/N.
-pub fn table(p: &Params, freqs: &[f64], at: &[f64], method: Method) -> Result<Vec<Vec<C64>>, Error> {
+pub fn table(
+    p: &Params,
+    freqs: &[f64],
+    at: &[f64],
+    method: Method,
+) -> Result<Vec<Vec<C64>>, Error> {
     p.validate()?;
     grid::positions(at, "--at")?;
-    if let Some(f) = freqs.iter().find(|f| !f.is_finite() || **f < 0.0 || **f > grid::F_MAX) {
-        return Err(Error::param("--freqs", format!("frequency {f} Hz is outside [0, {}] Hz", grid::F_MAX)));
+    if let Some(f) = freqs
+        .iter()
+        .find(|f| !f.is_finite() || **f < 0.0 || **f > grid::F_MAX)
+    {
+        return Err(Error::param(
+            "--freqs",
+            format!("frequency {f} Hz is outside [0, {}] Hz", grid::F_MAX),
+        ));
     }
     if let Method::Finite { bays: 0 } = method {
         return Err(Error::param("--bays", "must be at least 1"));
@@ -30,7 +41,9 @@ pub fn table(p: &Params, freqs: &[f64], at: &[f64], method: Method) -> Result<Ve
             let row = match method {
                 Method::Periodic => {
                     let plan = periodic::Frequency::new(p, f)?;
-                    at.iter().map(|&x| plan.driving_point(x)).collect::<Result<Vec<_>, _>>()?
+                    at.iter()
+                        .map(|&x| plan.driving_point(x))
+                        .collect::<Result<Vec<_>, _>>()?
                 }
                 Method::Finite { bays } => at
                     .iter()

@@ -91,8 +91,8 @@ impl Support {
         // A dof with no stiffness, mass or coupling at all (e.g. a sleeper free to slide at
         // f = 0 when the pad and ballast have no longitudinal part) carries no load: fix it.
         for j in 0..5 {
-            let detached = (0..5).all(|i| c[(j, i)].norm() == 0.0)
-                && (0..2).all(|i| bt[(j, i)].norm() == 0.0);
+            let detached =
+                (0..5).all(|i| c[(j, i)].norm() == 0.0) && (0..2).all(|i| bt[(j, i)].norm() == 0.0);
             if detached {
                 c[(j, j)] = C64::new(1.0, 0.0);
                 bt[(j, 0)] = C64::new(0.0, 0.0);
@@ -100,7 +100,10 @@ impl Support {
             }
         }
         let f = omega.re / (2.0 * std::f64::consts::PI);
-        let responses = c.lu().solve(&bt).filter(|r| r.iter().all(|v| v.is_finite()));
+        let responses = c
+            .lu()
+            .solve(&bt)
+            .filter(|r| r.iter().all(|v| v.is_finite()));
         let responses = responses.ok_or_else(|| {
             Error::param(
                 "support",

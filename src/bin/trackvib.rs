@@ -5,11 +5,14 @@
 use clap::{Args, Parser, Subcommand};
 use std::io::Write;
 use std::process::ExitCode;
-use trackvib::receptance::{self, Method};
-use trackvib::{grid, params, Error, Params};
+use trackvib::{api, grid, params, Error, Params};
 
 #[derive(Parser)]
-#[command(name = "trackvib", version, about = "Vertical vibration of railway track (Timoshenko rail on periodic discrete supports)")]
+#[command(
+    name = "trackvib",
+    version,
+    about = "Vertical vibration of railway track (Timoshenko rail on periodic discrete supports)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -82,47 +85,56 @@ fn load_model(args: &ModelArgs) -> Result<Params, Error> {
     Ok(p)
 }
 
-fn method(name: &str, bays: Option<usize>) -> Result<Method, Error> {
-    match (name, bays) {
-        ("periodic", None) => Ok(Method::Periodic),
-        ("periodic", Some(_)) => Err(Error::param("--bays", "only applies to --method finite")),
-        ("finite", Some(bays)) => Ok(Method::Finite { bays }),
-        ("finite", None) => Err(Error::param("--bays", "is required with --method finite")),
-        _ => Err(Error::param("--method", format!("'{name}' is unknown; use periodic or finite"))),
+/// CSV per design.md: f_hz, then re and im per position in m/N (shortest exact digits).
+fn csv(r: &api::ReceptanceResult) -> String {
+    let mut out = String::from("f_hz");
+    for x in &r.at {
+        out.push_str(&format!(",re_x{x},im_x{x}"));
     }
-}
-
-fn fmt_pos(x: f64) -> String {
-    format!("{x}")
+    out.push('\n');
+    for (i, f) in r.f.iter().enumerate() {
+        out.push_str(&format!("{f}"));
+        for (re, im) in r.re.iter().zip(&r.im) {
+            out.push_str(&format!(",{:e},{:e}", re[i], im[i]));
+        }
+        out.push('\n');
+    }
+    out
 }
 
 fn run(cli: Cli) -> Result<String, Error> {
     let mut out = String::new();
     match cli.command {
-        Command::Receptance { model, freqs, at, method: m, bays } => {
+        Command::Receptance {
+            model,
+            freqs,
+            at,
+            method: m,
+            bays,
+        } => {
             let p = load_model(&model)?;
-            let freqs = grid::parse_frequencies(&freqs)?;
-            let at = grid::parse_positions(&at, "--at")?;
-            let table = receptance::table(&p, &freqs, &at, method(&m, bays)?)?;
-            out.push_str("f_hz");
-            for x in &at {
-                out.push_str(&format!(",re_x{0},im_x{0}", fmt_pos(*x)));
-            }
-            out.push('\n');
-            for (f, row) in freqs.iter().zip(&table) {
-                out.push_str(&format!("{f}"));
-                for h in row {
-                    out.push_str(&format!(",{:e},{:e}", h.re, h.im));
-                }
-                out.push('\n');
-            }
+            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+            let req = api::ReceptanceRequest {
+                model: Some(p.to_json()),
+                fmin,
+                fmax,
+                df,
+                at: grid::parse_positions(&at, "--at")?,
+                method: Some(m),
+                bays,
+            };
+            out = csv(&req.run()?);
         }
         Command::Params { model } => {
             let p = load_model(&model)?;
             out.push_str("name,value,unit,group,range,description\n");
             for info in params::PARAMS {
                 let v = p.get(info.name).unwrap_or(f64::NAN);
-                let v = if v == f64::INFINITY { "rigid".to_string() } else { format!("{v}") };
+                let v = if v == f64::INFINITY {
+                    "rigid".to_string()
+                } else {
+                    format!("{v}")
+                };
                 out.push_str(&format!(
                     "{},{},{},{},\"{}\",\"{}\"\n",
                     info.name,

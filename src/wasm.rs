@@ -1,0 +1,84 @@
+//! WebAssembly API (wasm-bindgen): the same requests as the CLI, from JS with plain objects.
+//! Results come back as Float64Arrays; every error is a JS exception carrying the message
+//! (which names the parameter). Nothing here computes: it converts and calls `api`.
+
+use crate::api::{ReceptanceRequest, ReceptanceResult};
+use crate::error::Error;
+use crate::params::{Params, PARAMS, PRESETS};
+use js_sys::{Array, Float64Array, Object, Reflect};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+fn js_err(e: Error) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn from_js<T: serde::de::DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsError> {
+    serde_wasm_bindgen::from_value(v).map_err(|e| JsError::new(&format!("{what} {e}")))
+}
+
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
+    Reflect::set(obj, &JsValue::from_str(key), value)
+        .map(|_| ())
+        .map_err(|_| JsError::new("internal: cannot build the result object"))
+}
+
+fn arrays(rows: &[Vec<f64>]) -> Array {
+    rows.iter()
+        .map(|r| JsValue::from(Float64Array::from(r.as_slice())))
+        .collect()
+}
+
+fn receptance_object(r: &ReceptanceResult) -> Result<JsValue, JsError> {
+    let obj = Object::new();
+    set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
+    set(&obj, "at", &Float64Array::from(r.at.as_slice()).into())?;
+    set(&obj, "re", &arrays(&r.re).into())?;
+    set(&obj, "im", &arrays(&r.im).into())?;
+    Ok(obj.into())
+}
+
+/// `receptance({model, fmin, fmax, df, at: [...], method?, bays?})` →
+/// `{f, at, re: [Float64Array per position], im: [...]}` (m/N).
+#[wasm_bindgen]
+pub fn receptance(request: JsValue) -> Result<JsValue, JsError> {
+    let req: ReceptanceRequest = from_js(request, "request")?;
+    receptance_object(&req.run().map_err(js_err)?)
+}
+
+/// The parameter table: `[{name, unit, group, description, range}]`.
+#[wasm_bindgen(js_name = paramTable)]
+pub fn param_table() -> Result<JsValue, JsError> {
+    to_js(&PARAMS)
+}
+
+/// Preset names and descriptions: `[[name, description], ...]`.
+#[wasm_bindgen]
+pub fn presets() -> Result<JsValue, JsError> {
+    to_js(&PRESETS)
+}
+
+/// A preset as a model object `{name: value}` ("rigid" for rigid elements).
+#[wasm_bindgen]
+pub fn preset(name: &str) -> Result<JsValue, JsError> {
+    to_js(&Params::preset(name).map_err(js_err)?.to_json())
+}
+
+/// Checks a model object; returns it completed with every parameter, or throws naming the
+/// first bad parameter.
+#[wasm_bindgen(js_name = checkModel)]
+pub fn check_model(model: JsValue) -> Result<JsValue, JsError> {
+    let v: serde_json::Value = from_js(model, "model")?;
+    let p = crate::api::model(Some(&v)).map_err(js_err)?;
+    to_js(&p.to_json())
+}
+
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
