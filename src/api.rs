@@ -31,6 +31,10 @@ pub struct ReceptanceRequest {
     pub method: Option<String>,
     #[serde(default)]
     pub bays: Option<usize>,
+    /// Source position ξ, m: if given, the transfer receptance H(x, ξ) at each x in `at`;
+    /// otherwise the driving-point receptance H(x, x).
+    #[serde(default)]
+    pub source: Option<f64>,
 }
 
 /// Receptance table: `re[j][i]`, `im[j][i]` for position j and frequency i, m/N.
@@ -91,7 +95,10 @@ impl ReceptanceRequest {
         let m = method(self.method.as_deref(), self.bays)?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
         check_positions(&self.at, "--at")?;
-        let table = receptance::table(&p, &f, &self.at, m)?;
+        if let Some(xi) = self.source {
+            check_positions(&[xi], "--source")?;
+        }
+        let table = receptance::table(&p, &f, &self.at, m, self.source)?;
         let n = self.at.len();
         let re = (0..n)
             .map(|j| table.iter().map(|row| row[j].re).collect())

@@ -5,12 +5,14 @@
 //! Modules follow the physics: [`rail`] (Timoshenko beam transfer matrix), [`support`]
 //! (5-dof support, eq. 2.3–2.4), [`periodic`] (exact infinite periodic track, Floquet waves),
 //! [`finite`] (the paper's truncated N-bay track), [`receptance`] (tables over frequency and
-//! position). The CLI (`src/bin/trackvib.rs`) and the wasm API (`wasm`) are thin layers on top.
+//! position). The CLI ([`cli`]) and the wasm API (`wasm`) are thin layers on top.
 //!
 //! Conventions (design.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
 //! SI units throughout.
 
 pub mod api;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;
 pub mod error;
 pub mod finite;
 pub mod grid;

@@ -113,14 +113,16 @@ fn multipliers(p: &M4, p2: &M4) -> ([C64; 2], [C64; 2]) {
 }
 
 /// Range of Π = (P − a)(P − b) = P² − (a + b) P + ab as an impedance: every column of Π lies
-/// in the wanted invariant subspace {(u, Z u)}, so Z = Π_f Π_u⁺ (least squares over columns).
+/// in the wanted invariant subspace {(u, Z u)}, so Z Π_u = Π_f, solved in the least-squares
+/// sense over the four columns through a QR factorisation of Π_uᴴ = Q R (Z = Π_f Q R⁻ᴴ),
+/// which keeps the conditioning of Π_u instead of squaring it.
 fn subspace_impedance(p: &M4, p2: &M4, [a, b]: [C64; 2], f: f64) -> Result<M2, Error> {
     let pi = p2 - p * (a + b) + M4::identity() * (a * b);
-    let pu = pi.fixed_view::<2, 4>(0, 0).into_owned();
+    let puh = pi.fixed_view::<2, 4>(0, 0).adjoint();
     let pf = pi.fixed_view::<2, 4>(2, 0).into_owned();
-    let puh = pu.adjoint();
-    let gram = pu * puh;
-    Ok(pf * puh * inv(&gram, "the Floquet wave basis", f)?)
+    let qr = puh.qr();
+    let r_inv_h = inv(&qr.r(), "the Floquet wave basis", f)?.adjoint();
+    Ok(pf * qr.q() * r_inv_h)
 }
 
 impl Frequency {

@@ -133,8 +133,10 @@ mod tests {
     use super::*;
 
     fn rail(f: f64) -> Rail {
-        let mut p = Params::default();
-        p.eta_rail = 0.01;
+        let p = Params {
+            eta_rail: 0.01,
+            ..Params::default()
+        };
         Rail::new(
             &p,
             C64::new(2.0 * std::f64::consts::PI * f, 0.0),

@@ -14,12 +14,14 @@ pub enum Method {
     Finite { bays: usize },
 }
 
-/// Driving-point receptances, one row per frequency, one column per position, m/N.
+/// Receptances, one row per frequency, one column per receiver position, m/N: the
+/// driving point H(x, x) when `source` is None, else the transfer H(x, ξ = source).
 pub fn table(
     p: &Params,
     freqs: &[f64],
     at: &[f64],
     method: Method,
+    source: Option<f64>,
 ) -> Result<Vec<Vec<C64>>, Error> {
     p.validate()?;
     grid::positions(at, "--at")?;
@@ -35,17 +37,28 @@ pub fn table(
     if let Method::Finite { bays: 0 } = method {
         return Err(Error::param("--bays", "must be at least 1"));
     }
+    if let (Method::Finite { .. }, Some(_)) = (method, source) {
+        return Err(Error::param(
+            "--source",
+            "transfer receptances need --method periodic",
+        ));
+    }
     freqs
         .iter()
         .map(|&f| {
-            let row = match method {
-                Method::Periodic => {
+            let row = match (method, source) {
+                (Method::Periodic, None) => {
                     let plan = periodic::Frequency::new(p, f)?;
                     at.iter()
                         .map(|&x| plan.driving_point(x))
                         .collect::<Result<Vec<_>, _>>()?
                 }
-                Method::Finite { bays } => at
+                (Method::Periodic, Some(xi)) => {
+                    let plan = periodic::Frequency::new(p, f)?;
+                    let src = plan.source(xi)?;
+                    at.iter().map(|&x| plan.response(&src, x)[(0, 0)]).collect()
+                }
+                (Method::Finite { bays }, _) => at
                     .iter()
                     .map(|&x| finite::driving_point(p, f, x, bays))
                     .collect::<Result<Vec<_>, _>>()?,

@@ -22,11 +22,11 @@ fn finite_track_converges_to_the_periodic_one() {
     let p = Params::default();
     let freqs: Vec<f64> = (1..=1600).map(f64::from).collect();
     let at = [0.3, 0.0];
-    let exact = table(&p, &freqs, &at, Method::Periodic).unwrap();
+    let exact = table(&p, &freqs, &at, Method::Periodic, None).unwrap();
     let mut last = f64::INFINITY;
     println!("finite N-bay track vs exact periodic track, max relative error over 1-1600 Hz:");
     for bays in [11, 51, 201, 401] {
-        let fin = table(&p, &freqs, &at, Method::Finite { bays }).unwrap();
+        let fin = table(&p, &freqs, &at, Method::Finite { bays }, None).unwrap();
         let (mut worst, mut at_f) = (0.0f64, 0.0);
         for (i, (e, n)) in exact.iter().zip(&fin).enumerate() {
             for j in 0..2 {

@@ -2,7 +2,7 @@
 //! library's solver: only `Params` (plain numbers) is read. Each function is written from the
 //! physics (energies and kinematics of design.md, textbook beam formulas), not from the
 //! solver's formulation (transfer matrices, the paper's A/B/C, Floquet waves).
-#![allow(dead_code)]
+#![allow(dead_code, clippy::needless_range_loop)]
 
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;

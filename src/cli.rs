@@ -1,0 +1,176 @@
+//! The `trackvib` command line (contract in design.md). A thin layer: parse, call the library,
+//! print CSV. Errors go to stderr with exit code 2 and name the offending flag or parameter.
+//! clap parses the flags (a well-kept parser instead of a hand-written one).
+
+use crate::{api, grid, params, Error, Params};
+use clap::{Args, Parser, Subcommand};
+use std::io::Write;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "trackvib",
+    version,
+    about = "Vertical vibration of railway track (Timoshenko rail on periodic discrete supports)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Args)]
+struct ModelArgs {
+    /// Parameter preset: mazilu2010 (the paper, default) or classic
+    #[arg(long)]
+    preset: Option<String>,
+    /// Model JSON (as exported by the web page); applied on top of --preset
+    #[arg(long, value_name = "FILE.json")]
+    model: Option<String>,
+    /// Override one parameter, NAME=VALUE in SI units (repeatable, applied in order)
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Driving-point receptance H(x, x, f) as CSV: f_hz, then re and im per position (m/N)
+    Receptance {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+        #[arg(long, value_name = "FMIN:FMAX:DF")]
+        freqs: String,
+        /// Positions in m from a sleeper (0 = above a sleeper, d/2 = mid-span); wrapped into the bay
+        #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+        at: String,
+        /// periodic (exact infinite track, default) or finite (N bays, free rail ends)
+        #[arg(long, default_value = "periodic")]
+        method: String,
+        /// Number of bays for --method finite
+        #[arg(long)]
+        bays: Option<usize>,
+        /// Source position in m: print the transfer receptance H(x, source) at each --at x
+        #[arg(long, value_name = "XI", allow_hyphen_values = true)]
+        source: Option<f64>,
+    },
+    /// Print the parameter table (name, value, unit, allowed range, description)
+    Params {
+        #[command(flatten)]
+        model: ModelArgs,
+    },
+    /// Print the model as JSON (the format --model reads)
+    Model {
+        #[command(flatten)]
+        model: ModelArgs,
+    },
+}
+
+fn load_model(args: &ModelArgs) -> Result<Params, Error> {
+    let mut p = match &args.preset {
+        Some(name) => Params::preset(name)?,
+        None => Params::default(),
+    };
+    if let Some(path) = &args.model {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::param("--model", format!("cannot read '{path}': {e}")))?;
+        let mut v: serde_json::Value = serde_json::from_str(&text)
+            .map_err(|e| Error::param("--model", format!("'{path}' is not valid JSON: {e}")))?;
+        // A file without its own "preset" builds on --preset.
+        if let (Some(obj), Some(name)) = (v.as_object_mut(), &args.preset) {
+            obj.entry("preset").or_insert_with(|| name.clone().into());
+        }
+        p = Params::from_json(&v)?;
+    }
+    for s in &args.set {
+        p.set_str(s)?;
+    }
+    p.validate()?;
+    Ok(p)
+}
+
+/// CSV per design.md: f_hz, then re and im per position in m/N (shortest exact digits).
+fn csv(r: &api::ReceptanceResult) -> String {
+    let mut out = String::from("f_hz");
+    for x in &r.at {
+        out.push_str(&format!(",re_x{x},im_x{x}"));
+    }
+    out.push('\n');
+    for (i, f) in r.f.iter().enumerate() {
+        out.push_str(&format!("{f}"));
+        for (re, im) in r.re.iter().zip(&r.im) {
+            out.push_str(&format!(",{:e},{:e}", re[i], im[i]));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+fn run(cli: Cli) -> Result<String, Error> {
+    let mut out = String::new();
+    match cli.command {
+        Command::Receptance {
+            model,
+            freqs,
+            at,
+            method: m,
+            source,
+            bays,
+        } => {
+            let p = load_model(&model)?;
+            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+            let req = api::ReceptanceRequest {
+                model: Some(p.to_json()),
+                fmin,
+                fmax,
+                df,
+                at: grid::parse_positions(&at, "--at")?,
+                method: Some(m),
+                bays,
+                source,
+            };
+            out = csv(&req.run()?);
+        }
+        Command::Params { model } => {
+            let p = load_model(&model)?;
+            out.push_str("name,value,unit,group,range,description\n");
+            for info in params::PARAMS {
+                let v = p.get(info.name).unwrap_or(f64::NAN);
+                let v = if v == f64::INFINITY {
+                    "rigid".to_string()
+                } else {
+                    format!("{v}")
+                };
+                out.push_str(&format!(
+                    "{},{},{},{},\"{}\",\"{}\"\n",
+                    info.name,
+                    v,
+                    info.unit,
+                    info.group,
+                    info.range.describe(),
+                    info.description
+                ));
+            }
+        }
+        Command::Model { model } => {
+            let p = load_model(&model)?;
+            out = serde_json::to_string_pretty(&p.to_json()).unwrap_or_default();
+            out.push('\n');
+        }
+    }
+    Ok(out)
+}
+
+/// Runs the CLI with the process arguments.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(text) => {
+            let _ = std::io::stdout().write_all(text.as_bytes());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("trackvib: error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,86 @@
+//! wasm = native: the wasm API (as the web page calls it) computes the standard cases and
+//! must agree with the golden values written by the native build to 1e-12 relative. Runs in
+//! Node and, with WASM_BINDGEN_USE_BROWSER=1, in headless Chromium.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Float64Array, Reflect};
+use serde::Serialize;
+use serde_json::Value;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn to_js(v: &Value) -> JsValue {
+    v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .unwrap()
+}
+
+fn get(obj: &JsValue, key: &str) -> JsValue {
+    Reflect::get(obj, &JsValue::from_str(key)).unwrap()
+}
+
+fn rows(v: JsValue) -> Vec<Vec<f64>> {
+    v.dyn_into::<Array>()
+        .unwrap()
+        .iter()
+        .map(|a| a.dyn_into::<Float64Array>().unwrap().to_vec())
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn wasm_matches_native_golden_values() {
+    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/receptance.json")).unwrap();
+    let mut worst: f64 = 0.0;
+    for g in &golden {
+        let out = trackvib::wasm::receptance(to_js(&g["request"])).unwrap_or_else(|e| {
+            panic!("{}: {:?}", g["name"], JsValue::from(e));
+        });
+        let f = get(&out, "f").dyn_into::<Float64Array>().unwrap().to_vec();
+        let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
+        let num = |v: &Value| v.as_f64().unwrap();
+        assert_eq!(f.len(), g["f"].as_array().unwrap().len());
+        for j in 0..re.len() {
+            for i in 0..f.len() {
+                let (gr, gi) = (num(&g["re"][j][i]), num(&g["im"][j][i]));
+                let err = (re[j][i] - gr).hypot(im[j][i] - gi) / gr.hypot(gi);
+                worst = worst.max(err);
+                assert!(err <= 1e-12, "{}: f={} j={j}: {err:e}", g["name"], f[i]);
+            }
+        }
+    }
+    wasm_bindgen_test::console_log!(
+        "wasm vs native golden values: worst relative difference {worst:.1e}"
+    );
+}
+
+/// Bad input is a JS exception whose message names the parameter (never a trap).
+#[wasm_bindgen_test]
+fn errors_are_exceptions_naming_the_parameter() {
+    let cases = [
+        (
+            serde_json::json!({"model": {"kr": -1}, "fmin": 1, "fmax": 2, "df": 1, "at": [0.3]}),
+            "kr",
+        ),
+        (
+            serde_json::json!({"fmin": 5, "fmax": 2, "df": 1, "at": [0.3]}),
+            "--freqs",
+        ),
+        (
+            serde_json::json!({"fmin": 1, "fmax": 2, "df": 1, "at": []}),
+            "--at",
+        ),
+        (
+            serde_json::json!({"model": {"zzz": 1}, "fmin": 1, "fmax": 2, "df": 1, "at": [0]}),
+            "zzz",
+        ),
+        (
+            serde_json::json!({"fmin": 1, "fmax": 2, "df": 1, "at": [0], "method": "finite"}),
+            "--bays",
+        ),
+        (serde_json::json!({"fmin": "a", "df": 1}), "request"),
+    ];
+    for (req, name) in cases {
+        let err = trackvib::wasm::receptance(to_js(&req)).expect_err("must fail");
+        let msg = get(&JsValue::from(err), "message").as_string().unwrap();
+        assert!(msg.contains(name), "{req}: {msg}");
+    }
+}
