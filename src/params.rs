@@ -8,8 +8,8 @@ use crate::error::Error;
 use serde_json::{Map, Value};
 
 /// What values a parameter accepts. Every value must be finite unless `Rigid` allows +∞.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
+/// Serialises as its human-readable description.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Range {
     /// > 0
     Positive,
@@ -46,6 +46,12 @@ impl Range {
             Range::NonNegativeOrRigid => "must be a finite number ≥ 0 or \"rigid\"".into(),
             Range::PositiveAtMost(m) => format!("must be a finite number in (0, {m}]"),
         }
+    }
+}
+
+impl serde::Serialize for Range {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(&self.describe())
     }
 }
 

@@ -178,18 +178,19 @@ impl Frequency {
         })
     }
 
-    /// (u, f) ↦ u-part of the state at local position r ∈ [0, d) of the Floquet solution with
-    /// impedance z at 0⁺, and its impedance there.
-    fn carry(&self, z: &M2, r: f64) -> (M2, M2) {
-        let (tuu, tuf, tfu, tff) = blocks(&self.rail.transfer(r));
+    /// The Floquet solution with impedance z at 0⁺, carried by the rail transfer t to a point
+    /// in the bay: its (w, θ) block and its (Q, M) block per unit (w, θ) at 0⁺.
+    fn carry(t: &M4, z: &M2) -> (M2, M2) {
+        let (tuu, tuf, tfu, tff) = blocks(t);
         (tuu + tuf * z, tfu + tff * z)
     }
 
     /// Unit source at ξ (any position; mapped to its bay).
     pub fn source(&self, xi: f64) -> Result<Source, Error> {
         let (bay, local) = split(xi, self.d);
-        let (ur, fr) = self.carry(&self.z_r, local);
-        let (ul, fl) = self.carry(&self.z_l, local);
+        let t = self.rail.transfer(local);
+        let (ur, fr) = Self::carry(&t, &self.z_r);
+        let (ul, fl) = Self::carry(&t, &self.z_l);
         let ur_inv = inv(&ur, "the right Floquet basis", self.f)?;
         let ul_inv = inv(&ul, "the left Floquet basis", self.f)?;
         // Impedances at ξ, then the jump (Q, M)(ξ⁺) − (Q, M)(ξ⁻) = −g.
@@ -209,10 +210,11 @@ impl Frequency {
     pub fn response(&self, src: &Source, x: f64) -> M2 {
         let (bay, local) = split(x, self.d);
         let n = bay - src.bay;
+        let t = self.rail.transfer(local);
         if n > 0 || (n == 0 && local >= src.local) {
-            self.carry(&self.z_r, local).0 * mat_pow(&self.r_r, n as u64) * src.a_r
+            Self::carry(&t, &self.z_r).0 * mat_pow(&self.r_r, n as u64) * src.a_r
         } else {
-            self.carry(&self.z_l, local).0 * mat_pow(&self.r_l_inv, n.unsigned_abs()) * src.a_l
+            Self::carry(&t, &self.z_l).0 * mat_pow(&self.r_l_inv, n.unsigned_abs()) * src.a_l
         }
     }
 

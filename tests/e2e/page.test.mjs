@@ -1,0 +1,75 @@
+// End-to-end test of the page in headless Chromium: it loads the wasm module, computes the
+// default receptance, matches the native golden values, reports bad input by name without
+// losing it, and restores shared state. Run: node --test tests/e2e/
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile, mkdir } from 'node:fs/promises';
+import { chromium } from 'playwright-core';
+import { serve, CHROMIUM_ARGS } from './server.mjs';
+
+const root = new URL('../../', import.meta.url).pathname;
+let server, browser, base;
+
+before(async () => {
+  server = await serve(`${root}www`);
+  base = `http://127.0.0.1:${server.address().port}/`;
+  browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
+});
+after(async () => { await browser?.close(); server?.close(); });
+
+async function open(hash = '') {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(base + hash);
+  await page.waitForFunction(() => window.trackvib && window.trackvib.last);
+  return { page, errors };
+}
+
+test('default page computes the paper track and matches the native golden values', async () => {
+  const { page, errors } = await open();
+  const last = await page.evaluate(() => {
+    const l = window.trackvib.last;
+    return { f: Array.from(l.f), re: l.re.map((a) => Array.from(a)), im: l.im.map((a) => Array.from(a)) };
+  });
+  const golden = JSON.parse(await readFile(`${root}tests/golden/receptance.json`, 'utf8'))[0];
+  assert.equal(last.f.length, 1600);
+  let worst = 0;
+  for (let j = 0; j < 2; j++) {
+    for (let i = 0; i < 1600; i++) {
+      const [gr, gi] = [golden.re[j][i], golden.im[j][i]];
+      worst = Math.max(worst, Math.hypot(last.re[j][i] - gr, last.im[j][i] - gi) / Math.hypot(gr, gi));
+    }
+  }
+  console.log(`page (wasm) vs native golden: worst relative difference ${worst.toExponential(1)}`);
+  assert.ok(worst <= 1e-12);
+  assert.equal(await page.locator('.uplot').count(), 2, 'magnitude and phase plots');
+  await mkdir(`${root}target/e2e`, { recursive: true });
+  await page.screenshot({ path: `${root}target/e2e/page.png`, fullPage: true });
+  assert.deepEqual(errors, []);
+});
+
+test('bad input names the parameter and keeps what was typed', async () => {
+  const { page } = await open();
+  await page.fill('#p-kr', '-5');
+  await page.waitForFunction(() => document.getElementById('status').classList.contains('error'));
+  const msg = await page.textContent('#status');
+  assert.match(msg, /kr/);
+  assert.equal(await page.inputValue('#p-kr'), '-5');
+  assert.ok(await page.locator('#p-kr.bad').count());
+  await page.fill('#fmax', 'abc');
+  await page.fill('#p-kr', '140e6');
+  await page.waitForFunction(() => /freqs/.test(document.getElementById('status').textContent));
+  assert.equal(await page.inputValue('#fmax'), 'abc');
+  await page.fill('#fmax', '1600');
+  await page.waitForFunction(() => /computed/.test(document.getElementById('status').textContent));
+});
+
+test('a shared link restores the state', async () => {
+  const state = { preset: 'classic', set: { kr: '140e6' }, fmin: '0', fmax: '800', df: '2', at: '0.3', method: 'periodic', bays: '50' };
+  const { page } = await open(`#${encodeURIComponent(JSON.stringify(state))}`);
+  assert.equal(await page.inputValue('#preset'), 'classic');
+  assert.equal(await page.inputValue('#p-kr'), '140e6');
+  const n = await page.evaluate(() => window.trackvib.last.f.length);
+  assert.equal(n, 401);
+});

@@ -1,0 +1,248 @@
+// trackvib page: builds the form from the solver's own parameter table, calls the wasm
+// module for every number, plots with uPlot. No physics here: the page only calls the module.
+import init, * as tv from './pkg/trackvib.js';
+
+const $ = (id) => document.getElementById(id);
+const status = (msg, isError = false) => {
+  const s = $('status');
+  s.textContent = msg;
+  s.classList.toggle('error', isError);
+};
+
+let table = [];        // [{name, unit, group, description, range}]
+let presetValues = {}; // the selected preset, {name: value}
+let last = null;       // last result {f, at, re, im}
+let plots = [];
+
+// Engineering notation for the form (280e6, 30.55e-6); "rigid" stays a word.
+function fmt(v) {
+  if (typeof v !== 'number' || v === 0 || !Number.isFinite(v)) return String(v);
+  const e = Math.floor(Math.log10(Math.abs(v)) / 3) * 3;
+  if (e === 0) return String(Number(v.toPrecision(12)));
+  return `${Number((v / 10 ** e).toPrecision(12))}e${e}`;
+}
+
+function buildForm() {
+  const root = $('params');
+  root.textContent = '';
+  const groups = {};
+  for (const p of table) {
+    if (!groups[p.group]) {
+      const fs = document.createElement('fieldset');
+      const lg = document.createElement('legend');
+      lg.textContent = p.group;
+      fs.append(lg);
+      root.append(fs);
+      groups[p.group] = fs;
+    }
+    const row = document.createElement('label');
+    row.className = 'param';
+    row.title = `${p.name}: ${p.description}, ${p.unit}; ${p.range}`;
+    const name = document.createElement('span');
+    name.className = 'name';
+    name.textContent = p.name;
+    const input = document.createElement('input');
+    input.id = `p-${p.name}`;
+    input.dataset.param = p.name;
+    input.inputMode = 'decimal';
+    input.addEventListener('input', schedule);
+    const hint = document.createElement('span');
+    hint.className = 'hint';
+    hint.textContent = `${p.unit} · ${p.description}`;
+    row.append(name, input, hint);
+    groups[p.group].append(row);
+  }
+}
+
+function loadPreset(name) {
+  presetValues = tv.preset(name);
+  $('preset').value = name;
+  for (const p of table) $(`p-${p.name}`).value = fmt(presetValues[p.name]);
+}
+
+// Parameters the user changed relative to the preset, as typed.
+function overrides() {
+  const o = {};
+  for (const p of table) {
+    const typed = $(`p-${p.name}`).value.trim();
+    if (typed !== fmt(presetValues[p.name])) o[p.name] = typed;
+  }
+  return o;
+}
+
+function state() {
+  return {
+    preset: $('preset').value,
+    set: overrides(),
+    fmin: $('fmin').value.trim(), fmax: $('fmax').value.trim(), df: $('df').value.trim(),
+    at: $('at').value.trim(), method: $('method').value, bays: $('bays').value.trim(),
+  };
+}
+
+function applyState(s) {
+  if (s.preset) loadPreset(s.preset);
+  for (const [k, v] of Object.entries(s.set || {})) {
+    const el = $(`p-${k}`);
+    if (el) el.value = v;
+  }
+  for (const k of ['fmin', 'fmax', 'df', 'at', 'method', 'bays']) if (s[k] !== undefined) $(k).value = s[k];
+  $('bays').disabled = $('method').value !== 'finite';
+}
+
+function request(s) {
+  const num = (v) => (v === '' ? NaN : Number(v));
+  const req = {
+    model: { preset: s.preset, ...s.set },
+    fmin: num(s.fmin), fmax: num(s.fmax), df: num(s.df),
+    at: s.at.split(',').map((x) => num(x.trim())),
+    method: s.method,
+  };
+  if (s.method === 'finite') req.bays = Math.max(0, Math.trunc(num(s.bays))) || 0;
+  return req;
+}
+
+function cliLine(s) {
+  const parts = ['trackvib receptance', `--preset ${s.preset}`];
+  for (const [k, v] of Object.entries(s.set)) parts.push(`--set ${k}=${v}`);
+  parts.push(`--freqs ${s.fmin}:${s.fmax}:${s.df}`, `--at ${s.at.replaceAll(' ', '')}`);
+  if (s.method === 'finite') parts.push(`--method finite --bays ${s.bays}`);
+  return parts.join(' ');
+}
+
+function markBad(param) {
+  document.querySelectorAll('input.bad').forEach((el) => el.classList.remove('bad'));
+  const ids = { '--freqs': ['fmin', 'fmax', 'df'], '--at': ['at'], '--bays': ['bays'] }[param]
+    || (param ? [`p-${param}`] : []);
+  for (const id of ids) $(id)?.classList.add('bad');
+}
+
+function positionLabel(x, d) {
+  const r = ((x % d) + d) % d;
+  if (Math.abs(r) < 1e-12) return `x = ${x} m (above a sleeper)`;
+  if (Math.abs(r - d / 2) < 1e-12) return `x = ${x} m (mid-span)`;
+  return `x = ${x} m`;
+}
+
+const COLORS = ['#c62828', '#1565c0', '#2e7d32', '#ef6c00', '#6a1b9a', '#00838f'];
+
+function plot(res, d) {
+  for (const p of plots) p.destroy();
+  plots = [];
+  const width = Math.max(320, $('results').clientWidth - 10);
+  const f = Array.from(res.f);
+  const series = [{ label: 'f (Hz)' }];
+  const mag = [f], ph = [f];
+  res.at.forEach((x, j) => {
+    const re = res.re[j], im = res.im[j];
+    mag.push(f.map((_, i) => Math.hypot(re[i], im[i])));
+    ph.push(f.map((_, i) => (Math.atan2(im[i], re[i]) * 180) / Math.PI));
+    series.push({ label: positionLabel(x, d), stroke: COLORS[j % COLORS.length], width: 1.5 });
+  });
+  const axes = (ylabel, log) => [
+    { label: 'frequency (Hz)' },
+    { label: ylabel, size: 80, values: log ? (u, v) => v.map((t) => (t == null ? '' : t.toExponential(0))) : undefined },
+  ];
+  plots.push(new uPlot({
+    width, height: 340, title: 'Receptance magnitude |H| (m/N)',
+    scales: { x: { time: false }, y: { distr: 3 } }, series, axes: axes('|H| (m/N)', true),
+  }, mag, $('plot-mag')));
+  plots.push(new uPlot({
+    width, height: 220, title: 'Phase (degrees)',
+    scales: { x: { time: false }, y: { range: [-180, 0] } }, series, axes: axes('phase (°)', false),
+  }, ph, $('plot-phase')));
+}
+
+function compute() {
+  const s = state();
+  $('cli').textContent = cliLine(s);
+  let res, model;
+  try {
+    model = tv.checkModel({ preset: s.preset, ...s.set });
+    const t0 = performance.now();
+    res = tv.receptance(request(s));
+    const ms = performance.now() - t0;
+    markBad(null);
+    last = { ...res, model, state: s };
+    plot(res, model.d);
+    status(`computed ${res.f.length} frequencies × ${res.at.length} positions in ${ms.toFixed(1)} ms`);
+    history.replaceState(null, '', `#${encodeURIComponent(JSON.stringify(s))}`);
+  } catch (e) {
+    // Keep everything the user typed; name and mark the offending input.
+    const msg = String(e.message || e);
+    status(`error: ${msg}`, true);
+    markBad(msg.split(' ')[0]);
+  }
+  window.trackvib.last = last;
+}
+
+let timer = null;
+function schedule() {
+  clearTimeout(timer);
+  timer = setTimeout(compute, 250);
+}
+
+function download(name, text, type) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+function csv(r) {
+  const head = ['f_hz', ...Array.from(r.at).flatMap((x) => [`re_x${x}`, `im_x${x}`])];
+  const lines = [head.join(',')];
+  for (let i = 0; i < r.f.length; i++) {
+    const row = [r.f[i]];
+    for (let j = 0; j < r.at.length; j++) row.push(r.re[j][i].toExponential(), r.im[j][i].toExponential());
+    lines.push(row.join(','));
+  }
+  return lines.join('\n') + '\n';
+}
+
+async function main() {
+  window.trackvib = { last: null, compute };
+  await init();
+  table = tv.paramTable();
+  const sel = $('preset');
+  for (const [name, desc] of tv.presets()) {
+    const o = document.createElement('option');
+    o.value = name;
+    o.textContent = name;
+    o.title = desc;
+    sel.append(o);
+  }
+  buildForm();
+  loadPreset('mazilu2010');
+  if (location.hash.length > 1) {
+    try { applyState(JSON.parse(decodeURIComponent(location.hash.slice(1)))); } catch { /* ignore a bad link */ }
+  }
+  sel.addEventListener('change', () => { loadPreset(sel.value); compute(); });
+  $('reset').addEventListener('click', () => { loadPreset(sel.value); compute(); });
+  for (const id of ['fmin', 'fmax', 'df', 'at', 'bays']) $(id).addEventListener('input', schedule);
+  $('method').addEventListener('change', () => { $('bays').disabled = $('method').value !== 'finite'; compute(); });
+  $('csv').addEventListener('click', () => last && download('trackvib-receptance.csv', csv(last), 'text/csv'));
+  $('json').addEventListener('click', () => {
+    try {
+      const m = tv.checkModel({ preset: $('preset').value, ...overrides() });
+      download('trackvib-model.json', JSON.stringify(m, null, 2) + '\n', 'application/json');
+    } catch (e) { status(`error: ${e.message}`, true); }
+  });
+  $('import').addEventListener('change', async (ev) => {
+    const file = ev.target.files[0];
+    if (!file) return;
+    try {
+      const m = tv.checkModel(JSON.parse(await file.text()));
+      for (const p of table) $(`p-${p.name}`).value = fmt(m[p.name]);
+      compute();
+    } catch (e) { status(`error in ${file.name}: ${e.message}`, true); }
+  });
+  $('share').addEventListener('click', async () => {
+    const url = `${location.origin}${location.pathname}#${encodeURIComponent(JSON.stringify(state()))}`;
+    try { await navigator.clipboard.writeText(url); status('share link copied'); } catch { status(url); }
+  });
+  window.addEventListener('resize', () => last && plot(last, last.model.d));
+  compute();
+}
+
+main().catch((e) => status(`cannot start the solver: ${e.message || e}`, true));
