@@ -175,3 +175,34 @@ fn softer_pad_changes_the_receptance_as_the_paper_says() {
     // > 1 at the above-sleeper anti-resonance.
     assert!(r_sl(anti) > 1.0);
 }
+
+/// design.md's open points (kl = ku, cl = cu, kbeta = cbeta = 0): the vertical receptance
+/// hardly depends on them, which users are shown rather than told. Prints the largest change
+/// of |H| over 1–1600 Hz (mid-span and above a sleeper) for each alternative.
+#[test]
+fn open_points_barely_change_the_vertical_receptance() {
+    let base = curve(&Params::default());
+    println!("largest change of |H| over 1-1600 Hz against the default choice:");
+    for (set, limit) in [
+        ("kl=0", 0.02),
+        ("kl=79.2e6", 0.02),
+        ("kbeta=1e6", 0.02),
+        ("cbeta=1e3", 0.02),
+        ("cl=0", 0.15),
+    ] {
+        let mut p = Params::default();
+        p.set_str(set).unwrap();
+        let c = curve(&p);
+        let (mut worst, mut at_f) = (0.0f64, 0.0);
+        for i in 0..c.f.len() {
+            for (a, b) in [(c.mid[i], base.mid[i]), (c.sleeper[i], base.sleeper[i])] {
+                if (a / b - 1.0).abs() > worst {
+                    worst = (a / b - 1.0).abs();
+                    at_f = c.f[i];
+                }
+            }
+        }
+        println!("  {set:<10} {:5.2} % (at {at_f} Hz)", worst * 100.0);
+        assert!(worst < limit, "{set}: {worst}");
+    }
+}
