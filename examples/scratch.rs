@@ -1,15 +1,28 @@
-use trackvib::{periodic::Frequency, Params};
+use trackvib::{
+    moving::{self, Force},
+    periodic::Frequency,
+    Params,
+};
 fn main() {
-    for preset in ["mazilu2010", "classic"] {
-        let p = Params::preset(preset).unwrap();
-        for f in [
-            1.0, 100.0, 480.0, 900.0, 1000.0, 1050.0, 1074.0, 1078.0, 1100.0, 1300.0, 1600.0,
-        ] {
-            let q = Frequency::new(&p, f).unwrap();
+    let p = Params::default();
+    let q = Frequency::new(&p, 0.0).unwrap();
+    for v in [0.0, 0.5, 2.0] {
+        let force = Force::Harmonic {
+            p0: 1.0,
+            p1: 0.0,
+            f: 0.0,
+            phase: 0.0,
+        };
+        let h = moving::history(&p, v, 0.0, &force, 1.0, None).unwrap();
+        for n in (0..h.t.len()).step_by(h.t.len() / 10) {
+            let stat = q.driving_point(h.x[n]).unwrap().re;
             println!(
-                "{preset} {f} |lambda| = {:.5} {:.5}",
-                q.multipliers[0].norm(),
-                q.multipliers[1].norm()
+                "V={v} t={:.3} x={:.4} w={:.5e} static={:.5e} ratio {:.4}",
+                h.t[n],
+                h.x[n],
+                h.w[n],
+                stat,
+                h.w[n] / stat
             );
         }
     }

@@ -114,3 +114,117 @@ impl ReceptanceRequest {
         })
     }
 }
+
+/// A moving-load receptance request: H_V(x, f) at each x of `at`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    /// Load speed V, m/s.
+    pub speed: f64,
+    pub fmin: f64,
+    pub fmax: f64,
+    pub df: f64,
+    pub at: Vec<f64>,
+}
+
+/// H_V table plus the accuracy report of the Green's functions behind it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MovingResult {
+    pub table: ReceptanceResult,
+    pub band_error: f64,
+    pub tail: f64,
+    pub window: crate::moving::Window,
+}
+
+impl MovingRequest {
+    pub fn run(&self) -> Result<MovingResult, Error> {
+        let p = model(self.model.as_ref())?;
+        let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
+        check_positions(&self.at, "--at")?;
+        let r = crate::moving::moving_receptance(&p, self.speed, &f, &self.at)?;
+        let re =
+            r.h.iter()
+                .map(|row| row.iter().map(|h| h.re).collect())
+                .collect();
+        let im =
+            r.h.iter()
+                .map(|row| row.iter().map(|h| h.im).collect())
+                .collect();
+        Ok(MovingResult {
+            table: ReceptanceResult {
+                f,
+                at: self.at.clone(),
+                re,
+                im,
+            },
+            band_error: r.band_error,
+            tail: r.tail,
+            window: r.window,
+        })
+    }
+}
+
+/// The force of a time history.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ForceSpec {
+    /// P = static + amplitude · cos(2π freq t + phase), N.
+    Harmonic {
+        freq: f64,
+        #[serde(default = "one")]
+        amplitude: f64,
+        #[serde(default, rename = "static")]
+        static_: f64,
+        #[serde(default)]
+        phase: f64,
+    },
+    /// P(k·dt) = values[k], N, linearly interpolated.
+    Samples { dt: f64, values: Vec<f64> },
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// A loading-point time history request (paper eq. 2.8).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HistoryRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub speed: f64,
+    pub force: ForceSpec,
+    pub duration: f64,
+    /// Start position of the load, m from a sleeper.
+    #[serde(default)]
+    pub x0: f64,
+    /// Largest time step wanted, s (the solver may take a smaller one).
+    #[serde(default)]
+    pub dt: Option<f64>,
+}
+
+impl HistoryRequest {
+    pub fn run(&self) -> Result<crate::moving::History, Error> {
+        let p = model(self.model.as_ref())?;
+        let force = match &self.force {
+            ForceSpec::Harmonic {
+                freq,
+                amplitude,
+                static_,
+                phase,
+            } => crate::moving::Force::Harmonic {
+                p0: *static_,
+                p1: *amplitude,
+                f: *freq,
+                phase: *phase,
+            },
+            ForceSpec::Samples { dt, values } => crate::moving::Force::Samples {
+                dt: *dt,
+                values: values.clone(),
+            },
+        };
+        crate::moving::history(&p, self.speed, self.x0, &force, self.duration, self.dt)
+    }
+}

@@ -53,6 +53,53 @@ enum Command {
         #[arg(long, value_name = "XI", allow_hyphen_values = true)]
         source: Option<f64>,
     },
+    /// Moving-load receptance H_V(x, f) as CSV (same columns as receptance), load at speed V
+    Moving {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Load speed V in m/s (0 gives the stationary receptance)
+        #[arg(long, value_name = "V")]
+        speed: f64,
+        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+        #[arg(long, value_name = "FMIN:FMAX:DF")]
+        freqs: String,
+        /// Positions of the load in m from a sleeper (0 = above a sleeper, d/2 = mid-span)
+        #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+        at: String,
+    },
+    /// Loading-point displacement w(Vt, t) as CSV t_s,x_m,w_m for P(t) = cos(2π F t) N from rest
+    History {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Load speed V in m/s
+        #[arg(long, value_name = "V")]
+        speed: f64,
+        /// Force frequency F in Hz
+        #[arg(long, value_name = "F")]
+        freq: f64,
+        /// Duration T in s
+        #[arg(long, value_name = "T")]
+        duration: f64,
+        /// Start position of the load in m from a sleeper
+        #[arg(
+            long,
+            value_name = "X",
+            default_value_t = 0.0,
+            allow_hyphen_values = true
+        )]
+        x0: f64,
+        /// Largest time step in s (the step used divides the bay crossing time d/V)
+        #[arg(long, value_name = "DT")]
+        dt: Option<f64>,
+        /// Constant force added to the harmonic one, N (P = P0 + cos(2π F t))
+        #[arg(
+            long = "static",
+            value_name = "P0",
+            default_value_t = 0.0,
+            allow_hyphen_values = true
+        )]
+        static_force: f64,
+    },
     /// Print the parameter table (name, value, unit, allowed range, description)
     Params {
         #[command(flatten)]
@@ -129,6 +176,62 @@ fn run(cli: Cli) -> Result<String, Error> {
                 source,
             };
             out = csv(&req.run()?);
+        }
+        Command::Moving {
+            model,
+            speed,
+            freqs,
+            at,
+        } => {
+            let p = load_model(&model)?;
+            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+            let req = api::MovingRequest {
+                model: Some(p.to_json()),
+                speed,
+                fmin,
+                fmax,
+                df,
+                at: grid::parse_positions(&at, "--at")?,
+            };
+            let r = req.run()?;
+            eprintln!(
+                "trackvib: note: Green's functions on 0-{:.0} Hz (step {:.3} Hz); estimated error {:.1e} (band), {:.1e} (time window)",
+                r.window.f_stop, r.window.df, r.band_error, r.tail
+            );
+            out = csv(&r.table);
+        }
+        Command::History {
+            model,
+            speed,
+            freq,
+            duration,
+            x0,
+            dt,
+            static_force,
+        } => {
+            let p = load_model(&model)?;
+            let req = api::HistoryRequest {
+                model: Some(p.to_json()),
+                speed,
+                force: api::ForceSpec::Harmonic {
+                    freq,
+                    amplitude: 1.0,
+                    static_: static_force,
+                    phase: 0.0,
+                },
+                duration,
+                x0,
+                dt,
+            };
+            let h = req.run()?;
+            eprintln!(
+                "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |w| (band)",
+                h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
+            );
+            out.push_str("t_s,x_m,w_m\n");
+            for i in 0..h.t.len() {
+                out.push_str(&format!("{},{},{:e}\n", h.t[i], h.x[i], h.w[i]));
+            }
         }
         Command::Params { model } => {
             let p = load_model(&model)?;

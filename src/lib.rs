@@ -16,6 +16,7 @@ pub mod cli;
 pub mod error;
 pub mod finite;
 pub mod grid;
+pub mod moving;
 pub mod params;
 pub mod periodic;
 pub mod rail;

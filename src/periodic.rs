@@ -35,6 +35,9 @@ pub struct Frequency {
     r_l_inv: M2,
     /// Floquet multipliers of the right-decaying waves, |λ| < 1, per bay.
     pub multipliers: [C64; 2],
+    /// W⁻ᵀ, W = Z_R − Z_Lᵀ: the (constant) symplectic product of the right- and
+    /// left-decaying solutions, which separates the Green's function (see `left_amplitude_at`).
+    w_inv_t: M2,
 }
 
 /// A unit source at ξ: the decaying solutions either side, per unit (force, moment).
@@ -46,6 +49,13 @@ pub struct Source {
     pub u: M2,
     a_r: M2,
     a_l: M2,
+}
+
+impl Source {
+    /// a_L per unit vertical force: the left-decaying solution's amplitude at 0⁺ of ξ's bay.
+    pub fn left_amplitude(&self) -> [C64; 2] {
+        [self.a_l[(0, 0)], self.a_l[(1, 0)]]
+    }
 }
 
 /// Splits a position into bay index and local coordinate in [0, d).
@@ -165,7 +175,9 @@ impl Frequency {
         let (tuu, tuf, _, _) = blocks(&rail.transfer(p.d));
         let r_r = tuu + tuf * z_r;
         let r_l_inv = inv(&(tuu + tuf * z_l), "the left Floquet propagator", f)?;
+        let w_inv_t = inv(&(z_r - z_l.transpose()), "the Floquet Wronskian", f)?.transpose();
         Ok(Frequency {
+            w_inv_t,
             f,
             d: p.d,
             rail,
@@ -188,9 +200,14 @@ impl Frequency {
     /// Unit source at ξ (any position; mapped to its bay).
     pub fn source(&self, xi: f64) -> Result<Source, Error> {
         let (bay, local) = split(xi, self.d);
-        let t = self.rail.transfer(local);
-        let (ur, fr) = Self::carry(&t, &self.z_r);
-        let (ul, fl) = Self::carry(&t, &self.z_l);
+        self.source_with_transfer(bay, local, &self.rail.transfer(local))
+    }
+
+    /// As [`Frequency::source`], given the rail transfer `t` = T(local) (callers walking a
+    /// grid of positions update it by recurrence).
+    pub fn source_with_transfer(&self, bay: i64, local: f64, t: &M4) -> Result<Source, Error> {
+        let (ur, fr) = Self::carry(t, &self.z_r);
+        let (ul, fl) = Self::carry(t, &self.z_l);
         let ur_inv = inv(&ur, "the right Floquet basis", self.f)?;
         let ul_inv = inv(&ul, "the left Floquet basis", self.f)?;
         // Impedances at ξ, then the jump (Q, M)(ξ⁺) − (Q, M)(ξ⁻) = −g.
@@ -216,6 +233,44 @@ impl Frequency {
         } else {
             Self::carry(&t, &self.z_l).0 * mat_pow(&self.r_l_inv, n.unsigned_abs()) * src.a_l
         }
+    }
+
+    /// Row e_wᵀ U_L(r) of the left-decaying solution at a point with rail transfer t = T(r):
+    /// for a receiver ξ at or behind a source x, H(ξ, x) = row(r_ξ) · R_L⁻ᵐ · a_L(x), with m
+    /// the number of bays between them ([`Frequency::left_step`]) and a_L = `Source::a_l`.
+    pub fn left_row(&self, t: &M4) -> [C64; 2] {
+        self.left_row_from([t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]])
+    }
+
+    /// [`Frequency::left_row`] from the first row of T(r) alone.
+    pub fn left_row_from(&self, t0: [C64; 4]) -> [C64; 2] {
+        let z = &self.z_l;
+        [
+            t0[0] + t0[2] * z[(0, 0)] + t0[3] * z[(1, 0)],
+            t0[1] + t0[2] * z[(0, 1)] + t0[3] * z[(1, 1)],
+        ]
+    }
+
+    /// a_L of a unit vertical force at a point with first rail-transfer row t0 = row 0 of T(r),
+    /// without solving the point problem: the bilinear form uᵀf' − fᵀu' of two solutions is
+    /// the same everywhere (reciprocity), which gives a_L = −W⁻ᵀ (e_wᵀ U_R(r))ᵀ with
+    /// U_R(r) = T_uu + T_uf Z_R. Equals `Source::left_amplitude`.
+    pub fn left_amplitude_at(&self, t0: [C64; 4]) -> [C64; 2] {
+        let z = &self.z_r;
+        let rr = [
+            t0[0] + t0[2] * z[(0, 0)] + t0[3] * z[(1, 0)],
+            t0[1] + t0[2] * z[(0, 1)] + t0[3] * z[(1, 1)],
+        ];
+        let m = &self.w_inv_t;
+        [
+            -(m[(0, 0)] * rr[0] + m[(0, 1)] * rr[1]),
+            -(m[(1, 0)] * rr[0] + m[(1, 1)] * rr[1]),
+        ]
+    }
+
+    /// R_L⁻¹: carries the left-decaying solution one bay further left (eigenvalues |λ| < 1).
+    pub fn left_step(&self) -> &M2 {
+        &self.r_l_inv
     }
 
     /// Receptance H(x, ξ): rail w at x per unit vertical force at ξ, m/N.
@@ -328,6 +383,27 @@ mod tests {
             assert!((det - 1.0).norm() < 1e-9, "f={f}: det={det}");
             let tinv = pc.try_inverse().unwrap().trace();
             assert!((tinv - pc.trace()).norm() < 1e-9 * pc.trace().norm().max(1.0));
+        }
+    }
+
+    /// The separated (Wronskian) form of the source amplitude equals the point solution.
+    #[test]
+    fn wronskian_source_amplitude() {
+        for p in [Params::mazilu2010(), Params::classic()] {
+            for f in [0.0, 3.0, 480.0, 1074.0, 1600.0] {
+                let q = Frequency::new(&p, f).unwrap();
+                for x in [0.0, 0.13, 0.3, 0.59] {
+                    let t = q.rail.transfer(x);
+                    let a = q.left_amplitude_at([t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]]);
+                    let b = q.source(x).unwrap().left_amplitude();
+                    for c in 0..2 {
+                        assert!(
+                            (a[c] - b[c]).norm() <= 1e-9 * b[c].norm().max(b[0].norm()),
+                            "f={f} x={x}: {a:?} {b:?}"
+                        );
+                    }
+                }
+            }
         }
     }
 

@@ -2,12 +2,13 @@
 //! Results come back as Float64Arrays; every error is a JS exception carrying the message
 //! (which names the parameter). Nothing here computes: it converts and calls `api`.
 
-use crate::api::{ReceptanceRequest, ReceptanceResult};
+use crate::api::{HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult};
 use crate::error::Error;
 use crate::params::{Params, PARAMS, PRESETS};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 
 fn js_err(e: Error) -> JsError {
     JsError::new(&e.to_string())
@@ -49,6 +50,36 @@ fn receptance_object(r: &ReceptanceResult) -> Result<JsValue, JsError> {
 pub fn receptance(request: JsValue) -> Result<JsValue, JsError> {
     let req: ReceptanceRequest = from_js(request, "request")?;
     receptance_object(&req.run().map_err(js_err)?)
+}
+
+/// `movingReceptance({model, speed, fmin, fmax, df, at})` → as `receptance`, plus
+/// `bandError`, `tail` (error estimates) and `fStop`, `dfGrid` (the Green's-function grid).
+#[wasm_bindgen(js_name = movingReceptance)]
+pub fn moving_receptance(request: JsValue) -> Result<JsValue, JsError> {
+    let req: MovingRequest = from_js(request, "request")?;
+    let r = req.run().map_err(js_err)?;
+    let obj = receptance_object(&r.table)?;
+    let o: &Object = obj.unchecked_ref();
+    set(o, "bandError", &r.band_error.into())?;
+    set(o, "tail", &r.tail.into())?;
+    set(o, "fStop", &r.window.f_stop.into())?;
+    set(o, "dfGrid", &r.window.df.into())?;
+    Ok(obj)
+}
+
+/// `history({model, speed, force: {kind: "harmonic", freq, amplitude?, static?, phase?} |
+/// {kind: "samples", dt, values}, duration, x0?, dt?})` → `{t, x, w, bandError, fStop}`.
+#[wasm_bindgen]
+pub fn history(request: JsValue) -> Result<JsValue, JsError> {
+    let req: HistoryRequest = from_js(request, "request")?;
+    let h = req.run().map_err(js_err)?;
+    let obj = Object::new();
+    set(&obj, "t", &Float64Array::from(h.t.as_slice()).into())?;
+    set(&obj, "x", &Float64Array::from(h.x.as_slice()).into())?;
+    set(&obj, "w", &Float64Array::from(h.w.as_slice()).into())?;
+    set(&obj, "bandError", &h.band_error.into())?;
+    set(&obj, "fStop", &h.window.f_stop.into())?;
+    Ok(obj.into())
 }
 
 /// The parameter table: `[{name, unit, group, description, range}]`.

@@ -1,0 +1,808 @@
+//! Moving loads by the Green's-function method (paper §2, eq. 2.6–2.8).
+//!
+//! The time-domain Green's function of the infinite periodic track is the inverse Fourier
+//! transform of the exact receptance,
+//!
+//! ```text
+//!   g(x, ξ, t) = (1/π) Re ∫₀^∞ H(x, ξ, Ω) e^{iΩt} dΩ  ≈  Σ_k w_k Re[H(x, ξ, Ω_k) e^{iΩ_k t}],
+//! ```
+//!
+//! sampled on Ω_k = k ΔΩ with trapezoid weights times a window W(Ω) (1 up to `f_pass`, raised
+//! cosine to 0 at `f_stop`). ΔΩ = 2π/T_g sets the period T_g of the sampled g (aliasing), `f_stop`
+//! its time resolution. Each Ω_k is solved once ([`Frequency`]); for a receiver x at or ahead of
+//! the source ξ, H(x, ξ) = H(ξ, x) = row(ξ) · R_L⁻ᵐ · a_L(x) (left Floquet waves, m bays
+//! apart), so sources anywhere along the track cost the same — the track is never truncated.
+//!
+//! Loading point (eq. 2.8): w(Vt, t) = ∫₀ᵗ g(Vt, Vτ, t − τ) P(τ) dτ on a time partition whose
+//! step makes the load cross a bay in a whole number of steps, so the Green's matrix of the
+//! track g(Vt_n, Vt_j, t_n − t_j) repeats every bay.
+//!
+//! Moving receptance (design.md): H_V(x, f) = ∫₀^∞ g(x, x − Vt, t) e^{−iωt} dt, computed as
+//! H(x, x, f) + ∫₀^T [g(x, x − Vt, t) − g(x, x, t)] e^{−iωt} dt: the stationary part is exact and
+//! the difference vanishes at t = 0 and as V → 0, so the window barely touches it.
+
+use crate::error::Error;
+use crate::params::Params;
+use crate::periodic::{split, Frequency};
+use crate::rail::{M2, M4};
+use nalgebra::DMatrix;
+use num_complex::Complex64 as C64;
+use std::f64::consts::PI;
+
+/// Highest load speed accepted, m/s. The subgrade model assumes the load is much slower than
+/// the waves in the subgrade (paper §2); 200 m/s = 720 km/h is well above service speeds.
+pub const V_MAX: f64 = 200.0;
+
+/// The frequency grid and window of the sampled Green's functions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Window {
+    /// Grid step ΔΩ/2π, Hz (= 1/T_g).
+    pub df: f64,
+    /// Full weight up to here, Hz.
+    pub f_pass: f64,
+    /// Zero weight from here, Hz.
+    pub f_stop: f64,
+}
+
+impl Window {
+    /// A window for loads up to `f_load` Hz moving at V over bays d, and lags up to `span` s.
+    /// The moving load sees its frequency shifted by multiples of V/d (sleeper passing), so
+    /// the band reaches f_load + 4V/d + 300 Hz at full weight; the period of the sampled g is
+    /// span + 0.5 s (the track's impulse response has decayed far below 1e-6 by then).
+    pub fn for_load(f_load: f64, v: f64, d: f64, span: f64) -> Self {
+        let f_pass = f_load + 4.0 * v / d + 300.0;
+        Window {
+            df: 1.0 / (span + 0.5),
+            f_pass,
+            f_stop: 1.4 * f_pass,
+        }
+    }
+
+    /// The same grid with a band narrowed by `factor` (for the error estimate).
+    fn narrowed(&self, factor: f64) -> Self {
+        Window {
+            df: self.df,
+            f_pass: self.f_pass * factor,
+            f_stop: self.f_stop * factor,
+        }
+    }
+
+    fn weight(&self, f: f64) -> f64 {
+        if f <= self.f_pass {
+            1.0
+        } else if f >= self.f_stop {
+            0.0
+        } else {
+            0.5 * (1.0 + (PI * (f - self.f_pass) / (self.f_stop - self.f_pass)).cos())
+        }
+    }
+
+    /// Number of grid lines with non-zero weight.
+    fn lines(&self) -> usize {
+        (self.f_stop / self.df).ceil() as usize
+    }
+
+    /// Trapezoid weight × window × ΔΩ/π of line k.
+    fn w(&self, k: usize) -> f64 {
+        let f = k as f64 * self.df;
+        let trap = if k == 0 { 0.5 } else { 1.0 };
+        trap * self.weight(f) * 2.0 * PI * self.df / PI
+    }
+}
+
+/// The track solved on every line of a window's grid (plan once, evaluate many).
+pub struct Spectrum {
+    pub window: Window,
+    lines: Vec<(f64, Frequency)>,
+}
+
+/// Most grid lines in one spectrum (memory bound: about 1 kB each).
+pub const MAX_LINES: usize = 40_000;
+
+impl Spectrum {
+    pub fn new(p: &Params, window: Window) -> Result<Self, Error> {
+        let n = window.lines();
+        if n > MAX_LINES {
+            return Err(Error::param(
+                "--freqs",
+                format!("needs {n} spectral lines for the Green's functions, more than {MAX_LINES}; lower the frequency or the duration"),
+            ));
+        }
+        let lines = (0..n)
+            .map(|k| {
+                let f = k as f64 * window.df;
+                Ok((2.0 * PI * f, Frequency::new(p, f)?))
+            })
+            .collect::<Result<Vec<_>, Error>>()?;
+        Ok(Spectrum { window, lines })
+    }
+}
+
+fn check_speed(v: f64) -> Result<(), Error> {
+    if !(v.is_finite() && (0.0..=V_MAX).contains(&v)) {
+        return Err(Error::param(
+            "--speed",
+            format!("V = {v} m/s must be in [0, {V_MAX}] m/s (the subgrade model assumes loads much slower than its waves)"),
+        ));
+    }
+    Ok(())
+}
+
+/// Time partition: step dt with the load crossing a bay in exactly `per_bay` steps (or, for
+/// very slow loads, never within the window: `per_bay` = None).
+#[derive(Clone, Copy, Debug)]
+struct Partition {
+    dt: f64,
+    per_bay: Option<usize>,
+}
+
+impl Partition {
+    fn new(dt_max: f64, v: f64, d: f64, steps: usize) -> Self {
+        if v == 0.0 {
+            return Partition {
+                dt: dt_max,
+                per_bay: None,
+            };
+        }
+        let n = (d / (v * dt_max)).ceil();
+        if n > (steps as f64) + 1.0 {
+            Partition {
+                dt: dt_max,
+                per_bay: None,
+            }
+        } else {
+            let n = n.max(1.0);
+            Partition {
+                dt: d / (v * n),
+                per_bay: Some(n as usize),
+            }
+        }
+    }
+}
+
+fn mul_row(r: [C64; 2], m: &M2) -> [C64; 2] {
+    [
+        r[0] * m[(0, 0)] + r[1] * m[(1, 0)],
+        r[0] * m[(0, 1)] + r[1] * m[(1, 1)],
+    ]
+}
+
+fn mul_col(m: &M2, c: [C64; 2]) -> [C64; 2] {
+    [
+        m[(0, 0)] * c[0] + m[(0, 1)] * c[1],
+        m[(1, 0)] * c[0] + m[(1, 1)] * c[1],
+    ]
+}
+
+/// Error estimates come from the same computation with the window band narrowed by 20 %: the
+/// result converges algebraically in the band (the sleepers make the moving load's influence
+/// line kinked, so its sidebands decay slowly), at least as fast as 1/f_stop, so the error
+/// of the full band is at most |Δ|/(1/0.8 − 1) = 4|Δ|, which is what is reported.
+const BAND_BOUND: f64 = 4.0;
+
+/// Moving receptance with its error estimate.
+#[derive(Clone, Debug)]
+pub struct MovingReceptance {
+    /// `h[j][i]`: position j, frequency i, m/N.
+    pub h: Vec<Vec<C64>>,
+    /// Estimated error of H_V from the band limit, relative to |H_V| (largest over the table).
+    pub band_error: f64,
+    /// Largest |g(x, x − Vt, t) − g(x, x, t)| over the last 10 % of the window, relative to its
+    /// maximum (truncation of the time integral).
+    pub tail: f64,
+    pub window: Window,
+    pub dt: f64,
+    pub duration: f64,
+}
+
+/// H_V(x, f) for a load moving at `v` ≥ 0 m/s (design.md definition); H_0 = H(x, x, f).
+pub fn moving_receptance(
+    p: &Params,
+    v: f64,
+    freqs: &[f64],
+    at: &[f64],
+) -> Result<MovingReceptance, Error> {
+    p.validate()?;
+    check_speed(v)?;
+    let exact: Vec<Frequency> = freqs
+        .iter()
+        .map(|&f| Frequency::new(p, f))
+        .collect::<Result<_, _>>()?;
+    let fmax = freqs.iter().cloned().fold(0.0, f64::max);
+    let duration = 0.5;
+    let window = Window::for_load(fmax, v, p.d, duration);
+    moving_receptance_in(p, v, freqs, at, window, duration, None, exact)
+}
+
+/// As [`moving_receptance`] with a given window and time-integral length (convergence
+/// studies); `exact` are the solved frequencies of `freqs`.
+pub fn moving_receptance_with(
+    p: &Params,
+    v: f64,
+    freqs: &[f64],
+    at: &[f64],
+    window: Window,
+    duration: f64,
+    dt_max: Option<f64>,
+) -> Result<MovingReceptance, Error> {
+    p.validate()?;
+    check_speed(v)?;
+    let exact: Vec<Frequency> = freqs
+        .iter()
+        .map(|&f| Frequency::new(p, f))
+        .collect::<Result<_, _>>()?;
+    moving_receptance_in(p, v, freqs, at, window, duration, dt_max, exact)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn moving_receptance_in(
+    p: &Params,
+    v: f64,
+    freqs: &[f64],
+    at: &[f64],
+    window: Window,
+    duration: f64,
+    dt_max: Option<f64>,
+    exact: Vec<Frequency>,
+) -> Result<MovingReceptance, Error> {
+    let stationary = |j: usize| -> Result<Vec<C64>, Error> {
+        exact.iter().map(|q| q.driving_point(at[j])).collect()
+    };
+    if v == 0.0 {
+        let h = (0..at.len()).map(stationary).collect::<Result<_, _>>()?;
+        return Ok(MovingReceptance {
+            h,
+            band_error: 0.0,
+            tail: 0.0,
+            window,
+            dt: 0.0,
+            duration: 0.0,
+        });
+    }
+    let spectrum = Spectrum::new(p, window)?;
+    let dt_max = dt_max.unwrap_or(1.0 / (2.0 * window.f_stop));
+    let steps = (duration / dt_max).ceil() as usize;
+    let part = Partition::new(dt_max, v, p.d, steps);
+    let steps = (duration / part.dt).ceil() as usize;
+    let narrow = window.narrowed(0.8);
+    let (mut h, mut band_error, mut tail) = (Vec::new(), 0.0f64, 0.0f64);
+    for (j, &x) in at.iter().enumerate() {
+        let mut both = difference(&spectrum, &[window, narrow], v, x, part, steps)?;
+        let d_narrow = both.pop().unwrap_or_default();
+        let d_full = both.pop().unwrap_or_default();
+        let peak = d_full.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let last = d_full[steps * 9 / 10..]
+            .iter()
+            .fold(0.0f64, |a, b| a.max(b.abs()));
+        if peak > 0.0 {
+            tail = tail.max(last / peak);
+        }
+        let h0 = stationary(j)?;
+        let mut row = Vec::with_capacity(freqs.len());
+        for (i, &f) in freqs.iter().enumerate() {
+            let [a, b] = fourier2(&d_full, &d_narrow, part.dt, f);
+            let hv = h0[i] + a;
+            band_error = band_error.max(BAND_BOUND * (a - b).norm() / hv.norm());
+            row.push(hv);
+        }
+        h.push(row);
+    }
+    Ok(MovingReceptance {
+        h,
+        band_error,
+        tail,
+        window,
+        dt: part.dt,
+        duration,
+    })
+}
+
+/// ∫₀ D(t) e^{−iωt} dt by the trapezoid rule, for two sampled functions at once.
+fn fourier2(d1: &[f64], d2: &[f64], dt: f64, f: f64) -> [C64; 2] {
+    let step = C64::from_polar(1.0, -2.0 * PI * f * dt);
+    let mut ph = C64::new(1.0, 0.0);
+    let (mut a1, mut a2) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    for (j, (&v1, &v2)) in d1.iter().zip(d2).enumerate() {
+        let c = if j == 0 { 0.5 } else { 1.0 };
+        a1 += ph * (c * v1);
+        a2 += ph * (c * v2);
+        ph *= step;
+        if j % 256 == 255 {
+            ph = C64::from_polar(1.0, -2.0 * PI * f * dt * (j + 1) as f64);
+        }
+    }
+    [a1 * dt, a2 * dt]
+}
+
+/// D(t_j) = g(x, x − V t_j, t_j) − g(x, x, t_j), j < steps, for the weights of `wins`
+/// (one output per window, all on the spectrum's grid).
+///
+/// With t_j = (m·N + i) dt (N steps per bay), the source sits i steps behind x in cycle m, so
+/// H(x, ξ_j, Ω_k) e^{iΩ_k t_j} = [row_k(i) e^{iΩ_k i dt}] · [R_k^m a_k e^{iΩ_k m d/V}]: one real
+/// matrix product (rows i, columns m) over the lines k instead of a sum per sample, done in
+/// blocks of lines to bound memory.
+fn difference(
+    s: &Spectrum,
+    wins: &[Window],
+    v: f64,
+    x: f64,
+    part: Partition,
+    steps: usize,
+) -> Result<Vec<Vec<f64>>, Error> {
+    const BLOCK: usize = 256;
+    let d = s.lines.first().map_or(1.0, |l| l.1.d);
+    let rows = part.per_bay.unwrap_or(steps).min(steps).max(1);
+    let cycles = steps.div_ceil(rows);
+    let (bay_x, r_x) = split(x, d);
+    let ds = v * part.dt;
+    let mut g: Vec<DMatrix<f64>> = wins.iter().map(|_| DMatrix::zeros(rows, cycles)).collect();
+    let lines: Vec<usize> = (0..s.lines.len())
+        .filter(|&k| s.window.w(k) != 0.0)
+        .collect();
+    for block in lines.chunks(BLOCK) {
+        let n = block.len();
+        // Real layout: A = [Re a | Im a] (rows × 2·3n), B = [Re b; −Im b], so Re(a b) = A B.
+        let mut am = DMatrix::<f64>::zeros(rows, 6 * n);
+        let mut bm = DMatrix::<f64>::zeros(6 * n, cycles);
+        for (kk, &k) in block.iter().enumerate() {
+            let (om, q) = (s.lines[k].0, &s.lines[k].1);
+            let src = q.source(x)?;
+            let a = src.left_amplitude();
+            let hxx = src.u[(0, 0)];
+            let step = q.left_step();
+            // Rows: source i steps behind x. Only the first row of the rail transfer T(r) is
+            // needed; it follows r → r − ds by row(T(r − ds)) = row(T(r)) · T(−ds).
+            let t_back = q.rail.transfer(-ds);
+            let first_row = |t: &M4| [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]];
+            let mut tr = first_row(&q.rail.transfer(r_x));
+            let mut cur_bay = bay_x;
+            let mut local = r_x;
+            for i in 0..rows {
+                if i > 0 {
+                    local -= ds;
+                    if local < -1e-12 * d {
+                        // Crossed a sleeper: restart the recurrence exactly in the bay behind.
+                        let (b, r) = split(x - i as f64 * ds, d);
+                        cur_bay = b;
+                        local = r;
+                        tr = first_row(&q.rail.transfer(r));
+                    } else {
+                        tr = [0, 1, 2, 3].map(|c| (0..4).map(|k| tr[k] * t_back[(k, c)]).sum());
+                    }
+                }
+                let mut row = q.left_row_from(tr);
+                if cur_bay < bay_x {
+                    row = mul_row(row, step);
+                }
+                let ph = C64::from_polar(1.0, om * i as f64 * part.dt);
+                let vals = [row[0] * ph, row[1] * ph, ph];
+                for c in 0..3 {
+                    am[(i, 3 * kk + c)] = vals[c].re;
+                    am[(i, 3 * n + 3 * kk + c)] = vals[c].im;
+                }
+            }
+            // Columns: m whole bays further back, m·d/V later.
+            let mut col = a;
+            let cyc = C64::from_polar(1.0, om * d / v);
+            let mut ph = C64::new(1.0, 0.0);
+            for m in 0..cycles {
+                let vals = [col[0] * ph, col[1] * ph, -hxx * ph];
+                for c in 0..3 {
+                    bm[(3 * kk + c, m)] = vals[c].re;
+                    bm[(3 * n + 3 * kk + c, m)] = -vals[c].im;
+                }
+                col = mul_col(step, col);
+                ph *= cyc;
+            }
+        }
+        // Window weights scale the columns of A. The first window is applied in full; each
+        // further one as its difference from the first, only where they differ.
+        for (wi, win) in wins.iter().enumerate() {
+            let weights: Vec<f64> = block
+                .iter()
+                .map(|&k| {
+                    if wi == 0 {
+                        win.w(k)
+                    } else {
+                        win.w(k) - wins[0].w(k)
+                    }
+                })
+                .collect();
+            if weights.iter().all(|w| *w == 0.0) {
+                continue;
+            }
+            let mut aw = am.clone();
+            for (kk, w) in weights.iter().enumerate() {
+                for c in (0..3).flat_map(|c| [3 * kk + c, 3 * n + 3 * kk + c]) {
+                    aw.column_mut(c).scale_mut(*w);
+                }
+            }
+            g[wi] += aw * &bm;
+        }
+    }
+    for wi in 1..g.len() {
+        let (first, rest) = g.split_at_mut(1);
+        rest[wi - 1] += &first[0];
+    }
+    Ok(g.iter()
+        .map(|gw| (0..steps).map(|j| gw[(j % rows, j / rows)]).collect())
+        .collect())
+}
+
+/// A force history P(t), N, switched on at t = 0.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Force {
+    /// P = p0 + p1 cos(2π f t + phase).
+    Harmonic {
+        p0: f64,
+        p1: f64,
+        f: f64,
+        phase: f64,
+    },
+    /// Samples P(k·dt), linearly interpolated, 0 after the last one.
+    Samples { dt: f64, values: Vec<f64> },
+}
+
+impl Force {
+    fn check(&self) -> Result<(), Error> {
+        match self {
+            Force::Harmonic { p0, p1, f, phase } => {
+                if ![p0, p1, phase].iter().all(|v| v.is_finite()) {
+                    return Err(Error::param("force", "amplitudes and phase must be finite"));
+                }
+                if !(f.is_finite() && *f >= 0.0 && *f <= 10_000.0) {
+                    return Err(Error::param(
+                        "--freq",
+                        format!("F = {f} Hz must be in [0, 10000] Hz"),
+                    ));
+                }
+            }
+            Force::Samples { dt, values } => {
+                if !(dt.is_finite() && *dt > 0.0) {
+                    return Err(Error::param(
+                        "force",
+                        format!("sample step dt = {dt} s must be > 0"),
+                    ));
+                }
+                if values.is_empty()
+                    || values.len() > 10_000_000
+                    || !values.iter().all(|v| v.is_finite())
+                {
+                    return Err(Error::param("force", "needs 1 to 10^7 finite samples"));
+                }
+                if 0.5 / dt > 10_000.0 {
+                    return Err(Error::param("force", format!("sample step dt = {dt} s resolves more than 10 kHz; resample to dt ≥ 5e-5 s")));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Highest frequency the force carries, Hz.
+    fn band(&self) -> f64 {
+        match self {
+            Force::Harmonic { f, .. } => *f,
+            Force::Samples { dt, .. } => 0.5 / dt,
+        }
+    }
+
+    fn at(&self, t: f64) -> f64 {
+        match self {
+            Force::Harmonic { p0, p1, f, phase } => p0 + p1 * (2.0 * PI * f * t + phase).cos(),
+            Force::Samples { dt, values } => {
+                let u = t / dt;
+                let i = u.floor() as usize;
+                match (values.get(i), values.get(i + 1)) {
+                    (Some(a), Some(b)) => a + (b - a) * (u - i as f64),
+                    (Some(a), None) if u - i as f64 == 0.0 => *a,
+                    _ => 0.0,
+                }
+            }
+        }
+    }
+}
+
+/// Loading-point displacement history.
+#[derive(Clone, Debug)]
+pub struct History {
+    pub t: Vec<f64>,
+    /// Load position x0 + V t, m.
+    pub x: Vec<f64>,
+    /// w(Vt, t), m.
+    pub w: Vec<f64>,
+    /// Estimated error from the band limit, relative to max |w|, for t ≥ 20 ms (after the
+    /// switch-on).
+    pub band_error: f64,
+    pub window: Window,
+}
+
+/// Longest history, s.
+pub const MAX_DURATION: f64 = 10.0;
+
+/// w(Vt, t) = ∫₀ᵗ g(Vt, Vτ, t − τ) P(τ) dτ (eq. 2.8), load at x0 + Vt, system at rest at t = 0.
+/// The step is at most `dt` (and fine enough for the window), made to divide the bay crossing
+/// time d/V into whole steps (the paper's periodic Green's matrix).
+pub fn history(
+    p: &Params,
+    v: f64,
+    x0: f64,
+    force: &Force,
+    duration: f64,
+    dt: Option<f64>,
+) -> Result<History, Error> {
+    p.validate()?;
+    check_speed(v)?;
+    force.check()?;
+    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
+        return Err(Error::param(
+            "--duration",
+            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
+        ));
+    }
+    if !x0.is_finite() || x0.abs() > crate::api::MAX_ABS_POSITION {
+        return Err(Error::param(
+            "--x0",
+            format!(
+                "x0 = {x0} m must be finite and within ±{} m",
+                crate::api::MAX_ABS_POSITION
+            ),
+        ));
+    }
+    if let Some(h) = dt {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Error::param("--dt", format!("DT = {h} s must be > 0")));
+        }
+    }
+    let window = Window::for_load(force.band(), v, p.d, duration);
+    let spectrum = Spectrum::new(p, window)?;
+    let narrow = window.narrowed(0.8);
+    // Fine enough for the window's band and for 12 samples per period of the force.
+    let dt_max = (1.0 / (2.0 * window.f_stop))
+        .min(1.0 / (12.0 * force.band().max(1.0)))
+        .min(dt.unwrap_or(f64::INFINITY));
+    let est = (duration / dt_max).ceil() as usize;
+    if est > 2_000_000 {
+        return Err(Error::param(
+            "--dt",
+            format!("{est} time steps are too many (at most 2e6)"),
+        ));
+    }
+    let part = Partition::new(dt_max, v, p.d, est);
+    let steps = (duration / part.dt * (1.0 + 1e-12)).floor() as usize + 1;
+    let ds = v * part.dt;
+    let distinct = part.per_bay.unwrap_or(steps).min(steps);
+    let (bay0, r0) = split(x0, p.d);
+    // Distinct positions of one cycle: local coordinate and bay offset from bay0.
+    let mut cells = Vec::with_capacity(distinct);
+    for i in 0..distinct {
+        let (b, r) = split(x0 + i as f64 * ds, p.d);
+        cells.push((b - bay0, r));
+    }
+    let force_n: Vec<f64> = (0..steps).map(|n| force.at(n as f64 * part.dt)).collect();
+    let (mut out, mut out_narrow) = (vec![0.0; steps], vec![0.0; steps]);
+    let t_step = |q: &Frequency| q.rail.transfer(ds);
+    // Lag-0 correction ("missing mass"): g has a jump at lag 0 that no band limit resolves, and
+    // the band-limited g leaks to negative lags, which a convolution from τ = 0 never sees.
+    // For each harmonic component ω_c of the force the lost part is exactly
+    // c(x, ω_c) = H(x, x, ω_c) − Σ_j c_j g_W(x, x, t_j) e^{−iω_c t_j} dt (lags over the decay of
+    // g), added as Re[p̂_c e^{iω_c t} c(x, ω_c)]; sampled forces get the static part P(t) c(x, 0).
+    let comps: Vec<(f64, C64)> = match force {
+        Force::Harmonic { p0, p1, f, phase } if *f > 0.0 => {
+            vec![
+                (0.0, C64::new(*p0, 0.0)),
+                (2.0 * PI * f, C64::from_polar(*p1, *phase)),
+            ]
+        }
+        Force::Harmonic { p0, p1, phase, .. } => vec![(0.0, C64::new(p0 + p1 * phase.cos(), 0.0))],
+        Force::Samples { .. } => vec![(0.0, C64::new(1.0, 0.0))],
+    };
+    let lags = ((1.0 / window.df - 0.05) / part.dt).floor().max(1.0);
+    let kernel = |nu: f64| -> C64 {
+        // D(ν) = dt [Σ_{j=0}^{J} e^{iνj dt} − ½]
+        let z = C64::from_polar(1.0, nu * part.dt);
+        let s = if (z - 1.0).norm() < 1e-9 {
+            C64::new(lags + 1.0, 0.0)
+        } else {
+            (C64::new(1.0, 0.0) - C64::from_polar(1.0, nu * part.dt * (lags + 1.0)))
+                / (C64::new(1.0, 0.0) - z)
+        };
+        (s - 0.5) * part.dt
+    };
+    let mut missing = vec![vec![[C64::new(0.0, 0.0); 2]; comps.len()]; distinct];
+    for (k, (om, q)) in spectrum.lines.iter().enumerate() {
+        let (w, w2) = (window.w(k), narrow.w(k));
+        if w == 0.0 {
+            continue;
+        }
+        // Row and amplitude of the left-decaying waves at every distinct position, from the
+        // first row of T(r) alone (recurrence row(T(r + ds)) = row(T(r)) · T(ds)).
+        let ts = t_step(q);
+        let first_row = |t: &M4| [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]];
+        let mut tr = first_row(&q.rail.transfer(r0));
+        let mut rows = Vec::with_capacity(distinct);
+        let mut amps = Vec::with_capacity(distinct);
+        for (i, &(b, r)) in cells.iter().enumerate() {
+            if i > 0 {
+                if b != cells[i - 1].0 {
+                    tr = first_row(&q.rail.transfer(r));
+                } else {
+                    tr = [0, 1, 2, 3].map(|c| (0..4).map(|k| tr[k] * ts[(k, c)]).sum());
+                }
+            }
+            rows.push(q.left_row_from(tr));
+            amps.push(q.left_amplitude_at(tr));
+        }
+        for (c, &(oc, _)) in comps.iter().enumerate() {
+            let (kp, km) = (kernel(om - oc), kernel(-om - oc));
+            for i in 0..distinct {
+                let hk = rows[i][0] * amps[i][0] + rows[i][1] * amps[i][1];
+                let term = (hk * kp + hk.conj() * km) * 0.5;
+                missing[i][c][0] += term * w;
+                missing[i][c][1] += term * w2;
+            }
+        }
+        let step = q.left_step();
+        let mut acc = [C64::new(0.0, 0.0); 2];
+        let rot = C64::from_polar(1.0, om * part.dt);
+        let mut ph = C64::new(1.0, 0.0);
+        let mut prev_bay = 0i64;
+        for n in 0..steps {
+            let (cycle, i) = match part.per_bay {
+                Some(nb) => (n / nb, n % nb),
+                None => (0, n),
+            };
+            let bay = cycle as i64 + cells[i].0;
+            if bay > prev_bay {
+                for _ in prev_bay..bay {
+                    acc = mul_row(acc, step);
+                }
+                prev_bay = bay;
+            }
+            if n % 512 == 0 {
+                ph = C64::from_polar(1.0, om * n as f64 * part.dt);
+            }
+            let c = if n == 0 { 0.5 } else { 1.0 };
+            let load = ph.conj() * force_n[n];
+            let rho = rows[i];
+            acc[0] += rho[0] * load * c;
+            acc[1] += rho[1] * load * c;
+            // Remove half of the j = n term (trapezoid end point).
+            let s0 = acc[0] - rho[0] * load * 0.5;
+            let s1 = acc[1] - rho[1] * load * 0.5;
+            let a = amps[i];
+            let val = (ph * (s0 * a[0] + s1 * a[1])).re;
+            out[n] += w * val;
+            out_narrow[n] += w2 * val;
+            ph *= rot;
+        }
+    }
+    let t: Vec<f64> = (0..steps).map(|n| n as f64 * part.dt).collect();
+    for (c, &(oc, _)) in comps.iter().enumerate() {
+        let q = Frequency::new(p, oc / (2.0 * PI))?;
+        for (i, &(b, r)) in cells.iter().enumerate() {
+            let h = q.driving_point((bay0 + b) as f64 * p.d + r)?;
+            for m in missing[i][c].iter_mut() {
+                *m = h - *m;
+            }
+        }
+    }
+    let correction = |n: usize, which: usize| -> f64 {
+        let i = match part.per_bay {
+            Some(nb) => n % nb,
+            None => n,
+        };
+        comps
+            .iter()
+            .enumerate()
+            .map(|(c, &(oc, amp))| match force {
+                Force::Samples { .. } => force_n[n] * missing[i][c][which].re,
+                _ => (amp * C64::from_polar(1.0, oc * t[n]) * missing[i][c][which]).re,
+            })
+            .sum()
+    };
+    for n in 1..steps {
+        out[n] += correction(n, 0) / part.dt;
+        out_narrow[n] += correction(n, 1) / part.dt;
+    }
+    let wv: Vec<f64> = out.iter().map(|o| o * part.dt).collect();
+    // Error estimate after the switch-on (a force jump at t = 0 has energy at all frequencies,
+    // which no band limit resolves; the first 20 ms are left out of the estimate).
+    let settled = t.iter().position(|&t| t >= 0.02).unwrap_or(steps);
+    let peak = wv[settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let diff = out[settled..]
+        .iter()
+        .zip(&out_narrow[settled..])
+        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs() * part.dt));
+    Ok(History {
+        x: t.iter().map(|t| x0 + v * t).collect(),
+        t,
+        w: wv,
+        band_error: if peak > 0.0 {
+            BAND_BOUND * diff / peak
+        } else {
+            0.0
+        },
+        window,
+    })
+}
+
+/// Time-domain Green's functions of the track for a unit impulse at ξ at t = 0: the rail w at
+/// x, and the dofs (x, z, α, u, v) of the support at the sleeper that starts x's bay.
+#[derive(Clone, Debug)]
+pub struct Green {
+    pub t: Vec<f64>,
+    pub w: Vec<f64>,
+    pub support: [Vec<f64>; 5],
+    pub band_error: f64,
+    pub window: Window,
+}
+
+/// g(x, ξ, t) on t = 0, dt, … up to `duration`, band-limited to `f_band` Hz (+ margin).
+pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<Green, Error> {
+    p.validate()?;
+    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
+        return Err(Error::param(
+            "--duration",
+            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
+        ));
+    }
+    if !(f_band.is_finite() && f_band > 0.0 && f_band <= 10_000.0) {
+        return Err(Error::param(
+            "--freq",
+            format!("band {f_band} Hz must be in (0, 10000] Hz"),
+        ));
+    }
+    crate::api::check_positions(&[x, xi], "--at")?;
+    let window = Window::for_load(f_band, 0.0, p.d, duration);
+    let narrow = window.narrowed(0.8);
+    let spectrum = Spectrum::new(p, window)?;
+    let dt = 1.0 / (2.0 * window.f_stop);
+    let steps = (duration / dt).floor() as usize + 1;
+    let node = split(x, p.d).0 as f64 * p.d;
+    let mut out = vec![vec![0.0; steps]; 6];
+    let mut out2 = vec![0.0; steps];
+    for (k, (om, q)) in spectrum.lines.iter().enumerate() {
+        let (w, w2) = (window.w(k), narrow.w(k));
+        if w == 0.0 {
+            continue;
+        }
+        let src = q.source(xi)?;
+        let hw = q.response(&src, x)[(0, 0)];
+        let rail_at_node = q.response(&src, node);
+        let s = q.support.responses * rail_at_node.column(0);
+        let rot = C64::from_polar(1.0, om * dt);
+        let mut ph = C64::new(1.0, 0.0);
+        for n in 0..steps {
+            if n % 512 == 0 {
+                ph = C64::from_polar(1.0, om * n as f64 * dt);
+            }
+            let v = (hw * ph).re;
+            out[0][n] += w * v;
+            out2[n] += w2 * v;
+            for c in 0..5 {
+                out[c + 1][n] += w * (s[c] * ph).re;
+            }
+            ph *= rot;
+        }
+    }
+    let peak = out[0].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let diff = out[0]
+        .iter()
+        .zip(&out2)
+        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    let w = out.remove(0);
+    let support = [
+        out.remove(0),
+        out.remove(0),
+        out.remove(0),
+        out.remove(0),
+        out.remove(0),
+    ];
+    Ok(Green {
+        t: (0..steps).map(|n| n as f64 * dt).collect(),
+        w,
+        support,
+        band_error: if peak > 0.0 { diff / peak } else { 0.0 },
+        window,
+    })
+}

@@ -1,0 +1,280 @@
+//! Moving loads: the Green's-function route (src/moving.rs) against an independent direct
+//! time-stepping simulation, limits, and the paper's observations (§3, Fig. 3.3–3.4).
+
+mod independent;
+
+use independent as ind;
+use num_complex::Complex64 as C;
+use trackvib::moving::{self, Force};
+use trackvib::Params;
+
+/// H_V from the FE time-stepping run: w(Vt, t) e^{−iωt} when the load passes `local` (mod d),
+/// averaged over the bays passed after `t_settle`; also the spread between those bays.
+fn fe_hv(
+    p: &Params,
+    v: f64,
+    f: f64,
+    ne: usize,
+    per_bay: usize,
+    local_steps: &[usize],
+) -> Vec<(C, f64)> {
+    let nb = 140;
+    let x_start = 40.0 * p.d;
+    let t_end = 0.26;
+    let run = ind::fe_moving_harmonic(p, v, f, nb, ne, per_bay, x_start, t_end, 0.04);
+    let om = 2.0 * std::f64::consts::PI * f;
+    local_steps
+        .iter()
+        .map(|&ls| {
+            let vals: Vec<C> = run
+                .iter()
+                .enumerate()
+                .filter(|(i, (t, _, _))| (i + 1) % per_bay == ls % per_bay && *t > 0.16)
+                .map(|(_, (t, _, w))| w * C::from_polar(1.0, -om * t))
+                .collect();
+            let mean = vals.iter().sum::<C>() / vals.len() as f64;
+            let spread = vals.iter().map(|z| (z - mean).norm()).fold(0.0, f64::max) / mean.norm();
+            (mean, spread)
+        })
+        .collect()
+}
+
+/// The independent check: a long finite track of beam elements with a moving harmonic force,
+/// integrated directly in time (Newmark, supports condensed), run on two meshes/time steps and
+/// Richardson-extrapolated, against H_V of the Green's-function route, at mid-span and above
+/// a sleeper, for several speeds and frequencies including the pinned-pinned range. The two
+/// must agree within their own error estimates (GF: its reported band bound; FE: Richardson
+/// correction plus the bay-to-bay spread of the not fully settled run), and within 3 %.
+#[test]
+fn moving_receptance_matches_direct_time_stepping() {
+    let p = Params::default();
+    println!("H_V: Green's functions vs direct time stepping (Richardson of h = d/24, d/48):");
+    let mut worst: f64 = 0.0;
+    for (v, f) in [
+        (80.0, 1011.0),
+        (80.0, 1145.0),
+        (80.0, 480.0),
+        (20.0, 1074.0),
+    ] {
+        let gf = moving::moving_receptance(&p, v, &[f], &[0.0, p.d / 2.0]).unwrap();
+        let per_bay = (p.d / (v * 2.0e-5)).round() as usize / 2 * 2;
+        let coarse = fe_hv(&p, v, f, 24, per_bay, &[0, per_bay / 2]);
+        let fine = fe_hv(&p, v, f, 48, 2 * per_bay, &[0, per_bay]);
+        for (j, name) in ["above sleeper", "mid-span"].iter().enumerate() {
+            let rich = (fine[j].0 * 4.0 - coarse[j].0) / 3.0;
+            let h = gf.h[j][0];
+            let (e_c, e_f, e_r) = (
+                ind::rel(coarse[j].0, h),
+                ind::rel(fine[j].0, h),
+                ind::rel(rich, h),
+            );
+            println!(
+                "  V = {v} m/s, f = {f} Hz, {name:13}: |H_V| = {:.4e}, FE {e_c:.1e} -> {e_f:.1e}, Richardson {e_r:.1e} (bay-to-bay spread {:.1e}; GF band estimate {:.1e})",
+                h.norm(), fine[j].1, gf.band_error
+            );
+            worst = worst.max(e_r);
+            let fe_err = ind::rel(rich, fine[j].0) + fine[j].1;
+            let bar = gf.band_error + fe_err;
+            assert!(
+                e_r <= bar,
+                "V={v} f={f} {name}: {e_r:e} outside the error bars {bar:e}"
+            );
+            assert!(e_r < 3e-2, "V={v} f={f} {name}: methods differ by {e_r:e}");
+        }
+    }
+    println!("  worst difference: {worst:.1e}");
+}
+
+/// H_V → H as V → 0: the moving receptance approaches the stationary one continuously
+/// (the difference shrinks with the speed), and V = 0 is exactly the stationary receptance.
+#[test]
+fn moving_receptance_tends_to_the_stationary_one() {
+    let p = Params::default();
+    let freqs = [100.0, 480.0, 1000.0, 1074.0];
+    let at = [0.0, 0.3];
+    let q: Vec<trackvib::periodic::Frequency> = freqs
+        .iter()
+        .map(|&f| trackvib::periodic::Frequency::new(&p, f).unwrap())
+        .collect();
+    let h0 = moving::moving_receptance(&p, 0.0, &freqs, &at).unwrap();
+    for (j, &x) in at.iter().enumerate() {
+        for (i, qi) in q.iter().enumerate() {
+            assert_eq!(h0.h[j][i], qi.driving_point(x).unwrap());
+        }
+    }
+    let mut last = f64::INFINITY;
+    println!("max |H_V - H| / |H| over 100, 480, 1000, 1074 Hz:");
+    for v in [10.0, 2.5, 0.625] {
+        let r = moving::moving_receptance(&p, v, &freqs, &at).unwrap();
+        let mut worst: f64 = 0.0;
+        for (j, &x) in at.iter().enumerate() {
+            for (i, qi) in q.iter().enumerate() {
+                worst = worst.max(ind::rel(r.h[j][i], qi.driving_point(x).unwrap()));
+            }
+        }
+        println!("  V = {v:4} m/s: {worst:.2e}");
+        assert!(worst < last / 2.0, "no convergence as V falls");
+        last = worst;
+    }
+    assert!(last < 1e-2);
+}
+
+/// A harmonic force switched on at rest: after the transient the loading-point displacement is
+/// Re[H_V(x(t), f) e^{iωt}], i.e. |H_V| modulated with the sleeper-passing period d/V. The time
+/// history (convolution with the Green's matrix) and H_V (Fourier transform of the Green's
+/// function along the load path) are computed by different code.
+#[test]
+fn harmonic_history_settles_to_the_moving_receptance() {
+    let p = Params::default();
+    for (v, f) in [(20.0, 480.0), (80.0, 1074.0)] {
+        let force = Force::Harmonic {
+            p0: 0.0,
+            p1: 1.0,
+            f,
+            phase: 0.0,
+        };
+        let h = moving::history(&p, v, 0.0, &force, 0.3, None).unwrap();
+        let om = 2.0 * std::f64::consts::PI * f;
+        let picks: Vec<usize> = (0..h.t.len())
+            .filter(|&n| h.t[n] > 0.2)
+            .step_by(7)
+            .collect();
+        let xs: Vec<f64> = picks.iter().map(|&n| h.x[n]).collect();
+        let hv = moving::moving_receptance(&p, v, &[f], &xs).unwrap();
+        let peak = picks.iter().map(|&n| h.w[n].abs()).fold(0.0, f64::max);
+        let mut worst: f64 = 0.0;
+        for (k, &n) in picks.iter().enumerate() {
+            let expect = (hv.h[k][0] * C::from_polar(1.0, om * h.t[n])).re;
+            worst = worst.max((h.w[n] - expect).abs() / peak);
+        }
+        let env: Vec<f64> = hv.h.iter().map(|r| r[0].norm()).collect();
+        let (lo, hi) = (
+            env.iter().cloned().fold(f64::MAX, f64::min),
+            env.iter().cloned().fold(0.0, f64::max),
+        );
+        println!("V = {v} m/s, f = {f} Hz: history vs Re[H_V e^(iwt)] after 0.2 s: {worst:.1e} of max |w|; |H_V| envelope {lo:.3e} .. {hi:.3e} m/N (history band estimate {:.1e})", h.band_error);
+        assert!(worst < 1e-2, "{worst}");
+    }
+}
+
+/// A constant force moving slowly gives the quasi-static deflection: the static receptance
+/// H(x, x, 0) at the load's current position (exact, f = 0 of the periodic solver).
+#[test]
+fn constant_force_gives_the_quasi_static_deflection() {
+    let p = Params::default();
+    let force = Force::Harmonic {
+        p0: 1.0,
+        p1: 0.0,
+        f: 0.0,
+        phase: 0.0,
+    };
+    let h = moving::history(&p, 2.0, 0.0, &force, 1.0, None).unwrap();
+    let q = trackvib::periodic::Frequency::new(&p, 0.0).unwrap();
+    let mut worst: f64 = 0.0;
+    for n in (0..h.t.len()).filter(|&n| h.t[n] > 0.6) {
+        let stat = q.driving_point(h.x[n]).unwrap().re;
+        worst = worst.max((h.w[n] - stat).abs() / stat);
+    }
+    println!("constant force at 2 m/s: |w - w_static| / w_static <= {worst:.1e} after 0.6 s");
+    assert!(worst < 2e-3, "{worst}");
+}
+
+fn peaks(f: &[f64], a: &[f64], lo: f64, hi: f64) -> Vec<(f64, f64)> {
+    (1..a.len() - 1)
+        .filter(|&i| a[i] > a[i - 1] && a[i] > a[i + 1] && f[i] >= lo && f[i] <= hi)
+        .map(|i| (f[i], a[i]))
+        .collect()
+}
+
+/// The paper's Fig. 3.3: at 80 m/s the mid-span pinned-pinned peak is replaced by two peaks
+/// spaced V/2d from it (paper: 1007 and 1141 Hz); their level falls as the speed rises; the
+/// receptance above the sleeper is practically unchanged.
+#[test]
+fn doppler_splitting_of_the_pinned_pinned_peak() {
+    let p = Params::default();
+    let f: Vec<f64> = (3600..=4800).map(|i| f64::from(i) * 0.25).collect();
+    let stat = trackvib::receptance::table(
+        &p,
+        &f,
+        &[0.3, 0.0],
+        trackvib::receptance::Method::Periodic,
+        None,
+    )
+    .unwrap();
+    let mid0: Vec<f64> = stat.iter().map(|r| r[0].norm()).collect();
+    let pp = peaks(&f, &mid0, 1000.0, 1150.0)
+        .iter()
+        .cloned()
+        .fold((0.0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    println!(
+        "stationary pinned-pinned peak: {} Hz, {:.3e} m/N",
+        pp.0, pp.1
+    );
+    let mut last_level = pp.1;
+    for v in [40.0, 80.0] {
+        let r = moving::moving_receptance(&p, v, &f, &[0.3, 0.0]).unwrap();
+        let mid: Vec<f64> = r.h[0].iter().map(|h| h.norm()).collect();
+        let split = v / (2.0 * p.d);
+        let lower = peaks(&f, &mid, pp.0 - split - 20.0, pp.0 - split + 20.0);
+        let upper = peaks(&f, &mid, pp.0 + split - 20.0, pp.0 + split + 20.0);
+        assert!(
+            lower.len() == 1 && upper.len() == 1,
+            "V={v}: {lower:?} {upper:?}"
+        );
+        let (l, u) = (lower[0], upper[0]);
+        println!(
+            "V = {v} m/s: peaks {} Hz and {} Hz (expected pp -/+ V/2d = {:.1} / {:.1} Hz; paper at 80 m/s: 1007 / 1141 Hz), levels {:.3e} / {:.3e} m/N",
+            l.0, u.0, pp.0 - split, pp.0 + split, l.1, u.1
+        );
+        assert!((l.0 - (pp.0 - split)).abs() < 8.0 && (u.0 - (pp.0 + split)).abs() < 8.0);
+        assert!(l.1.max(u.1) < last_level, "levels fall as the speed rises");
+        last_level = l.1.max(u.1);
+        // "Practically unchanged" above the sleeper, next to the mid-span change: compare the
+        // typical (median) change of |H| over 900–1200 Hz; the largest one sits in the
+        // above-sleeper anti-resonance, which the moving load partly fills.
+        let changes = |j: usize| {
+            let mut c: Vec<f64> = r.h[j]
+                .iter()
+                .zip(&stat)
+                .map(|(a, s)| (a.norm() / s[j].norm() - 1.0).abs())
+                .collect();
+            c.sort_by(|a, b| a.total_cmp(b));
+            (c[c.len() / 2], c[c.len() - 1])
+        };
+        let (sl, mid) = (changes(1), changes(0));
+        println!(
+            "  change of |H| over 900-1200 Hz: above the sleeper median {:.1} % (largest {:.1} %), mid-span median {:.1} % (largest {:.1} %)",
+            sl.0 * 100.0, sl.1 * 100.0, mid.0 * 100.0, mid.1 * 100.0
+        );
+        assert!(sl.0 < 0.1 && sl.0 < mid.0);
+    }
+}
+
+/// The paper's Fig. 3.4: the loading-point displacement is modulated with the sleeper-passing
+/// period; at 480 Hz its envelope does not depend on the speed (20 vs 80 m/s), at 1074 Hz it
+/// does (lower at 80 m/s).
+#[test]
+fn speed_matters_at_pinned_pinned_not_at_480_hz() {
+    let p = Params::default();
+    let env = |v: f64, f: f64| -> (f64, f64) {
+        let xs: Vec<f64> = (0..12).map(|i| f64::from(i) * p.d / 12.0).collect();
+        let r = moving::moving_receptance(&p, v, &[f], &xs).unwrap();
+        let m: Vec<f64> = r.h.iter().map(|h| h[0].norm()).collect();
+        (
+            m.iter().cloned().fold(f64::MAX, f64::min),
+            m.iter().cloned().fold(0.0, f64::max),
+        )
+    };
+    let mut ratios = vec![];
+    for f in [480.0, 1074.0] {
+        let (a, b) = (env(20.0, f), env(80.0, f));
+        println!("f = {f} Hz: envelope |H_V| over a bay, 20 m/s: {:.3e}..{:.3e}; 80 m/s: {:.3e}..{:.3e} m/N", a.0, a.1, b.0, b.1);
+        ratios.push(b.1 / a.1);
+    }
+    println!(
+        "ratio of the envelope maxima 80/20 m/s: 480 Hz {:.3}, 1074 Hz {:.3}",
+        ratios[0], ratios[1]
+    );
+    assert!((ratios[0] - 1.0).abs() < 0.05);
+    assert!(ratios[1] < 0.8);
+}
