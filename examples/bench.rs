@@ -1,7 +1,7 @@
 //! Native benchmark of the standard cases (README: scripts/bench.sh runs this and the
 //! in-browser wasm benchmark). Prints the median wall time over repeated runs, one core.
 use std::time::Instant;
-use trackvib::api::ReceptanceRequest;
+use trackvib::api::{HistoryRequest, MovingRequest, ReceptanceRequest};
 
 fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
     f(); // warm up
@@ -16,32 +16,45 @@ fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
     t[runs / 2]
 }
 
-pub fn cases() -> Vec<(&'static str, serde_json::Value, usize)> {
-    serde_json::from_str::<Vec<serde_json::Value>>(include_str!("../www/bench-cases.json"))
-        .expect("bench cases")
-        .into_iter()
-        .map(|c| {
-            let name: &'static str =
-                Box::leak(c["name"].as_str().unwrap().to_string().into_boxed_str());
-            (
-                name,
-                c["request"].clone(),
-                c["runs"].as_u64().unwrap() as usize,
-            )
-        })
-        .collect()
-}
-
 fn main() {
+    let cases: Vec<serde_json::Value> =
+        serde_json::from_str(include_str!("../www/bench-cases.json")).expect("bench cases");
     println!("native (release, 1 thread):");
-    for (name, req, runs) in cases() {
-        let req: ReceptanceRequest = serde_json::from_value(req).unwrap();
-        let ms = median_ms(
-            || {
-                req.run().unwrap();
-            },
-            runs,
+    for c in &cases {
+        let (name, runs, req) = (
+            c["name"].as_str().unwrap_or(""),
+            c["runs"].as_u64().unwrap_or(5) as usize,
+            c["request"].clone(),
         );
+        let ms = match c["kind"].as_str() {
+            Some("moving") => {
+                let r: MovingRequest = serde_json::from_value(req).unwrap();
+                median_ms(
+                    || {
+                        r.run().unwrap();
+                    },
+                    runs,
+                )
+            }
+            Some("history") => {
+                let r: HistoryRequest = serde_json::from_value(req).unwrap();
+                median_ms(
+                    || {
+                        r.run().unwrap();
+                    },
+                    runs,
+                )
+            }
+            _ => {
+                let r: ReceptanceRequest = serde_json::from_value(req).unwrap();
+                median_ms(
+                    || {
+                        r.run().unwrap();
+                    },
+                    runs,
+                )
+            }
+        };
         println!("  {name:<58} {ms:9.3} ms");
     }
 }

@@ -285,7 +285,8 @@ fn moving_receptance_in(
             band_error = band_error.max(BAND_BOUND * (a - b).norm() / hv.norm());
             row.push(hv);
         }
-        h.push(row);
+        let fmax = freqs.iter().cloned().fold(0.0, f64::max);
+        h.push(crate::receptance::finite_or_error(row, fmax)?);
     }
     Ok(MovingReceptance {
         h,
@@ -429,6 +430,9 @@ fn difference(
         .collect())
 }
 
+/// Largest force magnitude accepted, N.
+pub const MAX_FORCE: f64 = 1e9;
+
 /// A force history P(t), N, switched on at t = 0.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Force {
@@ -447,8 +451,12 @@ impl Force {
     fn check(&self) -> Result<(), Error> {
         match self {
             Force::Harmonic { p0, p1, f, phase } => {
-                if ![p0, p1, phase].iter().all(|v| v.is_finite()) {
-                    return Err(Error::param("force", "amplitudes and phase must be finite"));
+                if ![p0, p1]
+                    .iter()
+                    .all(|v| v.is_finite() && v.abs() <= MAX_FORCE)
+                    || !phase.is_finite()
+                {
+                    return Err(Error::param("force", format!("amplitudes must be finite and within ±{MAX_FORCE:e} N, the phase finite")));
                 }
                 if !(f.is_finite() && *f >= 0.0 && *f <= 10_000.0) {
                     return Err(Error::param(
@@ -609,71 +617,130 @@ pub fn history(
         (s - 0.5) * part.dt
     };
     let mut missing = vec![vec![[C64::new(0.0, 0.0); 2]; comps.len()]; distinct];
-    for (k, (om, q)) in spectrum.lines.iter().enumerate() {
-        let (w, w2) = (window.w(k), narrow.w(k));
-        if w == 0.0 {
-            continue;
-        }
-        // Row and amplitude of the left-decaying waves at every distinct position, from the
-        // first row of T(r) alone (recurrence row(T(r + ds)) = row(T(r)) · T(ds)).
-        let ts = t_step(q);
-        let first_row = |t: &M4| [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]];
-        let mut tr = first_row(&q.rail.transfer(r0));
-        let mut rows = Vec::with_capacity(distinct);
-        let mut amps = Vec::with_capacity(distinct);
-        for (i, &(b, r)) in cells.iter().enumerate() {
-            if i > 0 {
-                if b != cells[i - 1].0 {
-                    tr = first_row(&q.rail.transfer(r));
-                } else {
-                    tr = [0, 1, 2, 3].map(|c| (0..4).map(|k| tr[k] * ts[(k, c)]).sum());
+    // Lines in blocks, state stored by line (structure of arrays) so the per-step update over
+    // the lines of a block is a straight loop the compiler vectorises.
+    const BLOCK: usize = 64;
+    let active: Vec<usize> = (0..spectrum.lines.len())
+        .filter(|&k| window.w(k) != 0.0)
+        .collect();
+    for block in active.chunks(BLOCK) {
+        let nb = block.len();
+        // Per distinct position i and line kk (index i·nb + kk): left row ρ and amplitude a.
+        let mut rho = [
+            vec![0.0; distinct * nb],
+            vec![0.0; distinct * nb],
+            vec![0.0; distinct * nb],
+            vec![0.0; distinct * nb],
+        ];
+        let mut amp = [
+            vec![0.0; distinct * nb],
+            vec![0.0; distinct * nb],
+            vec![0.0; distinct * nb],
+            vec![0.0; distinct * nb],
+        ];
+        let mut steps_m = Vec::with_capacity(nb);
+        let (mut wf, mut wn, mut rot) =
+            (vec![0.0; nb], vec![0.0; nb], vec![C64::new(0.0, 0.0); nb]);
+        for (kk, &k) in block.iter().enumerate() {
+            let (om, q) = (spectrum.lines[k].0, &spectrum.lines[k].1);
+            wf[kk] = window.w(k);
+            wn[kk] = narrow.w(k);
+            rot[kk] = C64::from_polar(1.0, om * part.dt);
+            steps_m.push(*q.left_step());
+            // First row of T(r) at every distinct position, by recurrence
+            // row(T(r + ds)) = row(T(r)) · T(ds).
+            let ts = t_step(q);
+            let first_row = |t: &M4| [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]];
+            let mut tr = first_row(&q.rail.transfer(r0));
+            let (kp, km): (Vec<C64>, Vec<C64>) = comps
+                .iter()
+                .map(|&(oc, _)| (kernel(om - oc), kernel(-om - oc)))
+                .unzip();
+            for (i, &(b, r)) in cells.iter().enumerate() {
+                if i > 0 {
+                    if b != cells[i - 1].0 {
+                        tr = first_row(&q.rail.transfer(r));
+                    } else {
+                        tr = [0, 1, 2, 3].map(|c| (0..4).map(|m| tr[m] * ts[(m, c)]).sum());
+                    }
+                }
+                let (ro, a) = (q.left_row_from(tr), q.left_amplitude_at(tr));
+                let at = i * nb + kk;
+                (rho[0][at], rho[1][at], rho[2][at], rho[3][at]) =
+                    (ro[0].re, ro[0].im, ro[1].re, ro[1].im);
+                (amp[0][at], amp[1][at], amp[2][at], amp[3][at]) =
+                    (a[0].re, a[0].im, a[1].re, a[1].im);
+                let hk = ro[0] * a[0] + ro[1] * a[1];
+                for c in 0..comps.len() {
+                    let term = (hk * kp[c] + hk.conj() * km[c]) * 0.5;
+                    missing[i][c][0] += term * wf[kk];
+                    missing[i][c][1] += term * wn[kk];
                 }
             }
-            rows.push(q.left_row_from(tr));
-            amps.push(q.left_amplitude_at(tr));
         }
-        for (c, &(oc, _)) in comps.iter().enumerate() {
-            let (kp, km) = (kernel(om - oc), kernel(-om - oc));
-            for i in 0..distinct {
-                let hk = rows[i][0] * amps[i][0] + rows[i][1] * amps[i][1];
-                let term = (hk * kp + hk.conj() * km) * 0.5;
-                missing[i][c][0] += term * w;
-                missing[i][c][1] += term * w2;
-            }
-        }
-        let step = q.left_step();
-        let mut acc = [C64::new(0.0, 0.0); 2];
-        let rot = C64::from_polar(1.0, om * part.dt);
-        let mut ph = C64::new(1.0, 0.0);
+        // Running sums S = Σ_j c_j P_j e^{−iΩ t_j} ρ(r_j) R^{bay_n − bay_j} per line.
+        let (mut s0r, mut s0i, mut s1r, mut s1i) =
+            (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
+        let (mut phr, mut phi) = (vec![1.0; nb], vec![0.0; nb]);
+        let mut vals = vec![0.0; nb];
         let mut prev_bay = 0i64;
         for n in 0..steps {
             let (cycle, i) = match part.per_bay {
-                Some(nb) => (n / nb, n % nb),
+                Some(per) => (n / per, n % per),
                 None => (0, n),
             };
             let bay = cycle as i64 + cells[i].0;
-            if bay > prev_bay {
-                for _ in prev_bay..bay {
-                    acc = mul_row(acc, step);
+            while prev_bay < bay {
+                for kk in 0..nb {
+                    let sr = mul_row(
+                        [C64::new(s0r[kk], s0i[kk]), C64::new(s1r[kk], s1i[kk])],
+                        &steps_m[kk],
+                    );
+                    (s0r[kk], s0i[kk], s1r[kk], s1i[kk]) = (sr[0].re, sr[0].im, sr[1].re, sr[1].im);
                 }
-                prev_bay = bay;
+                prev_bay += 1;
             }
             if n % 512 == 0 {
-                ph = C64::from_polar(1.0, om * n as f64 * part.dt);
+                for (kk, &k) in block.iter().enumerate() {
+                    let ph = C64::from_polar(1.0, spectrum.lines[k].0 * n as f64 * part.dt);
+                    (phr[kk], phi[kk]) = (ph.re, ph.im);
+                }
             }
             let c = if n == 0 { 0.5 } else { 1.0 };
-            let load = ph.conj() * force_n[n];
-            let rho = rows[i];
-            acc[0] += rho[0] * load * c;
-            acc[1] += rho[1] * load * c;
-            // Remove half of the j = n term (trapezoid end point).
-            let s0 = acc[0] - rho[0] * load * 0.5;
-            let s1 = acc[1] - rho[1] * load * 0.5;
-            let a = amps[i];
-            let val = (ph * (s0 * a[0] + s1 * a[1])).re;
-            out[n] += w * val;
-            out_narrow[n] += w2 * val;
-            ph *= rot;
+            let pn = force_n[n];
+            let sl = i * nb..(i + 1) * nb;
+            let (r0r, r0i, r1r, r1i) = (
+                &rho[0][sl.clone()],
+                &rho[1][sl.clone()],
+                &rho[2][sl.clone()],
+                &rho[3][sl.clone()],
+            );
+            let (a0r, a0i, a1r, a1i) = (
+                &amp[0][sl.clone()],
+                &amp[1][sl.clone()],
+                &amp[2][sl.clone()],
+                &amp[3][sl],
+            );
+            for kk in 0..nb {
+                // load = conj(ph) P_n; t = ρ · load
+                let (lr, li) = (phr[kk] * pn, -phi[kk] * pn);
+                let (t0r, t0i) = (r0r[kk] * lr - r0i[kk] * li, r0r[kk] * li + r0i[kk] * lr);
+                let (t1r, t1i) = (r1r[kk] * lr - r1i[kk] * li, r1r[kk] * li + r1i[kk] * lr);
+                s0r[kk] += c * t0r;
+                s0i[kk] += c * t0i;
+                s1r[kk] += c * t1r;
+                s1i[kk] += c * t1i;
+                // Half of the j = n term off (trapezoid end point), then · a, · e^{iΩ t_n}.
+                let (u0r, u0i) = (s0r[kk] - 0.5 * t0r, s0i[kk] - 0.5 * t0i);
+                let (u1r, u1i) = (s1r[kk] - 0.5 * t1r, s1i[kk] - 0.5 * t1i);
+                let dr = u0r * a0r[kk] - u0i * a0i[kk] + u1r * a1r[kk] - u1i * a1i[kk];
+                let di = u0r * a0i[kk] + u0i * a0r[kk] + u1r * a1i[kk] + u1i * a1r[kk];
+                vals[kk] = phr[kk] * dr - phi[kk] * di;
+                let (rr, ri) = (rot[kk].re, rot[kk].im);
+                (phr[kk], phi[kk]) = (phr[kk] * rr - phi[kk] * ri, phr[kk] * ri + phi[kk] * rr);
+            }
+            out[n] += vals.iter().zip(&wf).map(|(v, w)| v * w).sum::<f64>();
+            out_narrow[n] += vals.iter().zip(&wn).map(|(v, w)| v * w).sum::<f64>();
         }
     }
     let t: Vec<f64> = (0..steps).map(|n| n as f64 * part.dt).collect();
@@ -713,6 +780,12 @@ pub fn history(
         .iter()
         .zip(&out_narrow[settled..])
         .fold(0.0f64, |a, (x, y)| a.max((x - y).abs() * part.dt));
+    if !wv.iter().all(|w| w.is_finite()) {
+        return Err(Error::param(
+            "model",
+            "history is unbounded (an undamped resonance?)",
+        ));
+    }
     Ok(History {
         x: t.iter().map(|t| x0 + v * t).collect(),
         t,

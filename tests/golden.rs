@@ -2,7 +2,7 @@
 //! committed file must match what this native build computes for the standard cases, to
 //! 1e-12 relative, so it cannot drift. Regenerate: cargo run --release --example golden
 use serde_json::Value;
-use trackvib::api::ReceptanceRequest;
+use trackvib::api::{HistoryRequest, MovingRequest, ReceptanceRequest};
 
 #[test]
 fn golden_values_match_the_native_build() {
@@ -28,6 +28,48 @@ fn golden_values_match_the_native_build() {
                     c["name"],
                     r.f[i],
                     r.at[j]
+                );
+            }
+        }
+    }
+}
+
+/// The same for the moving-load cases (H_V per value; histories relative to max |w|).
+#[test]
+fn moving_golden_values_match_the_native_build() {
+    let cases: Vec<Value> = serde_json::from_str(include_str!("golden/moving_cases.json")).unwrap();
+    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/moving.json")).unwrap();
+    assert_eq!(cases.len(), golden.len(), "regenerate the golden file");
+    let num = |v: &Value| v.as_f64().unwrap();
+    for (c, g) in cases.iter().zip(&golden) {
+        if let Some(m) = c.get("moving") {
+            assert_eq!(m, &g["moving"], "regenerate the golden file");
+            let r = serde_json::from_value::<MovingRequest>(m.clone())
+                .unwrap()
+                .run()
+                .unwrap()
+                .table;
+            for j in 0..r.at.len() {
+                for i in 0..r.f.len() {
+                    let (re, im) = (num(&g["re"][j][i]), num(&g["im"][j][i]));
+                    let err = (r.re[j][i] - re).hypot(r.im[j][i] - im) / re.hypot(im);
+                    assert!(err <= 1e-12, "{}: f={}: {err:e}", c["name"], r.f[i]);
+                }
+            }
+        } else {
+            assert_eq!(c["history"], g["history"], "regenerate the golden file");
+            let h = serde_json::from_value::<HistoryRequest>(c["history"].clone())
+                .unwrap()
+                .run()
+                .unwrap();
+            let peak = h.w.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            assert_eq!(h.w.len(), g["w"].as_array().unwrap().len());
+            for (i, w) in h.w.iter().enumerate() {
+                assert!(
+                    (w - num(&g["w"][i])).abs() <= 1e-12 * peak,
+                    "{}: t={}",
+                    c["name"],
+                    h.t[i]
                 );
             }
         }

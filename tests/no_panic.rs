@@ -91,3 +91,46 @@ fn property_test_reaches_the_solver() {
     println!("requests that computed a result: {ok}");
     assert!(ok > 20, "only {ok} random requests reached the solver");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    /// Moving-load requests: the same guarantee (finite numbers or a named error).
+    #[test]
+    fn moving_loads_never_panic(
+        model in prop::option::of(model()),
+        speed in prop_oneof![4 => -10.0f64..250.0, 1 => num()],
+        fmin in prop_oneof![3 => 0.0f64..300.0, 1 => num()],
+        steps in 0usize..6,
+        df in prop_oneof![4 => 1.0f64..60.0, 1 => num()],
+        at in prop::collection::vec(prop_oneof![4 => -2.0f64..2.0, 1 => num()], 0..3),
+        duration in prop_oneof![3 => -0.01f64..0.08, 1 => num()],
+        freq in prop_oneof![3 => 0.0f64..400.0, 1 => num()],
+        samples in prop::option::of((prop_oneof![3 => 5e-4f64..0.01, 1 => num()],
+                                     prop::collection::vec(prop_oneof![5 => -2.0f64..2.0, 1 => num()], 0..20))),
+        x0 in prop_oneof![4 => -1.0f64..1.0, 1 => num()],
+        dt in prop::option::of(prop_oneof![3 => 1e-5f64..1e-2, 1 => num()]),
+    ) {
+        let req = trackvib::api::MovingRequest {
+            model: model.clone(), speed, fmin, fmax: fmin + steps as f64 * df, df, at,
+        };
+        match req.run() {
+            Ok(r) => {
+                for row in r.table.re.iter().chain(&r.table.im) {
+                    prop_assert!(row.iter().all(|v| v.is_finite()), "non-finite H_V for {req:?}");
+                }
+                prop_assert!(r.band_error.is_finite() && r.tail.is_finite());
+            }
+            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
+        }
+        let force = match samples {
+            Some((sdt, values)) => trackvib::api::ForceSpec::Samples { dt: sdt, values },
+            None => trackvib::api::ForceSpec::Harmonic { freq, amplitude: 1.0, static_: 0.5, phase: 0.0 },
+        };
+        let req = trackvib::api::HistoryRequest { model, speed: speed.min(100.0), force, duration, x0, dt };
+        match req.run() {
+            Ok(h) => prop_assert!(h.w.iter().all(|v| v.is_finite()) && h.band_error.is_finite(), "non-finite history for {req:?}"),
+            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
+        }
+    }
+}

@@ -84,3 +84,42 @@ fn errors_are_exceptions_naming_the_parameter() {
         assert!(msg.contains(name), "{req}: {msg}");
     }
 }
+
+/// Moving loads: H_V and loading-point histories through the wasm API agree with the native
+/// golden values (H_V per value, histories relative to max |w|) to 1e-12.
+#[wasm_bindgen_test]
+fn wasm_moving_loads_match_native_golden_values() {
+    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/moving.json")).unwrap();
+    let num = |v: &Value| v.as_f64().unwrap();
+    let mut worst: f64 = 0.0;
+    for g in &golden {
+        if let Some(m) = g.get("moving") {
+            let out = trackvib::wasm::moving_receptance(to_js(m))
+                .unwrap_or_else(|e| panic!("{:?}", JsValue::from(e)));
+            let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
+            for j in 0..re.len() {
+                for i in 0..re[j].len() {
+                    let (gr, gi) = (num(&g["re"][j][i]), num(&g["im"][j][i]));
+                    let err = (re[j][i] - gr).hypot(im[j][i] - gi) / gr.hypot(gi);
+                    worst = worst.max(err);
+                    assert!(err <= 1e-12, "{}: {err:e}", g["name"]);
+                }
+            }
+        } else {
+            let out = trackvib::wasm::history(to_js(&g["history"]))
+                .unwrap_or_else(|e| panic!("{:?}", JsValue::from(e)));
+            let w = get(&out, "w").dyn_into::<Float64Array>().unwrap().to_vec();
+            let gw: Vec<f64> = g["w"].as_array().unwrap().iter().map(num).collect();
+            assert_eq!(w.len(), gw.len());
+            let peak = gw.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            for (a, b) in w.iter().zip(&gw) {
+                let err = (a - b).abs() / peak;
+                worst = worst.max(err);
+                assert!(err <= 1e-12, "{}: {err:e}", g["name"]);
+            }
+        }
+    }
+    wasm_bindgen_test::console_log!(
+        "wasm vs native moving-load golden values: worst relative difference {worst:.1e}"
+    );
+}
