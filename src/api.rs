@@ -228,3 +228,23 @@ impl HistoryRequest {
         crate::moving::history(&p, self.speed, self.x0, &force, self.duration, self.dt)
     }
 }
+
+/// A Green's-function request: unit impulse at `source` at t = 0, response at `at`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GreenRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub at: f64,
+    pub source: f64,
+    pub duration: f64,
+    /// Frequency band to resolve, Hz (the window adds a margin).
+    pub band: f64,
+}
+
+impl GreenRequest {
+    pub fn run(&self) -> Result<crate::moving::Green, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::moving::green(&p, self.at, self.source, self.duration, self.band)
+    }
+}

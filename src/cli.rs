@@ -100,6 +100,24 @@ enum Command {
         )]
         static_force: f64,
     },
+    /// Time-domain Green's functions for a unit impulse at --source: CSV t_s, rail w at --at, and
+    /// the support dofs x, z, alpha, u, v of the sleeper that starts --at's bay
+    Green {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Receiver position in m
+        #[arg(long, value_name = "X", allow_hyphen_values = true)]
+        at: f64,
+        /// Impulse position in m
+        #[arg(long, value_name = "XI", allow_hyphen_values = true)]
+        source: f64,
+        /// Duration in s
+        #[arg(long, value_name = "T")]
+        duration: f64,
+        /// Frequency band to resolve in Hz
+        #[arg(long, value_name = "F", default_value_t = 2000.0)]
+        band: f64,
+    },
     /// Print the parameter table (name, value, unit, allowed range, description)
     Params {
         #[command(flatten)]
@@ -231,6 +249,35 @@ fn run(cli: Cli) -> Result<String, Error> {
             out.push_str("t_s,x_m,w_m\n");
             for i in 0..h.t.len() {
                 out.push_str(&format!("{},{},{:e}\n", h.t[i], h.x[i], h.w[i]));
+            }
+        }
+        Command::Green {
+            model,
+            at,
+            source,
+            duration,
+            band,
+        } => {
+            let p = load_model(&model)?;
+            let req = api::GreenRequest {
+                model: Some(p.to_json()),
+                at,
+                source,
+                duration,
+                band,
+            };
+            let g = req.run()?;
+            eprintln!(
+                "trackvib: note: Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |g_w| (band)",
+                g.window.f_stop, g.band_error
+            );
+            out.push_str("t_s,g_w,g_x,g_z,g_alpha,g_u,g_v\n");
+            for i in 0..g.t.len() {
+                out.push_str(&format!("{},{:e}", g.t[i], g.w[i]));
+                for s in &g.support {
+                    out.push_str(&format!(",{:e}", s[i]));
+                }
+                out.push('\n');
             }
         }
         Command::Params { model } => {

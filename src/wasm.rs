@@ -2,7 +2,9 @@
 //! Results come back as Float64Arrays; every error is a JS exception carrying the message
 //! (which names the parameter). Nothing here computes: it converts and calls `api`.
 
-use crate::api::{HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult};
+use crate::api::{
+    GreenRequest, HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult,
+};
 use crate::error::Error;
 use crate::params::{Params, PARAMS, PRESETS};
 use js_sys::{Array, Float64Array, Object, Reflect};
@@ -79,6 +81,21 @@ pub fn history(request: JsValue) -> Result<JsValue, JsError> {
     set(&obj, "w", &Float64Array::from(h.w.as_slice()).into())?;
     set(&obj, "bandError", &h.band_error.into())?;
     set(&obj, "fStop", &h.window.f_stop.into())?;
+    Ok(obj.into())
+}
+
+/// `green({model, at, source, duration, band})` → `{t, w, support: [x, z, alpha, u, v]
+/// (Float64Arrays), bandError, fStop}`: the track's response to a unit impulse at `source`.
+#[wasm_bindgen]
+pub fn green(request: JsValue) -> Result<JsValue, JsError> {
+    let req: GreenRequest = from_js(request, "request")?;
+    let g = req.run().map_err(js_err)?;
+    let obj = Object::new();
+    set(&obj, "t", &Float64Array::from(g.t.as_slice()).into())?;
+    set(&obj, "w", &Float64Array::from(g.w.as_slice()).into())?;
+    set(&obj, "support", &arrays(&g.support).into())?;
+    set(&obj, "bandError", &g.band_error.into())?;
+    set(&obj, "fStop", &g.window.f_stop.into())?;
     Ok(obj.into())
 }
 

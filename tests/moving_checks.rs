@@ -278,3 +278,57 @@ fn speed_matters_at_pinned_pinned_not_at_480_hz() {
     assert!((ratios[0] - 1.0).abs() < 0.05);
     assert!(ratios[1] < 0.8);
 }
+
+/// Time-domain Green's function g(x, ξ, t) of the infinite track: causal (nothing arrives
+/// before the fastest wave, the shear wave at √(κG/ρ)) and its time integral is the static
+/// deflection, checked against the exact static beam-element calculation of an independent
+/// long track (receiver two bays from the impulse).
+#[test]
+fn green_function_is_causal_and_integrates_to_the_static_deflection() {
+    let p = Params::default();
+    let (x, xi) = (1.5, 0.3);
+    let g = moving::green(&p, x, xi, 0.6, 2000.0).unwrap();
+    let dt = g.t[1];
+    let integral: f64 =
+        g.w.iter()
+            .enumerate()
+            .map(|(i, v)| if i == 0 { 0.5 * v } else { *v })
+            .sum::<f64>()
+            * dt;
+    // Independent static calculation: exact static Timoshenko elements, nodes at 0 and 0.3 m
+    // of every bay, 401 supports with springs from the support's element energies.
+    let s = ind::section(&p, 0.0);
+    let ks = ind::support_stiffness(&p, 0.0);
+    let (mut elems, mut springs) = (Vec::new(), Vec::new());
+    for _ in 0..401 {
+        springs.push((elems.len(), ks));
+        elems.push(ind::static_element(&s, 0.3));
+        elems.push(ind::static_element(&s, p.d - 0.3));
+    }
+    springs.push((elems.len(), ks));
+    let load = 2 * 200 + 1;
+    let w = ind::solve_beam(&elems, &springs, load);
+    let stat = w[load + 4][0].re;
+    let rel = (integral - stat).abs() / stat;
+    // Causality, 10 bays away (the band limit smears a front over ~1/f_stop).
+    let far = moving::green(&p, 6.3, xi, 0.05, 2000.0).unwrap();
+    let c_s = (p.kappa * p.G / p.rho).sqrt();
+    let arrival = 6.0 / c_s;
+    let peak = far.w.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let early = far
+        .w
+        .iter()
+        .zip(&far.t)
+        .filter(|(_, t)| **t < 0.5 * arrival)
+        .fold(0.0f64, |a, (v, _)| a.max(v.abs()));
+    println!(
+        "g(1.5, 0.3, t): integral {integral:.6e} m/N vs static beam {stat:.6e} m/N (rel {rel:.1e})"
+    );
+    println!(
+        "g(6.3, 0.3, t) before half the shear-wave arrival ({:.2} ms): {:.1e} of its peak",
+        0.5 * arrival * 1e3,
+        early / peak
+    );
+    assert!(rel < 1e-3, "{rel}");
+    assert!(early < 1e-2 * peak);
+}
