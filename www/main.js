@@ -17,8 +17,9 @@ let plots = [];
 // Engineering notation for the form (280e6, 30.55e-6); "rigid" stays a word.
 function fmt(v) {
   if (typeof v !== 'number' || v === 0 || !Number.isFinite(v)) return String(v);
-  const e = Math.floor(Math.log10(Math.abs(v)) / 3) * 3;
-  if (e === 0) return String(Number(v.toPrecision(12)));
+  const a = Math.abs(v);
+  if (a >= 1e-2 && a < 1e5) return String(Number(v.toPrecision(12)));
+  const e = Math.floor(Math.log10(a) / 3) * 3;
   return `${Number((v / 10 ** e).toPrecision(12))}e${e}`;
 }
 
@@ -76,8 +77,12 @@ function state() {
     set: overrides(),
     fmin: $('fmin').value.trim(), fmax: $('fmax').value.trim(), df: $('df').value.trim(),
     at: $('at').value.trim(), method: $('method').value, bays: $('bays').value.trim(),
+    speed: $('speed').value.trim(), history: $('show-history').checked,
+    hf: $('hf').value.trim(), hT: $('hT').value.trim(), hx0: $('hx0').value.trim(), hp0: $('hp0').value.trim(),
   };
 }
+
+const FIELDS = ['fmin', 'fmax', 'df', 'at', 'method', 'bays', 'speed', 'hf', 'hT', 'hx0', 'hp0'];
 
 function applyState(s) {
   if (s.preset) loadPreset(s.preset);
@@ -85,12 +90,30 @@ function applyState(s) {
     const el = $(`p-${k}`);
     if (el) el.value = v;
   }
-  for (const k of ['fmin', 'fmax', 'df', 'at', 'method', 'bays']) if (s[k] !== undefined) $(k).value = s[k];
+  for (const k of FIELDS) if (s[k] !== undefined) $(k).value = s[k];
+  if (s.history !== undefined) $('show-history').checked = s.history;
   $('bays').disabled = $('method').value !== 'finite';
 }
 
+const num = (v) => (v === '' ? NaN : Number(v));
+
+function movingRequest(s) {
+  return {
+    model: { preset: s.preset, ...s.set },
+    speed: num(s.speed), fmin: num(s.fmin), fmax: num(s.fmax), df: num(s.df),
+    at: s.at.split(',').map((x) => num(x.trim())),
+  };
+}
+
+function historyRequest(s) {
+  return {
+    model: { preset: s.preset, ...s.set },
+    speed: num(s.speed), duration: num(s.hT), x0: num(s.hx0),
+    force: { kind: 'harmonic', freq: num(s.hf), static: num(s.hp0) },
+  };
+}
+
 function request(s) {
-  const num = (v) => (v === '' ? NaN : Number(v));
   const req = {
     model: { preset: s.preset, ...s.set },
     fmin: num(s.fmin), fmax: num(s.fmax), df: num(s.df),
@@ -102,16 +125,40 @@ function request(s) {
 }
 
 function cliLine(s) {
-  const parts = ['trackvib receptance', `--preset ${s.preset}`];
-  for (const [k, v] of Object.entries(s.set)) parts.push(`--set ${k}=${v}`);
+  const moving = num(s.speed) > 0;
+  const model = [`--preset ${s.preset}`, ...Object.entries(s.set).map(([k, v]) => `--set ${k}=${v}`)];
+  const parts = [moving ? 'trackvib moving' : 'trackvib receptance', ...model];
+  if (moving) parts.push(`--speed ${s.speed}`);
   parts.push(`--freqs ${s.fmin}:${s.fmax}:${s.df}`, `--at ${s.at.replaceAll(' ', '')}`);
-  if (s.method === 'finite') parts.push(`--method finite --bays ${s.bays}`);
-  return parts.join(' ');
+  if (!moving && s.method === 'finite') parts.push(`--method finite --bays ${s.bays}`);
+  let line = parts.join(' ');
+  if (s.history) {
+    line += `  ·  trackvib history ${model.join(' ')} --speed ${s.speed} --freq ${s.hf} --duration ${s.hT} --x0 ${s.hx0}`;
+    if (num(s.hp0) !== 0) line += ` --static ${s.hp0}`;
+  }
+  return line;
+}
+
+let historyPlot = null;
+function plotHistory(h) {
+  if (historyPlot) historyPlot.destroy();
+  historyPlot = null;
+  if (!h) return;
+  const width = Math.max(320, $('results').clientWidth - 10);
+  historyPlot = new uPlot({
+    width, height: 260, title: 'Loading-point displacement w(Vt, t) (m)',
+    scales: { x: { time: false } },
+    series: [{ label: 't (s)' }, { label: 'w (m)', stroke: '#6a1b9a', width: 1 }],
+    axes: [{ label: 'time (s)' }, { label: 'w (m)', size: 80, values: (u, v) => v.map((t) => (t == null ? '' : t.toExponential(1))) }],
+  }, [Array.from(h.t), Array.from(h.w)], $('plot-history'));
 }
 
 function markBad(param) {
   document.querySelectorAll('input.bad').forEach((el) => el.classList.remove('bad'));
-  const ids = { '--freqs': ['fmin', 'fmax', 'df'], '--at': ['at'], '--bays': ['bays'] }[param]
+  const ids = {
+    '--freqs': ['fmin', 'fmax', 'df'], '--at': ['at'], '--bays': ['bays'], '--speed': ['speed'],
+    '--freq': ['hf'], '--duration': ['hT'], '--x0': ['hx0'], force: ['hp0'],
+  }[param]
     || (param ? [`p-${param}`] : []);
   for (const id of ids) $(id)?.classList.add('bad');
 }
@@ -158,13 +205,19 @@ function compute() {
   let res, model;
   try {
     model = tv.checkModel({ preset: s.preset, ...s.set });
+    const moving = num(s.speed) !== 0 || s.speed === '';
     const t0 = performance.now();
-    res = tv.receptance(request(s));
+    res = moving ? tv.movingReceptance(movingRequest(s)) : tv.receptance(request(s));
+    const hist = s.history ? tv.history(historyRequest(s)) : null;
     const ms = performance.now() - t0;
     markBad(null);
-    last = { ...res, model, state: s };
+    last = { ...res, model, state: s, history: hist };
     plot(res, model.d);
-    status(`computed ${res.f.length} frequencies × ${res.at.length} positions in ${ms.toFixed(1)} ms`);
+    plotHistory(hist);
+    let msg = `computed ${res.f.length} frequencies × ${res.at.length} positions`;
+    if (moving) msg += ` at V = ${s.speed} m/s (Green's functions to ${res.fStop.toFixed(0)} Hz, estimated error ≤ ${(res.bandError * 100).toFixed(2)} %)`;
+    if (hist) msg += `; history of ${hist.t.length} steps (estimated error ≤ ${(hist.bandError * 100).toFixed(2)} % of max |w|)`;
+    status(`${msg} in ${ms.toFixed(1)} ms`);
     history.replaceState(null, '', `#${encodeURIComponent(JSON.stringify(s))}`);
   } catch (e) {
     // Keep everything the user typed; name and mark the offending input.
@@ -219,7 +272,8 @@ async function main() {
   }
   sel.addEventListener('change', () => { loadPreset(sel.value); compute(); });
   $('reset').addEventListener('click', () => { loadPreset(sel.value); compute(); });
-  for (const id of ['fmin', 'fmax', 'df', 'at', 'bays']) $(id).addEventListener('input', schedule);
+  for (const id of ['fmin', 'fmax', 'df', 'at', 'bays', 'speed', 'hf', 'hT', 'hx0', 'hp0']) $(id).addEventListener('input', schedule);
+  $('show-history').addEventListener('change', compute);
   $('method').addEventListener('change', () => { $('bays').disabled = $('method').value !== 'finite'; compute(); });
   $('csv').addEventListener('click', () => last && download('trackvib-receptance.csv', csv(last), 'text/csv'));
   $('json').addEventListener('click', () => {
@@ -241,7 +295,7 @@ async function main() {
     const url = `${location.origin}${location.pathname}#${encodeURIComponent(JSON.stringify(state()))}`;
     try { await navigator.clipboard.writeText(url); status('share link copied'); } catch { status(url); }
   });
-  window.addEventListener('resize', () => last && plot(last, last.model.d));
+  window.addEventListener('resize', () => last && (plot(last, last.model.d), plotHistory(last.history)));
   compute();
 }
 

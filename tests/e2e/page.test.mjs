@@ -73,3 +73,22 @@ test('a shared link restores the state', async () => {
   const n = await page.evaluate(() => window.trackvib.last.f.length);
   assert.equal(n, 401);
 });
+
+test('moving load: the pinned-pinned peak splits and the time history is drawn', async () => {
+  const state = { preset: 'mazilu2010', set: {}, fmin: '900', fmax: '1300', df: '1', at: '0.3', method: 'periodic', bays: '50',
+    speed: '80', history: true, hf: '1074', hT: '0.1', hx0: '0', hp0: '0' };
+  const { page, errors } = await open(`#${encodeURIComponent(JSON.stringify(state))}`);
+  const r = await page.evaluate(() => {
+    const l = window.trackvib.last;
+    const mag = Array.from(l.re[0]).map((re, i) => Math.hypot(re, l.im[0][i]));
+    const f = Array.from(l.f);
+    const peaks = f.filter((_, i) => i > 0 && i < f.length - 1 && mag[i] > mag[i - 1] && mag[i] > mag[i + 1]);
+    return { peaks, steps: l.history.t.length, status: document.getElementById('status').textContent };
+  });
+  console.log(`page at 80 m/s: mid-span peaks ${r.peaks.join(', ')} Hz; ${r.status}`);
+  assert.ok(r.peaks.some((p) => Math.abs(p - 1011) < 6) && r.peaks.some((p) => Math.abs(p - 1145) < 6));
+  assert.ok(r.steps > 100);
+  assert.equal(await page.locator('.uplot').count(), 3);
+  await page.screenshot({ path: `${root}target/e2e/moving.png`, fullPage: true });
+  assert.deepEqual(errors, []);
+});
