@@ -42,6 +42,9 @@ pub struct Window {
     pub f_pass: f64,
     /// Zero weight from here, Hz.
     pub f_stop: f64,
+    /// Complement of a lower window (f_pass, f_stop): weight × (1 − W_low), so that a low and
+    /// a high spectrum together carry exactly the weights of the wide one.
+    pub low_cut: Option<(f64, f64)>,
 }
 
 impl Window {
@@ -55,25 +58,34 @@ impl Window {
             df: 1.0 / (span + 0.5),
             f_pass,
             f_stop: 1.4 * f_pass,
+            low_cut: None,
         }
     }
 
     /// The same grid with a band narrowed by `factor` (for the error estimate).
     fn narrowed(&self, factor: f64) -> Self {
         Window {
-            df: self.df,
             f_pass: self.f_pass * factor,
             f_stop: self.f_stop * factor,
+            ..*self
+        }
+    }
+
+    fn taper(f: f64, f_pass: f64, f_stop: f64) -> f64 {
+        if f <= f_pass {
+            1.0
+        } else if f >= f_stop {
+            0.0
+        } else {
+            0.5 * (1.0 + (PI * (f - f_pass) / (f_stop - f_pass)).cos())
         }
     }
 
     fn weight(&self, f: f64) -> f64 {
-        if f <= self.f_pass {
-            1.0
-        } else if f >= self.f_stop {
-            0.0
-        } else {
-            0.5 * (1.0 + (PI * (f - self.f_pass) / (self.f_stop - self.f_pass)).cos())
+        let high = Self::taper(f, self.f_pass, self.f_stop);
+        match self.low_cut {
+            Some((a, b)) => high * (1.0 - Self::taper(f, a, b)),
+            None => high,
         }
     }
 
@@ -90,10 +102,18 @@ impl Window {
     }
 }
 
-/// The track solved on every line of a window's grid (plan once, evaluate many).
+/// One grid line: index k (f = k·df), ω, and the track solved there.
+struct Line {
+    k: usize,
+    om: f64,
+    q: Frequency,
+}
+
+/// The track solved on every line of a window's grid that has weight (plan once, evaluate
+/// many).
 pub struct Spectrum {
     pub window: Window,
-    lines: Vec<(f64, Frequency)>,
+    lines: Vec<Line>,
 }
 
 /// Most grid lines in one spectrum (memory bound: about 1 kB each).
@@ -109,9 +129,14 @@ impl Spectrum {
             ));
         }
         let lines = (0..n)
+            .filter(|&k| window.w(k) != 0.0)
             .map(|k| {
                 let f = k as f64 * window.df;
-                Ok((2.0 * PI * f, Frequency::new(p, f)?))
+                Ok(Line {
+                    k,
+                    om: 2.0 * PI * f,
+                    q: Frequency::new(p, f)?,
+                })
             })
             .collect::<Result<Vec<_>, Error>>()?;
         Ok(Spectrum { window, lines })
@@ -185,7 +210,8 @@ const BAND_BOUND: f64 = 4.0;
 pub struct MovingReceptance {
     /// `h[j][i]`: position j, frequency i, m/N.
     pub h: Vec<Vec<C64>>,
-    /// Estimated error of H_V from the band limit, relative to |H_V| (largest over the table).
+    /// Estimated error of H_V from the band limit and the time step, relative to |H_V|
+    /// (largest over the table).
     pub band_error: f64,
     /// Largest |g(x, x − Vt, t) − g(x, x, t)| over the last 10 % of the window, relative to its
     /// maximum (truncation of the time integral).
@@ -209,7 +235,7 @@ pub fn moving_receptance(
         .map(|&f| Frequency::new(p, f))
         .collect::<Result<_, _>>()?;
     let fmax = freqs.iter().cloned().fold(0.0, f64::max);
-    let duration = 0.5;
+    let duration = 0.3;
     let window = Window::for_load(fmax, v, p.d, duration);
     moving_receptance_in(p, v, freqs, at, window, duration, None, exact)
 }
@@ -260,33 +286,63 @@ fn moving_receptance_in(
         });
     }
     let spectrum = Spectrum::new(p, window)?;
-    let dt_max = dt_max.unwrap_or(1.0 / (2.0 * window.f_stop));
+    // Twice the Nyquist rate: the trapezoid sum of ∫ D e^{−iωt} then errs by O(dt²) at the
+    // kinks of D (the source crossing a sleeper), and the same sum over every other sample
+    // (still at the Nyquist rate) measures that error.
+    let dt_max = dt_max.unwrap_or(1.0 / (4.0 * window.f_stop));
     let steps = (duration / dt_max).ceil() as usize;
     let part = Partition::new(dt_max, v, p.d, steps);
     let steps = (duration / part.dt).ceil() as usize;
-    let narrow = window.narrowed(0.8);
+    let high = HighBand::new(p, &window, v)?;
     let (mut h, mut band_error, mut tail) = (Vec::new(), 0.0f64, 0.0f64);
     for (j, &x) in at.iter().enumerate() {
-        let mut both = difference(&spectrum, &[window, narrow], v, x, part, steps)?;
-        let d_narrow = both.pop().unwrap_or_default();
-        let d_full = both.pop().unwrap_or_default();
-        let peak = d_full.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        let last = d_full[steps * 9 / 10..]
+        let d_low = difference(&spectrum, &[window], v, x, part, steps)?
+            .pop()
+            .unwrap_or_default();
+        let peak = d_low.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let last = d_low[steps * 9 / 10..]
             .iter()
             .fold(0.0f64, |a, b| a.max(b.abs()));
         if peak > 0.0 {
             tail = tail.max(last / peak);
         }
+        let d_high = match &high {
+            Some(hb) => {
+                let mut both = difference(
+                    &hb.spectrum,
+                    &[hb.spectrum.window, hb.narrow],
+                    v,
+                    x,
+                    hb.part,
+                    hb.steps,
+                )?;
+                let n = both.pop().unwrap_or_default();
+                Some((both.pop().unwrap_or_default(), n, hb.part.dt))
+            }
+            None => None,
+        };
         let h0 = stationary(j)?;
         let mut row = Vec::with_capacity(freqs.len());
         for (i, &f) in freqs.iter().enumerate() {
-            let [a, b] = fourier2(&d_full, &d_narrow, part.dt, f);
-            let hv = h0[i] + a;
-            band_error = band_error.max(BAND_BOUND * (a - b).norm() / hv.norm());
+            let [a, a2] = fourier_dt2(&d_low, part.dt, f);
+            // Trapezoid errors fall ~4–5× when dt halves: a quarter of the change bounds them.
+            let dt_err = (a - a2).norm() / 4.0;
+            let (hi, err) = match &d_high {
+                Some((full, narrow, dt)) => {
+                    let [c, e] = fourier2(full, narrow, *dt, f);
+                    (c, (c - e).norm())
+                }
+                None => (C64::new(0.0, 0.0), f64::NAN),
+            };
+            let hv = h0[i] + a + hi;
+            band_error = band_error.max((BAND_BOUND * err + dt_err) / hv.norm());
             row.push(hv);
         }
         let fmax = freqs.iter().cloned().fold(0.0, f64::max);
         h.push(crate::receptance::finite_or_error(row, fmax)?);
+    }
+    if band_error.is_nan() {
+        band_error = f64::INFINITY;
     }
     Ok(MovingReceptance {
         h,
@@ -296,6 +352,84 @@ fn moving_receptance_in(
         dt: part.dt,
         duration,
     })
+}
+
+/// The high band of the moving receptance: lines from the main window's taper up to four
+/// times its stop frequency, on a coarse grid (10 Hz) and for early lags only (30 ms). The
+/// sharp early part of g(x, x − Vt, t) − g(x, x, t) — shear-wave fronts reflected by the pad
+/// dampers of the nearest sleepers — is all that needs those frequencies; it has died out
+/// long before the coarse grid's period (0.1 s). Low and high weights add up to the wide
+/// window exactly.
+struct HighBand {
+    spectrum: Spectrum,
+    narrow: Window,
+    part: Partition,
+    steps: usize,
+}
+
+impl HighBand {
+    const DF: f64 = 10.0;
+    const LAGS: f64 = 0.03;
+
+    fn new(p: &Params, low: &Window, v: f64) -> Result<Option<Self>, Error> {
+        // Highest stop frequency the rail transfer handles to full precision (|γ|d ≤ 15).
+        let mut f_stop = 4.0 * low.f_stop;
+        while f_stop > low.f_stop * 1.2 {
+            let om = C64::new(2.0 * PI * f_stop, 0.0);
+            let rail = crate::rail::Rail::new(p, om, 1.0);
+            let g = rail
+                .gamma2
+                .iter()
+                .map(|g| g.sqrt().re.abs())
+                .fold(0.0, f64::max);
+            if g * p.d <= 15.0 && f_stop <= crate::grid::F_MAX {
+                break;
+            }
+            f_stop *= 0.85;
+        }
+        if f_stop <= low.f_stop * 1.2 {
+            return Ok(None);
+        }
+        let window = Window {
+            df: Self::DF,
+            f_pass: 0.75 * f_stop,
+            f_stop,
+            low_cut: Some((low.f_pass, low.f_stop)),
+        };
+        let narrow = window.narrowed(0.8);
+        let spectrum = Spectrum::new(p, window)?;
+        let dt = 1.0 / (2.0 * f_stop);
+        let steps = (Self::LAGS / dt).ceil() as usize;
+        let part = Partition::new(dt, v, p.d, steps);
+        let steps = (Self::LAGS / part.dt).ceil() as usize;
+        Ok(Some(HighBand {
+            spectrum,
+            narrow,
+            part,
+            steps,
+        }))
+    }
+}
+
+/// ∫₀ D(t) e^{−iωt} dt by the trapezoid rule with step dt, and with step 2 dt (every other
+/// sample), in one pass.
+fn fourier_dt2(d: &[f64], dt: f64, f: f64) -> [C64; 2] {
+    let step = C64::from_polar(1.0, -2.0 * PI * f * dt);
+    let mut ph = C64::new(1.0, 0.0);
+    let (mut a1, mut a2) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    for (j, &v) in d.iter().enumerate() {
+        let c = if j == 0 { 0.5 } else { 1.0 };
+        let term = ph * v;
+        a1 += term * c;
+        if j % 2 == 0 {
+            a2 += term * c;
+        }
+        ph *= step;
+        if j % 256 == 255 {
+            ph = C64::from_polar(1.0, -2.0 * PI * f * dt * (j + 1) as f64);
+        }
+    }
+    [a1 * dt, a2 * (2.0 * dt)]
 }
 
 /// ∫₀ D(t) e^{−iωt} dt by the trapezoid rule, for two sampled functions at once.
@@ -331,22 +465,20 @@ fn difference(
     steps: usize,
 ) -> Result<Vec<Vec<f64>>, Error> {
     const BLOCK: usize = 256;
-    let d = s.lines.first().map_or(1.0, |l| l.1.d);
+    let d = s.lines.first().map_or(1.0, |l| l.q.d);
     let rows = part.per_bay.unwrap_or(steps).min(steps).max(1);
     let cycles = steps.div_ceil(rows);
     let (bay_x, r_x) = split(x, d);
     let ds = v * part.dt;
     let mut g: Vec<DMatrix<f64>> = wins.iter().map(|_| DMatrix::zeros(rows, cycles)).collect();
-    let lines: Vec<usize> = (0..s.lines.len())
-        .filter(|&k| s.window.w(k) != 0.0)
-        .collect();
+    let lines: Vec<&Line> = s.lines.iter().collect();
     for block in lines.chunks(BLOCK) {
         let n = block.len();
         // Real layout: A = [Re a | Im a] (rows × 2·3n), B = [Re b; −Im b], so Re(a b) = A B.
         let mut am = DMatrix::<f64>::zeros(rows, 6 * n);
         let mut bm = DMatrix::<f64>::zeros(6 * n, cycles);
-        for (kk, &k) in block.iter().enumerate() {
-            let (om, q) = (s.lines[k].0, &s.lines[k].1);
+        for (kk, line) in block.iter().enumerate() {
+            let (om, q) = (line.om, &line.q);
             let src = q.source(x)?;
             let a = src.left_amplitude();
             let hxx = src.u[(0, 0)];
@@ -401,11 +533,11 @@ fn difference(
         for (wi, win) in wins.iter().enumerate() {
             let weights: Vec<f64> = block
                 .iter()
-                .map(|&k| {
+                .map(|l| {
                     if wi == 0 {
-                        win.w(k)
+                        win.w(l.k)
                     } else {
-                        win.w(k) - wins[0].w(k)
+                        win.w(l.k) - wins[0].w(l.k)
                     }
                 })
                 .collect();
@@ -620,9 +752,7 @@ pub fn history(
     // Lines in blocks, state stored by line (structure of arrays) so the per-step update over
     // the lines of a block is a straight loop the compiler vectorises.
     const BLOCK: usize = 64;
-    let active: Vec<usize> = (0..spectrum.lines.len())
-        .filter(|&k| window.w(k) != 0.0)
-        .collect();
+    let active: Vec<&Line> = spectrum.lines.iter().collect();
     for block in active.chunks(BLOCK) {
         let nb = block.len();
         // Per distinct position i and line kk (index i·nb + kk): left row ρ and amplitude a.
@@ -641,8 +771,8 @@ pub fn history(
         let mut steps_m = Vec::with_capacity(nb);
         let (mut wf, mut wn, mut rot) =
             (vec![0.0; nb], vec![0.0; nb], vec![C64::new(0.0, 0.0); nb]);
-        for (kk, &k) in block.iter().enumerate() {
-            let (om, q) = (spectrum.lines[k].0, &spectrum.lines[k].1);
+        for (kk, line) in block.iter().enumerate() {
+            let (om, q, k) = (line.om, &line.q, line.k);
             wf[kk] = window.w(k);
             wn[kk] = narrow.w(k);
             rot[kk] = C64::from_polar(1.0, om * part.dt);
@@ -701,8 +831,8 @@ pub fn history(
                 prev_bay += 1;
             }
             if n % 512 == 0 {
-                for (kk, &k) in block.iter().enumerate() {
-                    let ph = C64::from_polar(1.0, spectrum.lines[k].0 * n as f64 * part.dt);
+                for (kk, line) in block.iter().enumerate() {
+                    let ph = C64::from_polar(1.0, line.om * n as f64 * part.dt);
                     (phr[kk], phi[kk]) = (ph.re, ph.im);
                 }
             }
@@ -834,11 +964,9 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
     let node = split(x, p.d).0 as f64 * p.d;
     let mut out = vec![vec![0.0; steps]; 6];
     let mut out2 = vec![0.0; steps];
-    for (k, (om, q)) in spectrum.lines.iter().enumerate() {
-        let (w, w2) = (window.w(k), narrow.w(k));
-        if w == 0.0 {
-            continue;
-        }
+    for line in &spectrum.lines {
+        let (om, q) = (line.om, &line.q);
+        let (w, w2) = (window.w(line.k), narrow.w(line.k));
         let src = q.source(xi)?;
         let hw = q.response(&src, x)[(0, 0)];
         let rail_at_node = q.response(&src, node);
@@ -878,4 +1006,22 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
         band_error: if peak > 0.0 { diff / peak } else { 0.0 },
         window,
     })
+}
+
+/// D(t) = g(x, x − Vt, t) − g(x, x, t) on the solver's time grid (for convergence studies).
+#[doc(hidden)]
+pub fn difference_samples(
+    p: &Params,
+    v: f64,
+    x: f64,
+    window: Window,
+    duration: f64,
+    dt_max: f64,
+) -> Result<(f64, Vec<f64>), Error> {
+    let spectrum = Spectrum::new(p, window)?;
+    let steps = (duration / dt_max).ceil() as usize;
+    let part = Partition::new(dt_max, v, p.d, steps);
+    let steps = (duration / part.dt).ceil() as usize;
+    let mut d = difference(&spectrum, &[window], v, x, part, steps)?;
+    Ok((part.dt, d.pop().unwrap_or_default()))
 }

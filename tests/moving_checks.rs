@@ -18,9 +18,12 @@ fn fe_hv(
     per_bay: usize,
     local_steps: &[usize],
 ) -> Vec<(C, f64)> {
+    // Long enough for the lightly damped pinned-pinned transient to die out (settled after
+    // t_settle, then 4 bays measured); the load runs in the middle of a 140-bay track.
     let nb = 140;
-    let x_start = 40.0 * p.d;
-    let t_end = 0.26;
+    let t_settle = 0.16 + 3.0 * p.d / v;
+    let t_end = t_settle + 4.0 * p.d / v;
+    let x_start = ((nb as f64 * p.d - v * t_end) / 2.0 / p.d).round() * p.d;
     let run = ind::fe_moving_harmonic(p, v, f, nb, ne, per_bay, x_start, t_end, 0.04);
     let om = 2.0 * std::f64::consts::PI * f;
     local_steps
@@ -29,7 +32,7 @@ fn fe_hv(
             let vals: Vec<C> = run
                 .iter()
                 .enumerate()
-                .filter(|(i, (t, _, _))| (i + 1) % per_bay == ls % per_bay && *t > 0.16)
+                .filter(|(i, (t, _, _))| (i + 1) % per_bay == ls % per_bay && *t > t_settle)
                 .map(|(_, (t, _, w))| w * C::from_polar(1.0, -om * t))
                 .collect();
             let mean = vals.iter().sum::<C>() / vals.len() as f64;
@@ -44,7 +47,7 @@ fn fe_hv(
 /// Richardson-extrapolated, against H_V of the Green's-function route, at mid-span and above
 /// a sleeper, for several speeds and frequencies including the pinned-pinned range. The two
 /// must agree within their own error estimates (GF: its reported band bound; FE: Richardson
-/// correction plus the bay-to-bay spread of the not fully settled run), and within 3 %.
+/// correction plus the bay-to-bay spread of the not fully settled run), and within 1 %.
 #[test]
 fn moving_receptance_matches_direct_time_stepping() {
     let p = Params::default();
@@ -79,7 +82,7 @@ fn moving_receptance_matches_direct_time_stepping() {
                 e_r <= bar,
                 "V={v} f={f} {name}: {e_r:e} outside the error bars {bar:e}"
             );
-            assert!(e_r < 3e-2, "V={v} f={f} {name}: methods differ by {e_r:e}");
+            assert!(e_r < 1e-2, "V={v} f={f} {name}: methods differ by {e_r:e}");
         }
     }
     println!("  worst difference: {worst:.1e}");
