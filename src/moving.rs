@@ -323,8 +323,9 @@ fn moving_receptance_in(
         };
         let h0 = stationary(j)?;
         let mut row = Vec::with_capacity(freqs.len());
+        let low = Transform::new(&d_low, part.dt, freqs);
         for (i, &f) in freqs.iter().enumerate() {
-            let [a, a2] = fourier_dt2(&d_low, part.dt, f);
+            let [a, a2] = low.at(i, &d_low, part.dt, f);
             // Trapezoid errors fall ~4–5× when dt halves: a quarter of the change bounds them.
             let dt_err = (a - a2).norm() / 4.0;
             let (hi, err) = match &d_high {
@@ -411,6 +412,95 @@ impl HighBand {
     }
 }
 
+/// ∫₀ D(t) e^{−iωt} dt on a frequency list: on a uniform grid f_i = f0 + i·df by the chirp-z
+/// transform (Bluestein: three FFTs instead of one sum per frequency), else directly.
+/// Both the trapezoid sum with step dt and the one over every other sample (step 2 dt).
+enum Transform {
+    Grid(Vec<[C64; 2]>),
+    Direct,
+}
+
+impl Transform {
+    fn new(d: &[f64], dt: f64, freqs: &[f64]) -> Self {
+        let m = freqs.len();
+        if m < 64 {
+            return Transform::Direct;
+        }
+        let df = (freqs[m - 1] - freqs[0]) / (m - 1) as f64;
+        let uniform = df > 0.0
+            && freqs.iter().enumerate().all(|(i, f)| {
+                (f - (freqs[0] + i as f64 * df)).abs() <= 1e-9 * freqs[m - 1].max(1.0)
+            });
+        if !uniform {
+            return Transform::Direct;
+        }
+        let weights = |j: usize, even_only: bool| -> f64 {
+            if even_only && j % 2 == 1 {
+                0.0
+            } else {
+                let c = if j == 0 { 0.5 } else { 1.0 };
+                c * if even_only { 2.0 * dt } else { dt }
+            }
+        };
+        let full: Vec<f64> = d
+            .iter()
+            .enumerate()
+            .map(|(j, v)| v * weights(j, false))
+            .collect();
+        let even: Vec<f64> = d
+            .iter()
+            .enumerate()
+            .map(|(j, v)| v * weights(j, true))
+            .collect();
+        let a = czt(&full, 2.0 * PI * freqs[0] * dt, 2.0 * PI * df * dt, m);
+        let b = czt(&even, 2.0 * PI * freqs[0] * dt, 2.0 * PI * df * dt, m);
+        Transform::Grid(a.into_iter().zip(b).map(|(x, y)| [x, y]).collect())
+    }
+
+    fn at(&self, i: usize, d: &[f64], dt: f64, f: f64) -> [C64; 2] {
+        match self {
+            Transform::Grid(v) => v[i],
+            Transform::Direct => fourier_dt2(d, dt, f),
+        }
+    }
+}
+
+/// X_i = Σ_j y_j e^{−i(θ0 + iφ) j}, i < m (chirp-z, Bluestein's algorithm with rustfft).
+fn czt(y: &[f64], theta0: f64, phi: f64, m: usize) -> Vec<C64> {
+    let n = y.len();
+    let len = (n + m - 1).next_power_of_two();
+    let chirp = |k: f64| C64::from_polar(1.0, -0.5 * phi * k * k);
+    let mut a: Vec<C64> = (0..len)
+        .map(|j| {
+            if j < n {
+                C64::from_polar(y[j], -theta0 * j as f64) * chirp(j as f64)
+            } else {
+                C64::new(0.0, 0.0)
+            }
+        })
+        .collect();
+    let mut b = vec![C64::new(0.0, 0.0); len];
+    for k in 0..m.max(n) {
+        let c = chirp(k as f64).conj();
+        if k < m {
+            b[k] = c;
+        }
+        if k > 0 && k < n {
+            b[len - k] = c;
+        }
+    }
+    let mut planner = rustfft::FftPlanner::<f64>::new();
+    let fwd = planner.plan_fft_forward(len);
+    let inv = planner.plan_fft_inverse(len);
+    fwd.process(&mut a);
+    fwd.process(&mut b);
+    for (x, y) in a.iter_mut().zip(&b) {
+        *x *= y / len as f64;
+    }
+    inv.process(&mut a);
+    (0..m).map(|i| a[i] * chirp(i as f64)).collect()
+}
+
 /// ∫₀ D(t) e^{−iωt} dt by the trapezoid rule with step dt, and with step 2 dt (every other
 /// sample), in one pass.
 fn fourier_dt2(d: &[f64], dt: f64, f: f64) -> [C64; 2] {
@@ -490,7 +580,14 @@ fn difference(
             let mut tr = first_row(&q.rail.transfer(r_x));
             let mut cur_bay = bay_x;
             let mut local = r_x;
+            let rot = C64::from_polar(1.0, om * part.dt);
+            let mut ph = C64::new(1.0, 0.0);
             for i in 0..rows {
+                if i % 128 == 0 {
+                    ph = C64::from_polar(1.0, om * i as f64 * part.dt);
+                } else {
+                    ph *= rot;
+                }
                 if i > 0 {
                     local -= ds;
                     if local < -1e-12 * d {
@@ -507,7 +604,6 @@ fn difference(
                 if cur_bay < bay_x {
                     row = mul_row(row, step);
                 }
-                let ph = C64::from_polar(1.0, om * i as f64 * part.dt);
                 let vals = [row[0] * ph, row[1] * ph, ph];
                 for c in 0..3 {
                     am[(i, 3 * kk + c)] = vals[c].re;
