@@ -228,20 +228,14 @@ pub fn moving_receptance(
     freqs: &[f64],
     at: &[f64],
 ) -> Result<MovingReceptance, Error> {
-    p.validate()?;
-    check_speed(v)?;
-    let exact: Vec<Frequency> = freqs
-        .iter()
-        .map(|&f| Frequency::new(p, f))
-        .collect::<Result<_, _>>()?;
     let fmax = freqs.iter().cloned().fold(0.0, f64::max);
     let duration = 0.3;
     let window = Window::for_load(fmax, v, p.d, duration);
-    moving_receptance_in(p, v, freqs, at, window, duration, None, exact)
+    moving_receptance_with(p, v, freqs, at, window, duration, None)
 }
 
-/// As [`moving_receptance`] with a given window and time-integral length (convergence
-/// studies); `exact` are the solved frequencies of `freqs`.
+/// As [`moving_receptance`] with a given window, time-integral length and largest time step
+/// (convergence studies).
 pub fn moving_receptance_with(
     p: &Params,
     v: f64,
@@ -257,20 +251,6 @@ pub fn moving_receptance_with(
         .iter()
         .map(|&f| Frequency::new(p, f))
         .collect::<Result<_, _>>()?;
-    moving_receptance_in(p, v, freqs, at, window, duration, dt_max, exact)
-}
-
-#[allow(clippy::too_many_arguments)]
-fn moving_receptance_in(
-    p: &Params,
-    v: f64,
-    freqs: &[f64],
-    at: &[f64],
-    window: Window,
-    duration: f64,
-    dt_max: Option<f64>,
-    exact: Vec<Frequency>,
-) -> Result<MovingReceptance, Error> {
     let stationary = |j: usize| -> Result<Vec<C64>, Error> {
         exact.iter().map(|q| q.driving_point(at[j])).collect()
     };
@@ -1102,22 +1082,4 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
         band_error: if peak > 0.0 { diff / peak } else { 0.0 },
         window,
     })
-}
-
-/// D(t) = g(x, x − Vt, t) − g(x, x, t) on the solver's time grid (for convergence studies).
-#[doc(hidden)]
-pub fn difference_samples(
-    p: &Params,
-    v: f64,
-    x: f64,
-    window: Window,
-    duration: f64,
-    dt_max: f64,
-) -> Result<(f64, Vec<f64>), Error> {
-    let spectrum = Spectrum::new(p, window)?;
-    let steps = (duration / dt_max).ceil() as usize;
-    let part = Partition::new(dt_max, v, p.d, steps);
-    let steps = (duration / part.dt).ceil() as usize;
-    let mut d = difference(&spectrum, &[window], v, x, part, steps)?;
-    Ok((part.dt, d.pop().unwrap_or_default()))
 }
