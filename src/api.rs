@@ -248,3 +248,24 @@ impl GreenRequest {
         crate::moving::green(&p, self.at, self.source, self.duration, self.band)
     }
 }
+
+/// A Green's-matrix request (paper §2): load at `speed` starting at `x0`, lags to `duration`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GreensMatrixRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub speed: f64,
+    #[serde(default)]
+    pub x0: f64,
+    pub duration: f64,
+    /// Frequency band to resolve, Hz.
+    pub band: f64,
+}
+
+impl GreensMatrixRequest {
+    pub fn run(&self) -> Result<crate::moving::GreensMatrix, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::moving::greens_matrix(&p, self.speed, self.x0, self.duration, self.band)
+    }
+}

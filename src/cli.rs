@@ -118,6 +118,29 @@ enum Command {
         #[arg(long, value_name = "F", default_value_t = 2000.0)]
         band: f64,
     },
+    /// The Green's matrix of the track (paper §2) as CSV: one row per receiver position of one
+    /// bay, x_m then g(x, x − V t, t) in m/(N s) at t = 0, dt, … (dt in the header)
+    Matrix {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Load speed V in m/s (> 0)
+        #[arg(long, value_name = "V")]
+        speed: f64,
+        /// Start position of the load in m from a sleeper
+        #[arg(
+            long,
+            value_name = "X",
+            default_value_t = 0.0,
+            allow_hyphen_values = true
+        )]
+        x0: f64,
+        /// Longest lag in s
+        #[arg(long, value_name = "T")]
+        duration: f64,
+        /// Frequency band to resolve in Hz
+        #[arg(long, value_name = "F", default_value_t = 2000.0)]
+        band: f64,
+    },
     /// Print the parameter table (name, value, unit, allowed range, description)
     Params {
         #[command(flatten)]
@@ -276,6 +299,35 @@ fn run(cli: Cli) -> Result<String, Error> {
                 out.push_str(&format!("{},{:e}", g.t[i], g.w[i]));
                 for s in &g.support {
                     out.push_str(&format!(",{:e}", s[i]));
+                }
+                out.push('\n');
+            }
+        }
+        Command::Matrix {
+            model,
+            speed,
+            x0,
+            duration,
+            band,
+        } => {
+            let p = load_model(&model)?;
+            let req = api::GreensMatrixRequest {
+                model: Some(p.to_json()),
+                speed,
+                x0,
+                duration,
+                band,
+            };
+            let m = req.run()?;
+            out.push_str("x_m/t_s");
+            for j in 0..m.g.first().map_or(0, |r| r.len()) {
+                out.push_str(&format!(",{}", j as f64 * m.dt));
+            }
+            out.push('\n');
+            for (x, row) in m.x.iter().zip(&m.g) {
+                out.push_str(&format!("{x}"));
+                for v in row {
+                    out.push_str(&format!(",{v:e}"));
                 }
                 out.push('\n');
             }

@@ -534,6 +534,19 @@ fn difference(
     part: Partition,
     steps: usize,
 ) -> Result<Vec<Vec<f64>>, Error> {
+    along_path(s, wins, v, x, part, steps, true)
+}
+
+/// g(x, x − V t_j, t_j) (minus g(x, x, t_j) if `subtract`), j < steps, per window.
+fn along_path(
+    s: &Spectrum,
+    wins: &[Window],
+    v: f64,
+    x: f64,
+    part: Partition,
+    steps: usize,
+    subtract: bool,
+) -> Result<Vec<Vec<f64>>, Error> {
     const BLOCK: usize = 256;
     let d = s.lines.first().map_or(1.0, |l| l.q.d);
     let rows = part.per_bay.unwrap_or(steps).min(steps).max(1);
@@ -551,7 +564,11 @@ fn difference(
             let (om, q) = (line.om, &line.q);
             let src = q.source(x)?;
             let a = src.left_amplitude();
-            let hxx = src.u[(0, 0)];
+            let hxx = if subtract {
+                src.u[(0, 0)]
+            } else {
+                C64::new(0.0, 0.0)
+            };
             let step = q.left_step();
             // Rows: source i steps behind x. Only the first row of the rail transfer T(r) is
             // needed; it follows r → r − ds by row(T(r − ds)) = row(T(r)) · T(−ds).
@@ -1082,4 +1099,101 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
         band_error: if peak > 0.0 { diff / peak } else { 0.0 },
         window,
     })
+}
+
+/// The Green's matrix of the track (paper §2): g^w(x_i, x_i − V t_j, t_j) for the receivers
+/// x_i = x0 + i·V·dt of one sleeper bay (the partition repeats every bay) and lags t_j = j·dt:
+/// the loading point's response to the unit impulses the moving load gave t_j earlier.
+/// Band-limited like every sampled g (see [`History`] for the lag-0 correction it needs in a
+/// convolution).
+#[derive(Clone, Debug)]
+pub struct GreensMatrix {
+    pub dt: f64,
+    /// Receiver positions (one bay), m.
+    pub x: Vec<f64>,
+    /// `g[i][j]`, m/(N s).
+    pub g: Vec<Vec<f64>>,
+    pub window: Window,
+}
+
+/// Most entries of an exported Green's matrix.
+pub const MAX_MATRIX: usize = 4_000_000;
+
+/// The Green's matrix for a load at speed V > 0 starting at x0, lags up to `duration`,
+/// resolving `f_band` Hz.
+pub fn greens_matrix(
+    p: &Params,
+    v: f64,
+    x0: f64,
+    duration: f64,
+    f_band: f64,
+) -> Result<GreensMatrix, Error> {
+    p.validate()?;
+    check_speed(v)?;
+    if v == 0.0 {
+        return Err(Error::param("--speed", "the Green's matrix needs a moving load (V > 0); for a standing load use the Green's function"));
+    }
+    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
+        return Err(Error::param(
+            "--duration",
+            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
+        ));
+    }
+    if !(f_band.is_finite() && f_band > 0.0 && f_band <= 10_000.0) {
+        return Err(Error::param(
+            "--freq",
+            format!("band {f_band} Hz must be in (0, 10000] Hz"),
+        ));
+    }
+    crate::api::check_positions(&[x0], "--x0")?;
+    let window = Window::for_load(f_band, v, p.d, duration);
+    let spectrum = Spectrum::new(p, window)?;
+    let dt_max = 1.0 / (2.0 * window.f_stop);
+    let est = (duration / dt_max).ceil() as usize;
+    let part = Partition::new(dt_max, v, p.d, est);
+    let steps = (duration / part.dt).floor() as usize + 1;
+    let receivers = part.per_bay.unwrap_or(steps).min(steps);
+    if receivers * steps > MAX_MATRIX {
+        return Err(Error::param("--duration", format!("the matrix would have {} entries, more than {MAX_MATRIX}; shorten the duration or raise the speed", receivers * steps)));
+    }
+    let mut g = Vec::with_capacity(receivers);
+    let mut x = Vec::with_capacity(receivers);
+    for i in 0..receivers {
+        let xi = x0 + i as f64 * v * part.dt;
+        g.push(
+            along_path(&spectrum, &[window], v, xi, part, steps, false)?
+                .pop()
+                .unwrap_or_default(),
+        );
+        x.push(xi);
+    }
+    Ok(GreensMatrix {
+        dt: part.dt,
+        x,
+        g,
+        window,
+    })
+}
+
+/// g^w(x, ξ, t) at the given times for the sampled spectrum of `window` (direct sum, one
+/// point solve per line): a reference for the faster paths.
+pub fn green_at(
+    p: &Params,
+    x: f64,
+    xi: f64,
+    times: &[f64],
+    window: Window,
+) -> Result<Vec<f64>, Error> {
+    p.validate()?;
+    crate::api::check_positions(&[x, xi], "--at")?;
+    let spectrum = Spectrum::new(p, window)?;
+    let mut out = vec![0.0; times.len()];
+    for line in &spectrum.lines {
+        let h = line.q.receptance(x, xi)?;
+        let w = window.w(line.k);
+        for (o, &t) in out.iter_mut().zip(times) {
+            *o += w * (h * C64::from_polar(1.0, line.om * t)).re;
+        }
+    }
+    Ok(out)
 }

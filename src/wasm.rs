@@ -3,7 +3,8 @@
 //! (which names the parameter). Nothing here computes: it converts and calls `api`.
 
 use crate::api::{
-    GreenRequest, HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult,
+    GreenRequest, GreensMatrixRequest, HistoryRequest, MovingRequest, ReceptanceRequest,
+    ReceptanceResult,
 };
 use crate::error::Error;
 use crate::params::{Params, PARAMS, PRESETS};
@@ -96,6 +97,20 @@ pub fn green(request: JsValue) -> Result<JsValue, JsError> {
     set(&obj, "support", &arrays(&g.support).into())?;
     set(&obj, "bandError", &g.band_error.into())?;
     set(&obj, "fStop", &g.window.f_stop.into())?;
+    Ok(obj.into())
+}
+
+/// `greensMatrix({model, speed, x0?, duration, band})` → `{dt, x: Float64Array (receivers of
+/// one bay), g: [Float64Array per receiver, lags 0, dt, …]}` (paper §2).
+#[wasm_bindgen(js_name = greensMatrix)]
+pub fn greens_matrix(request: JsValue) -> Result<JsValue, JsError> {
+    let req: GreensMatrixRequest = from_js(request, "request")?;
+    let m = req.run().map_err(js_err)?;
+    let obj = Object::new();
+    set(&obj, "dt", &m.dt.into())?;
+    set(&obj, "x", &Float64Array::from(m.x.as_slice()).into())?;
+    set(&obj, "g", &arrays(&m.g).into())?;
+    set(&obj, "fStop", &m.window.f_stop.into())?;
     Ok(obj.into())
 }
 

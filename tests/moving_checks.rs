@@ -335,3 +335,25 @@ fn green_function_is_causal_and_integrates_to_the_static_deflection() {
     assert!(rel < 1e-3, "{rel}");
     assert!(early < 1e-2 * peak);
 }
+
+/// The Green's matrix (built by the Floquet-row matrix product along the load path, with
+/// rail transfers by recurrence) against the same sampled Green's function evaluated point by
+/// point for each source position (one point solve per line and source): two code paths of
+/// the same transform must agree to round-off.
+#[test]
+fn greens_matrix_rows_are_the_greens_function_along_the_load_path() {
+    let p = Params::default();
+    let (v, x0) = (80.0, 0.1);
+    let m = moving::greens_matrix(&p, v, x0, 0.02, 1000.0).unwrap();
+    let mut worst: f64 = 0.0;
+    for i in [0usize, m.x.len() / 2] {
+        let peak = m.g[i].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        for j in [0usize, 1, 7, 40, 90, 104] {
+            let t = j as f64 * m.dt;
+            let g = moving::green_at(&p, m.x[i], m.x[i] - v * t, &[t], m.window).unwrap()[0];
+            worst = worst.max((g - m.g[i][j]).abs() / peak);
+        }
+    }
+    println!("Green's matrix vs point-by-point Green's function: {worst:.1e} of the row peak");
+    assert!(worst < 1e-9, "{worst}");
+}

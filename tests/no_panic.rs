@@ -127,6 +127,16 @@ proptest! {
             Some((sdt, values)) => trackvib::api::ForceSpec::Samples { dt: sdt, values },
             None => trackvib::api::ForceSpec::Harmonic { freq, amplitude: 1.0, static_: 0.5, phase: 0.0 },
         };
+        let g = trackvib::api::GreenRequest { model: model.clone(), at: x0, source: fmin * 0.01, duration: duration.min(0.02), band: freq.max(1.0) };
+        match g.run() {
+            Ok(g) => prop_assert!(g.w.iter().chain(g.support.iter().flatten()).all(|v| v.is_finite())),
+            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
+        }
+        let m = trackvib::api::GreensMatrixRequest { model: model.clone(), speed, x0, duration: duration.min(0.005), band: freq.max(1.0) };
+        match m.run() {
+            Ok(m) => prop_assert!(m.g.iter().flatten().all(|v| v.is_finite())),
+            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
+        }
         let req = trackvib::api::HistoryRequest { model, speed: speed.min(100.0), force, duration, x0, dt };
         match req.run() {
             Ok(h) => prop_assert!(h.w.iter().all(|v| v.is_finite()) && h.band_error.is_finite(), "non-finite history for {req:?}"),
