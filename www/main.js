@@ -276,6 +276,13 @@ async function main() {
   $('show-history').addEventListener('change', compute);
   $('method').addEventListener('change', () => { $('bays').disabled = $('method').value !== 'finite'; compute(); });
   $('csv').addEventListener('click', () => last && download('trackvib-receptance.csv', csv(last), 'text/csv'));
+  $('hcsv').addEventListener('click', () => {
+    const h = last && last.history;
+    if (!h) { status('tick "loading-point time history" first', true); return; }
+    const lines = ['t_s,x_m,w_m'];
+    for (let i = 0; i < h.t.length; i++) lines.push(`${h.t[i]},${h.x[i]},${h.w[i].toExponential()}`);
+    download('trackvib-history.csv', lines.join('\n') + '\n', 'text/csv');
+  });
   $('json').addEventListener('click', () => {
     try {
       const m = tv.checkModel({ preset: $('preset').value, ...overrides() });
