@@ -789,9 +789,9 @@ pub fn history(
     let window = Window::for_load(force.band(), v, p.d, duration);
     let spectrum = Spectrum::new(p, window)?;
     let narrow = window.narrowed(0.8);
-    // Fine enough for the window's band and for 12 samples per period of the force.
+    // Fine enough for the window's band and for 10 samples per period of the force.
     let dt_max = (1.0 / (2.0 * window.f_stop))
-        .min(1.0 / (12.0 * force.band().max(1.0)))
+        .min(1.0 / (10.0 * force.band().max(1.0)))
         .min(dt.unwrap_or(f64::INFINITY));
     let est = (duration / dt_max).ceil() as usize;
     if est > 2_000_000 {
