@@ -269,3 +269,56 @@ impl GreensMatrixRequest {
         crate::moving::greens_matrix(&p, self.speed, self.x0, self.duration, self.band)
     }
 }
+
+/// The support alone over a frequency grid: its dynamic stiffness on (w, θ) and the
+/// responses of its own dofs per unit rail motion.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SupportRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub fmin: f64,
+    pub fmax: f64,
+    pub df: f64,
+}
+
+/// `k[c][i]`: K_ww (c = 0) and K_θθ (c = 1) at frequency i (N/m, N m/rad; K is diagonal);
+/// `per_w[dof][i]`, `per_theta[dof][i]`: support dof (x, z, α, u, v) per unit w / per unit θ.
+#[derive(Clone, Debug)]
+pub struct SupportResult {
+    pub f: Vec<f64>,
+    pub k: [Vec<num_complex::Complex64>; 2],
+    pub per_w: Vec<Vec<num_complex::Complex64>>,
+    pub per_theta: Vec<Vec<num_complex::Complex64>>,
+}
+
+impl SupportRequest {
+    pub fn run(&self) -> Result<SupportResult, Error> {
+        let p = model(self.model.as_ref())?;
+        let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
+        let mut r = SupportResult {
+            f: f.clone(),
+            k: [Vec::new(), Vec::new()],
+            per_w: vec![Vec::new(); 5],
+            per_theta: vec![Vec::new(); 5],
+        };
+        for &fi in &f {
+            let om = num_complex::Complex64::new(2.0 * std::f64::consts::PI * fi, 0.0);
+            let s = crate::support::Support::new(&p, om, if fi > 0.0 { 1.0 } else { 0.0 })?;
+            r.k[0].push(s.k[(0, 0)]);
+            r.k[1].push(s.k[(1, 1)]);
+            for d in 0..5 {
+                r.per_w[d].push(s.responses[(d, 0)]);
+                r.per_theta[d].push(s.responses[(d, 1)]);
+            }
+        }
+        let all = r.k.iter().chain(&r.per_w).chain(&r.per_theta).flatten();
+        if !all.clone().all(|v| v.is_finite()) {
+            return Err(Error::param(
+                "model",
+                "support response is unbounded (an undamped support resonance on the grid?)",
+            ));
+        }
+        Ok(r)
+    }
+}

@@ -141,6 +141,15 @@ enum Command {
         #[arg(long, value_name = "F", default_value_t = 2000.0)]
         band: f64,
     },
+    /// The support alone as CSV: dynamic stiffness K_ww (N/m) and K_tt (N m/rad), then the
+    /// sleeper/ballast dofs x, z, alpha, u, v per unit rail displacement w (re, im)
+    Support {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+        #[arg(long, value_name = "FMIN:FMAX:DF")]
+        freqs: String,
+    },
     /// Print the parameter table (name, value, unit, allowed range, description)
     Params {
         #[command(flatten)]
@@ -328,6 +337,32 @@ fn run(cli: Cli) -> Result<String, Error> {
                 out.push_str(&format!("{x}"));
                 for v in row {
                     out.push_str(&format!(",{v:e}"));
+                }
+                out.push('\n');
+            }
+        }
+        Command::Support { model, freqs } => {
+            let p = load_model(&model)?;
+            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+            let r = api::SupportRequest {
+                model: Some(p.to_json()),
+                fmin,
+                fmax,
+                df,
+            }
+            .run()?;
+            out.push_str("f_hz,re_kww,im_kww,re_ktt,im_ktt");
+            for d in crate::support::SUPPORT_DOFS {
+                out.push_str(&format!(",re_{d}_per_w,im_{d}_per_w"));
+            }
+            out.push('\n');
+            for i in 0..r.f.len() {
+                out.push_str(&format!("{}", r.f[i]));
+                for v in [r.k[0][i], r.k[1][i]]
+                    .iter()
+                    .chain(r.per_w.iter().map(|c| &c[i]))
+                {
+                    out.push_str(&format!(",{:e},{:e}", v.re, v.im));
                 }
                 out.push('\n');
             }

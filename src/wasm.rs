@@ -4,7 +4,7 @@
 
 use crate::api::{
     GreenRequest, GreensMatrixRequest, HistoryRequest, MovingRequest, ReceptanceRequest,
-    ReceptanceResult,
+    ReceptanceResult, SupportRequest,
 };
 use crate::error::Error;
 use crate::params::{Params, PARAMS, PRESETS};
@@ -111,6 +111,37 @@ pub fn greens_matrix(request: JsValue) -> Result<JsValue, JsError> {
     set(&obj, "x", &Float64Array::from(m.x.as_slice()).into())?;
     set(&obj, "g", &arrays(&m.g).into())?;
     set(&obj, "fStop", &m.window.f_stop.into())?;
+    Ok(obj.into())
+}
+
+/// `supportResponses({model, fmin, fmax, df})` → `{f, kRe: [K_ww, K_θθ], kIm, perWRe:
+/// [x, z, alpha, u, v], perWIm, perThetaRe, perThetaIm}` (Float64Arrays).
+#[wasm_bindgen(js_name = supportResponses)]
+pub fn support_responses(request: JsValue) -> Result<JsValue, JsError> {
+    let req: SupportRequest = from_js(request, "request")?;
+    let r = req.run().map_err(js_err)?;
+    let split = |rows: &[Vec<num_complex::Complex64>]| -> (Array, Array) {
+        let re: Vec<Vec<f64>> = rows
+            .iter()
+            .map(|c| c.iter().map(|v| v.re).collect())
+            .collect();
+        let im: Vec<Vec<f64>> = rows
+            .iter()
+            .map(|c| c.iter().map(|v| v.im).collect())
+            .collect();
+        (arrays(&re), arrays(&im))
+    };
+    let obj = Object::new();
+    set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
+    for (name, rows) in [
+        ("k", &r.k[..]),
+        ("perW", &r.per_w[..]),
+        ("perTheta", &r.per_theta[..]),
+    ] {
+        let (re, im) = split(rows);
+        set(&obj, &format!("{name}Re"), &re.into())?;
+        set(&obj, &format!("{name}Im"), &im.into())?;
+    }
     Ok(obj.into())
 }
 

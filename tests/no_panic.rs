@@ -67,6 +67,11 @@ proptest! {
         source in prop::option::of(prop_oneof![-3.0f64..3.0, num()]),
     ) {
         let fmax = fmin + steps as f64 * df;
+        let sup = trackvib::api::SupportRequest { model: model.clone(), fmin, fmax, df };
+        match sup.run() {
+            Ok(r) => prop_assert!(r.k.iter().flatten().all(|v| v.is_finite())),
+            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
+        }
         let req = ReceptanceRequest {
             model, fmin, fmax, df, at,
             method: method.map(String::from), bays, source,
