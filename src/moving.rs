@@ -143,6 +143,26 @@ impl Spectrum {
     }
 }
 
+fn check_duration(duration: f64) -> Result<(), Error> {
+    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
+        return Err(Error::param(
+            "--duration",
+            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
+        ));
+    }
+    Ok(())
+}
+
+fn check_band(f_band: f64) -> Result<(), Error> {
+    if !(f_band.is_finite() && f_band > 0.0 && f_band <= 10_000.0) {
+        return Err(Error::param(
+            "--band",
+            format!("{f_band} Hz must be in (0, 10000] Hz"),
+        ));
+    }
+    Ok(())
+}
+
 fn check_speed(v: f64) -> Result<(), Error> {
     if !(v.is_finite() && (0.0..=V_MAX).contains(&v)) {
         return Err(Error::param(
@@ -766,12 +786,7 @@ pub fn history(
     p.validate()?;
     check_speed(v)?;
     force.check()?;
-    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(Error::param(
-            "--duration",
-            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
-        ));
-    }
+    check_duration(duration)?;
     if !x0.is_finite() || x0.abs() > crate::api::MAX_ABS_POSITION {
         return Err(Error::param(
             "--x0",
@@ -1036,18 +1051,8 @@ pub struct Green {
 /// g(x, ξ, t) on t = 0, dt, … up to `duration`, band-limited to `f_band` Hz (+ margin).
 pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<Green, Error> {
     p.validate()?;
-    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(Error::param(
-            "--duration",
-            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
-        ));
-    }
-    if !(f_band.is_finite() && f_band > 0.0 && f_band <= 10_000.0) {
-        return Err(Error::param(
-            "--freq",
-            format!("band {f_band} Hz must be in (0, 10000] Hz"),
-        ));
-    }
+    check_duration(duration)?;
+    check_band(f_band)?;
     crate::api::check_positions(&[x, xi], "--at")?;
     let window = Window::for_load(f_band, 0.0, p.d, duration);
     let narrow = window.narrowed(0.8);
@@ -1133,18 +1138,8 @@ pub fn greens_matrix(
     if v == 0.0 {
         return Err(Error::param("--speed", "the Green's matrix needs a moving load (V > 0); for a standing load use the Green's function"));
     }
-    if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(Error::param(
-            "--duration",
-            format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
-        ));
-    }
-    if !(f_band.is_finite() && f_band > 0.0 && f_band <= 10_000.0) {
-        return Err(Error::param(
-            "--freq",
-            format!("band {f_band} Hz must be in (0, 10000] Hz"),
-        ));
-    }
+    check_duration(duration)?;
+    check_band(f_band)?;
     crate::api::check_positions(&[x0], "--x0")?;
     let window = Window::for_load(f_band, v, p.d, duration);
     let spectrum = Spectrum::new(p, window)?;
