@@ -135,7 +135,7 @@ pub struct MovingResult {
     pub table: ReceptanceResult,
     pub band_error: f64,
     pub tail: f64,
-    pub window: crate::moving::Window,
+    pub window: crate::green::Window,
 }
 
 impl MovingRequest {
@@ -243,9 +243,9 @@ pub struct GreenRequest {
 }
 
 impl GreenRequest {
-    pub fn run(&self) -> Result<crate::moving::Green, Error> {
+    pub fn run(&self) -> Result<crate::green::Green, Error> {
         let p = model(self.model.as_ref())?;
-        crate::moving::green(&p, self.at, self.source, self.duration, self.band)
+        crate::green::green(&p, self.at, self.source, self.duration, self.band)
     }
 }
 

@@ -4,7 +4,8 @@
 //!
 //! Modules follow the physics: [`rail`] (Timoshenko beam transfer matrix), [`support`]
 //! (5-dof support, eq. 2.3–2.4), [`periodic`] (exact infinite periodic track, Floquet waves),
-//! [`finite`] (the paper's truncated N-bay track), [`receptance`] (tables over frequency and
+//! [`finite`] (the paper's truncated N-bay track), [`green`] (time-domain Green's functions),
+//! [`moving`] (moving loads: H_V, histories, the Green's matrix), [`receptance`] (tables over frequency and
 //! position). The CLI ([`cli`]) and the wasm API (`wasm`) are thin layers on top.
 //!
 //! Conventions (design.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
@@ -15,6 +16,7 @@ pub mod api;
 pub mod cli;
 pub mod error;
 pub mod finite;
+pub mod green;
 pub mod grid;
 pub mod moving;
 pub mod params;

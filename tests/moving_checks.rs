@@ -290,7 +290,7 @@ fn speed_matters_at_pinned_pinned_not_at_480_hz() {
 fn green_function_is_causal_and_integrates_to_the_static_deflection() {
     let p = Params::default();
     let (x, xi) = (1.5, 0.3);
-    let g = moving::green(&p, x, xi, 0.6, 2000.0).unwrap();
+    let g = trackvib::green::green(&p, x, xi, 0.6, 2000.0).unwrap();
     let dt = g.t[1];
     let integral: f64 =
         g.w.iter()
@@ -314,7 +314,7 @@ fn green_function_is_causal_and_integrates_to_the_static_deflection() {
     let stat = w[load + 4][0].re;
     let rel = (integral - stat).abs() / stat;
     // Causality, 10 bays away (the band limit smears a front over ~1/f_stop).
-    let far = moving::green(&p, 6.3, xi, 0.05, 2000.0).unwrap();
+    let far = trackvib::green::green(&p, 6.3, xi, 0.05, 2000.0).unwrap();
     let c_s = (p.kappa * p.G / p.rho).sqrt();
     let arrival = 6.0 / c_s;
     let peak = far.w.iter().fold(0.0f64, |a, b| a.max(b.abs()));
@@ -350,7 +350,8 @@ fn greens_matrix_rows_are_the_greens_function_along_the_load_path() {
         let peak = m.g[i].iter().fold(0.0f64, |a, b| a.max(b.abs()));
         for j in [0usize, 1, 7, 40, 90, 104] {
             let t = j as f64 * m.dt;
-            let g = moving::green_at(&p, m.x[i], m.x[i] - v * t, &[t], m.window).unwrap()[0];
+            let g =
+                trackvib::green::green_at(&p, m.x[i], m.x[i] - v * t, &[t], m.window).unwrap()[0];
             worst = worst.max((g - m.g[i][j]).abs() / peak);
         }
     }
