@@ -17,7 +17,7 @@
 use crate::error::Error;
 use crate::params::Params;
 use crate::periodic::{split, Frequency};
-use crate::rail::{M2, M4};
+use crate::rail::{row_times, M2};
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
@@ -204,25 +204,14 @@ pub(crate) fn mul_col(m: &M2, c: [C64; 2]) -> [C64; 2] {
 /// of the full band is at most |Δ|/(1/0.8 − 1) = 4|Δ|, which is what is reported.
 pub(crate) const BAND_BOUND: f64 = 4.0;
 
-/// D(t_j) = g(x, x − V t_j, t_j) − g(x, x, t_j), j < steps, for the weights of `wins`
-/// (one output per window, all on the spectrum's grid).
+/// g(x, x − V t_j, t_j), j < steps — minus g(x, x, t_j) if `subtract` (the difference D of
+/// the moving receptance) — for the weights of `wins` (one output per window, all on the
+/// spectrum's grid).
 ///
 /// With t_j = (m·N + i) dt (N steps per bay), the source sits i steps behind x in cycle m, so
 /// H(x, ξ_j, Ω_k) e^{iΩ_k t_j} = [row_k(i) e^{iΩ_k i dt}] · [R_k^m a_k e^{iΩ_k m d/V}]: one real
 /// matrix product (rows i, columns m) over the lines k instead of a sum per sample, done in
 /// blocks of lines to bound memory.
-pub(crate) fn difference(
-    s: &Spectrum,
-    wins: &[Window],
-    v: f64,
-    x: f64,
-    part: Partition,
-    steps: usize,
-) -> Result<Vec<Vec<f64>>, Error> {
-    along_path(s, wins, v, x, part, steps, true)
-}
-
-/// g(x, x − V t_j, t_j) (minus g(x, x, t_j) if `subtract`), j < steps, per window.
 pub(crate) fn along_path(
     s: &Spectrum,
     wins: &[Window],
@@ -258,8 +247,7 @@ pub(crate) fn along_path(
             // Rows: source i steps behind x. Only the first row of the rail transfer T(r) is
             // needed; it follows r → r − ds by row(T(r − ds)) = row(T(r)) · T(−ds).
             let t_back = q.rail.transfer(-ds);
-            let first_row = |t: &M4| [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]];
-            let mut tr = first_row(&q.rail.transfer(r_x));
+            let mut tr = q.rail.transfer_row(r_x);
             let mut cur_bay = bay_x;
             let mut local = r_x;
             let rot = C64::from_polar(1.0, om * part.dt);
@@ -277,12 +265,12 @@ pub(crate) fn along_path(
                         let (b, r) = split(x - i as f64 * ds, d);
                         cur_bay = b;
                         local = r;
-                        tr = first_row(&q.rail.transfer(r));
+                        tr = q.rail.transfer_row(r);
                     } else {
-                        tr = [0, 1, 2, 3].map(|c| (0..4).map(|k| tr[k] * t_back[(k, c)]).sum());
+                        tr = row_times(tr, &t_back);
                     }
                 }
-                let mut row = q.left_row_from(tr);
+                let mut row = q.left_row(tr);
                 if cur_bay < bay_x {
                     row = mul_row(row, step);
                 }

@@ -11,12 +11,11 @@
 
 use crate::error::Error;
 use crate::green::{
-    along_path, check_band, check_duration, difference, mul_row, Line, Partition, Spectrum, Window,
-    BAND_BOUND,
+    along_path, check_band, check_duration, mul_row, Line, Partition, Spectrum, Window, BAND_BOUND,
 };
 use crate::params::Params;
 use crate::periodic::{split, Frequency};
-use crate::rail::M4;
+use crate::rail::row_times;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
@@ -105,7 +104,7 @@ pub fn moving_receptance_with(
     let high = HighBand::new(p, &window, v)?;
     let (mut h, mut band_error, mut tail) = (Vec::new(), 0.0f64, 0.0f64);
     for (j, &x) in at.iter().enumerate() {
-        let d_low = difference(&spectrum, &[window], v, x, part, steps)?
+        let d_low = along_path(&spectrum, &[window], v, x, part, steps, true)?
             .pop()
             .unwrap_or_default();
         let peak = d_low.iter().fold(0.0f64, |a, b| a.max(b.abs()));
@@ -117,13 +116,14 @@ pub fn moving_receptance_with(
         }
         let d_high = match &high {
             Some(hb) => {
-                let mut both = difference(
+                let mut both = along_path(
                     &hb.spectrum,
                     &[hb.spectrum.window, hb.narrow],
                     v,
                     x,
                     hb.part,
                     hb.steps,
+                    true,
                 )?;
                 let n = both.pop().unwrap_or_default();
                 Some((both.pop().unwrap_or_default(), n, hb.part.dt))
@@ -558,8 +558,7 @@ pub fn history(
             // First row of T(r) at every distinct position, by recurrence
             // row(T(r + ds)) = row(T(r)) · T(ds).
             let ts = t_step(q);
-            let first_row = |t: &M4| [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]];
-            let mut tr = first_row(&q.rail.transfer(r0));
+            let mut tr = q.rail.transfer_row(r0);
             let (kp, km): (Vec<C64>, Vec<C64>) = comps
                 .iter()
                 .map(|&(oc, _)| (kernel(om - oc), kernel(-om - oc)))
@@ -567,12 +566,12 @@ pub fn history(
             for (i, &(b, r)) in cells.iter().enumerate() {
                 if i > 0 {
                     if b != cells[i - 1].0 {
-                        tr = first_row(&q.rail.transfer(r));
+                        tr = q.rail.transfer_row(r);
                     } else {
-                        tr = [0, 1, 2, 3].map(|c| (0..4).map(|m| tr[m] * ts[(m, c)]).sum());
+                        tr = row_times(tr, &ts);
                     }
                 }
-                let (ro, a) = (q.left_row_from(tr), q.left_amplitude_at(tr));
+                let (ro, a) = (q.left_row(tr), q.left_amplitude_at(tr));
                 let at = i * nb + kk;
                 (rho[0][at], rho[1][at], rho[2][at], rho[3][at]) =
                     (ro[0].re, ro[0].im, ro[1].re, ro[1].im);

@@ -200,12 +200,7 @@ impl Frequency {
     /// Unit source at ξ (any position; mapped to its bay).
     pub fn source(&self, xi: f64) -> Result<Source, Error> {
         let (bay, local) = split(xi, self.d);
-        self.source_with_transfer(bay, local, &self.rail.transfer(local))
-    }
-
-    /// As [`Frequency::source`], given the rail transfer `t` = T(local) (callers walking a
-    /// grid of positions update it by recurrence).
-    pub fn source_with_transfer(&self, bay: i64, local: f64, t: &M4) -> Result<Source, Error> {
+        let t = &self.rail.transfer(local);
         let (ur, fr) = Self::carry(t, &self.z_r);
         let (ul, fl) = Self::carry(t, &self.z_l);
         let ur_inv = inv(&ur, "the right Floquet basis", self.f)?;
@@ -235,15 +230,10 @@ impl Frequency {
         }
     }
 
-    /// Row e_wᵀ U_L(r) of the left-decaying solution at a point with rail transfer t = T(r):
+    /// Row e_wᵀ U_L(r) of the left-decaying solution at a point, from t0 = first row of T(r):
     /// for a receiver ξ at or behind a source x, H(ξ, x) = row(r_ξ) · R_L⁻ᵐ · a_L(x), with m
     /// the number of bays between them ([`Frequency::left_step`]) and a_L = `Source::a_l`.
-    pub fn left_row(&self, t: &M4) -> [C64; 2] {
-        self.left_row_from([t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]])
-    }
-
-    /// [`Frequency::left_row`] from the first row of T(r) alone.
-    pub fn left_row_from(&self, t0: [C64; 4]) -> [C64; 2] {
+    pub fn left_row(&self, t0: [C64; 4]) -> [C64; 2] {
         let z = &self.z_l;
         [
             t0[0] + t0[2] * z[(0, 0)] + t0[3] * z[(1, 0)],
@@ -393,8 +383,7 @@ mod tests {
             for f in [0.0, 3.0, 480.0, 1074.0, 1600.0] {
                 let q = Frequency::new(&p, f).unwrap();
                 for x in [0.0, 0.13, 0.3, 0.59] {
-                    let t = q.rail.transfer(x);
-                    let a = q.left_amplitude_at([t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]]);
+                    let a = q.left_amplitude_at(q.rail.transfer_row(x));
                     let b = q.source(x).unwrap().left_amplitude();
                     for c in 0..2 {
                         assert!(

@@ -69,12 +69,23 @@ impl Rail {
         Rail { a, a2, a3, gamma2 }
     }
 
+    /// First row of [`Rail::transfer`]: how w at x + len depends on the state at x.
+    pub fn transfer_row(&self, len: f64) -> [C64; 4] {
+        let t = self.transfer(len);
+        [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]]
+    }
+
     /// Transfer matrix s(x + len) = T s(x) of a free rail segment (len may be negative),
     /// exp(A·len) = α0 I + α1 A + α2 A² + α3 A³ by Cayley–Hamilton, since (A² − Γ1)(A² − Γ2) = 0.
     pub fn transfer(&self, len: f64) -> M4 {
         let [c0, c1, c2, c3] = exp_coefficients(self.gamma2, len);
         M4::identity() * c0 + self.a * c1 + self.a2 * c2 + self.a3 * c3
     }
+}
+
+/// row · t for a 1×4 row: carries a first transfer row along, row(T(a + b)) = row(T(a)) · T(b).
+pub fn row_times(row: [C64; 4], t: &M4) -> [C64; 4] {
+    [0, 1, 2, 3].map(|c| (0..4).map(|k| row[k] * t[(k, c)]).sum())
 }
 
 /// Coefficients of exp(A L) in the basis I, A, A², A³: with c(Γ) = cosh(√Γ L) and
