@@ -46,6 +46,35 @@ pub struct ReceptanceResult {
     pub im: Vec<Vec<f64>>,
 }
 
+impl ReceptanceResult {
+    /// CSV per design.md: `f_hz`, then re and im per position in m/N (shortest exact digits).
+    /// The CLI prints it and the page exports it.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::from("f_hz");
+        for x in &self.at {
+            out.push_str(&format!(",re_x{x},im_x{x}"));
+        }
+        out.push('\n');
+        for (i, f) in self.f.iter().enumerate() {
+            out.push_str(&format!("{f}"));
+            for (re, im) in self.re.iter().zip(&self.im) {
+                out.push_str(&format!(",{:e},{:e}", re[i], im[i]));
+            }
+            out.push('\n');
+        }
+        out
+    }
+}
+
+/// A loading-point history as CSV `t_s,x_m,w_m` (design.md).
+pub fn history_csv(h: &crate::moving::History) -> String {
+    let mut out = String::from("t_s,x_m,w_m\n");
+    for i in 0..h.t.len() {
+        out.push_str(&format!("{},{},{:e}\n", h.t[i], h.x[i], h.w[i]));
+    }
+    out
+}
+
 pub fn model(v: Option<&Value>) -> Result<Params, Error> {
     let p = match v {
         None | Some(Value::Null) => Params::default(),

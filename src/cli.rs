@@ -185,23 +185,6 @@ fn load_model(args: &ModelArgs) -> Result<Params, Error> {
     Ok(p)
 }
 
-/// CSV per design.md: f_hz, then re and im per position in m/N (shortest exact digits).
-fn csv(r: &api::ReceptanceResult) -> String {
-    let mut out = String::from("f_hz");
-    for x in &r.at {
-        out.push_str(&format!(",re_x{x},im_x{x}"));
-    }
-    out.push('\n');
-    for (i, f) in r.f.iter().enumerate() {
-        out.push_str(&format!("{f}"));
-        for (re, im) in r.re.iter().zip(&r.im) {
-            out.push_str(&format!(",{:e},{:e}", re[i], im[i]));
-        }
-        out.push('\n');
-    }
-    out
-}
-
 fn run(cli: Cli) -> Result<String, Error> {
     let mut out = String::new();
     match cli.command {
@@ -225,7 +208,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                 bays,
                 source,
             };
-            out = csv(&req.run()?);
+            out = req.run()?.to_csv();
         }
         Command::Moving {
             model,
@@ -248,7 +231,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                 "trackvib: note: Green's functions on 0-{:.0} Hz (step {:.3} Hz); estimated error {:.1e} (band), {:.1e} (time window)",
                 r.window.f_stop, r.window.df, r.band_error, r.tail
             );
-            out = csv(&r.table);
+            out = r.table.to_csv();
         }
         Command::History {
             model,
@@ -278,10 +261,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                 "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |w| (band)",
                 h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
             );
-            out.push_str("t_s,x_m,w_m\n");
-            for i in 0..h.t.len() {
-                out.push_str(&format!("{},{},{:e}\n", h.t[i], h.x[i], h.w[i]));
-            }
+            out = api::history_csv(&h);
         }
         Command::Green {
             model,

@@ -145,6 +145,26 @@ pub fn support_responses(request: JsValue) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
+/// The CSV the CLI prints for `receptance` / `moving` / `history` with the same request (one
+/// formatter for both; numbers agree with native to round-off).
+#[wasm_bindgen(js_name = receptanceCsv)]
+pub fn receptance_csv(request: JsValue) -> Result<String, JsError> {
+    let req: ReceptanceRequest = from_js(request, "request")?;
+    Ok(req.run().map_err(js_err)?.to_csv())
+}
+
+#[wasm_bindgen(js_name = movingCsv)]
+pub fn moving_csv(request: JsValue) -> Result<String, JsError> {
+    let req: MovingRequest = from_js(request, "request")?;
+    Ok(req.run().map_err(js_err)?.table.to_csv())
+}
+
+#[wasm_bindgen(js_name = historyCsv)]
+pub fn history_csv(request: JsValue) -> Result<String, JsError> {
+    let req: HistoryRequest = from_js(request, "request")?;
+    Ok(crate::api::history_csv(&req.run().map_err(js_err)?))
+}
+
 /// The parameter table: `[{name, unit, group, description, range}]`.
 #[wasm_bindgen(js_name = paramTable)]
 pub fn param_table() -> Result<JsValue, JsError> {

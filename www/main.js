@@ -97,6 +97,9 @@ function applyState(s) {
 
 const num = (v) => (v === '' ? NaN : Number(v));
 
+// A speed field that is not exactly 0 asks for the moving load (a bad value is reported by it).
+const isMoving = (s) => num(s.speed) !== 0;
+
 function movingRequest(s) {
   return {
     model: { preset: s.preset, ...s.set },
@@ -205,7 +208,7 @@ function compute() {
   let res, model;
   try {
     model = tv.checkModel({ preset: s.preset, ...s.set });
-    const moving = num(s.speed) !== 0 || s.speed === '';
+    const moving = isMoving(s);
     const t0 = performance.now();
     res = moving ? tv.movingReceptance(movingRequest(s)) : tv.receptance(request(s));
     const hist = s.history ? tv.history(historyRequest(s)) : null;
@@ -242,17 +245,6 @@ function download(name, text, type) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-function csv(r) {
-  const head = ['f_hz', ...Array.from(r.at).flatMap((x) => [`re_x${x}`, `im_x${x}`])];
-  const lines = [head.join(',')];
-  for (let i = 0; i < r.f.length; i++) {
-    const row = [r.f[i]];
-    for (let j = 0; j < r.at.length; j++) row.push(r.re[j][i].toExponential(), r.im[j][i].toExponential());
-    lines.push(row.join(','));
-  }
-  return lines.join('\n') + '\n';
-}
-
 async function main() {
   window.trackvib = { last: null, compute };
   await init();
@@ -275,13 +267,16 @@ async function main() {
   for (const id of ['fmin', 'fmax', 'df', 'at', 'bays', 'speed', 'hf', 'hT', 'hx0', 'hp0']) $(id).addEventListener('input', schedule);
   $('show-history').addEventListener('change', compute);
   $('method').addEventListener('change', () => { $('bays').disabled = $('method').value !== 'finite'; compute(); });
-  $('csv').addEventListener('click', () => last && download('trackvib-receptance.csv', csv(last), 'text/csv'));
+  // Exports come from the module (the same CSV as the command line), for the last computed state.
+  const exportCsv = (name, make) => {
+    if (!last) return;
+    try { download(name, make(last.state), 'text/csv'); } catch (e) { status(`error: ${e.message}`, true); }
+  };
+  $('csv').addEventListener('click', () => exportCsv('trackvib-receptance.csv', (s) => (isMoving(s)
+    ? tv.movingCsv(movingRequest(s)) : tv.receptanceCsv(request(s)))));
   $('hcsv').addEventListener('click', () => {
-    const h = last && last.history;
-    if (!h) { status('tick "loading-point time history" first', true); return; }
-    const lines = ['t_s,x_m,w_m'];
-    for (let i = 0; i < h.t.length; i++) lines.push(`${h.t[i]},${h.x[i]},${h.w[i].toExponential()}`);
-    download('trackvib-history.csv', lines.join('\n') + '\n', 'text/csv');
+    if (!(last && last.history)) { status('tick "loading-point time history" first', true); return; }
+    exportCsv('trackvib-history.csv', (s) => tv.historyCsv(historyRequest(s)));
   });
   $('json').addEventListener('click', () => {
     try {

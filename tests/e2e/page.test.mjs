@@ -4,6 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile, mkdir } from 'node:fs/promises';
+import { execFileSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { serve, CHROMIUM_ARGS } from './server.mjs';
 
@@ -91,4 +92,26 @@ test('moving load: the pinned-pinned peak splits and the time history is drawn',
   assert.equal(await page.locator('.uplot').count(), 3);
   await page.screenshot({ path: `${root}target/e2e/moving.png`, fullPage: true });
   assert.deepEqual(errors, []);
+});
+
+test('the exported CSV is the command line\'s CSV (same header, numbers to 1e-12)', async () => {
+  const { page } = await open();
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#csv')]);
+  const exported = (await readFile(await download.path(), 'utf8')).trim().split('\n');
+  const cli = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--',
+    'receptance', '--preset', 'mazilu2010', '--freqs', '1:1600:1', '--at', '0.3,0'], { cwd: root, encoding: 'utf8' })
+    .trim().split('\n');
+  assert.equal(exported[0], cli[0]);
+  assert.equal(exported.length, cli.length);
+  let worst = 0;
+  for (let i = 1; i < cli.length; i++) {
+    const a = exported[i].split(',').map(Number);
+    const b = cli[i].split(',').map(Number);
+    assert.equal(a[0], b[0]);
+    for (let c = 1; c < b.length; c += 2) {
+      worst = Math.max(worst, Math.hypot(a[c] - b[c], a[c + 1] - b[c + 1]) / Math.hypot(b[c], b[c + 1]));
+    }
+  }
+  console.log(`page CSV export vs CLI: ${cli.length - 1} rows, worst relative difference ${worst.toExponential(1)}`);
+  assert.ok(worst <= 1e-12);
 });
