@@ -16,6 +16,16 @@ fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
     t[runs / 2]
 }
 
+/// Median time of one kind of request, read from its JSON.
+fn time<R: serde::de::DeserializeOwned, F: Fn(&R) -> Result<(), trackvib::Error>>(
+    req: serde_json::Value,
+    runs: usize,
+    run: F,
+) -> f64 {
+    let r: R = serde_json::from_value(req).expect("bench request");
+    median_ms(|| run(&r).expect("bench case runs"), runs)
+}
+
 fn main() {
     let cases: Vec<serde_json::Value> =
         serde_json::from_str(include_str!("../www/bench-cases.json")).expect("bench cases");
@@ -27,33 +37,9 @@ fn main() {
             c["request"].clone(),
         );
         let ms = match c["kind"].as_str() {
-            Some("moving") => {
-                let r: MovingRequest = serde_json::from_value(req).unwrap();
-                median_ms(
-                    || {
-                        r.run().unwrap();
-                    },
-                    runs,
-                )
-            }
-            Some("history") => {
-                let r: HistoryRequest = serde_json::from_value(req).unwrap();
-                median_ms(
-                    || {
-                        r.run().unwrap();
-                    },
-                    runs,
-                )
-            }
-            _ => {
-                let r: ReceptanceRequest = serde_json::from_value(req).unwrap();
-                median_ms(
-                    || {
-                        r.run().unwrap();
-                    },
-                    runs,
-                )
-            }
+            Some("moving") => time::<MovingRequest, _>(req, runs, |r| r.run().map(|_| ())),
+            Some("history") => time::<HistoryRequest, _>(req, runs, |r| r.run().map(|_| ())),
+            _ => time::<ReceptanceRequest, _>(req, runs, |r| r.run().map(|_| ())),
         };
         println!("  {name:<58} {ms:9.3} ms");
     }
