@@ -21,17 +21,20 @@ pub mod finite;
 pub mod fit;
 pub mod green;
 pub mod grid;
+pub mod interaction;
 pub mod models;
 pub mod moving;
 pub mod params;
 pub mod periodic;
 pub mod rail;
 pub mod receptance;
+pub mod roughness;
 pub mod support;
 pub mod support_forces;
 pub mod sweep;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+pub mod wheel;
 
 pub use error::Error;
 pub use params::Params;

@@ -11,7 +11,8 @@
 
 use crate::error::Error;
 use crate::green::{
-    along_path, check_band, check_duration, mul_row, Line, Partition, Spectrum, Window, BAND_BOUND,
+    along_path, check_band, check_duration, mul_col, mul_row, Line, Partition, Spectrum, Window,
+    BAND_BOUND,
 };
 use crate::params::Params;
 use crate::periodic::{split, Frequency};
@@ -770,4 +771,266 @@ pub fn greens_matrix(
         g,
         window,
     })
+}
+
+/// The convolution kernel of a moving contact (wheel–rail interaction, eq. 2.8 with the
+/// Green's matrix): for the receivers x_i of one bay (one receiver for V = 0), lags
+/// j = 0..=`lags` (the memory, over which g has decayed) and per window (the full band, then
+/// narrowed by 20 % for the error estimate),
+///
+/// ```text
+///   w_n = w_s(x_{i(n)}) + Σ_{j=1}^{lags} G_ij dt f_{n−j} + α_i f_n,
+///   α_i = ½ G_i0 dt + c_i,   w_s(x_i) = P (Σ_{j≥1} G_ij dt + α_i),
+/// ```
+///
+/// for a force P + f(t) with f = 0 before t = 0: w_s is the steady response to the constant
+/// force P moving at V (the start in static equilibrium), α_i the instantaneous compliance.
+/// c_i = H(x_i, x_i, 0) − Σ_j c_j g_W(x_i, x_i, t_j) dt restores what the band limit and the
+/// truncation take from the static compliance (the lag-0 correction of [`history`] at ω = 0,
+/// exact for constant forces); the moving part of the tail beyond the memory is what is left
+/// out (reported as `tail`).
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    pub dt: f64,
+    /// Receiver positions from the sleeper, one bay, m: step n is at receiver
+    /// (`first` + n) mod N (the partition repeats every bay).
+    pub x: Vec<f64>,
+    pub first: usize,
+    pub lags: usize,
+    /// Per window: `g[w][i][j]` = G_ij, m/(N s).
+    pub g: Vec<Vec<Vec<f64>>>,
+    /// Per window: α_i, m/N.
+    pub alpha: Vec<Vec<f64>>,
+    /// Per window: Σ_{j≥1} G_ij dt + α_i = steady moving static compliance at x_i, m/N.
+    pub compliance: Vec<Vec<f64>>,
+    /// max |G| over the last 10 % of the memory relative to max |G|.
+    pub tail: f64,
+    pub window: Window,
+}
+
+/// Most receivers × lags × spectral lines of one kernel (about a second of work natively).
+pub const MAX_KERNEL_WORK: f64 = 6e8;
+
+/// The moving-contact kernel for speed V ≥ 0 from x0, memory `memory` s, resolving `f_band` Hz.
+pub fn moving_kernel(
+    p: &Params,
+    v: f64,
+    x0: f64,
+    memory: f64,
+    f_band: f64,
+) -> Result<Kernel, Error> {
+    p.validate()?;
+    check_speed(v)?;
+    check_band(f_band)?;
+    if !(memory.is_finite() && (0.01..=2.0).contains(&memory)) {
+        return Err(Error::param(
+            "--memory",
+            format!("{memory} s must be in [0.01, 2] s (the time over which the track's Green's function decays)"),
+        ));
+    }
+    crate::api::check_positions(&[x0], "--x0")?;
+    let base = Window::for_load(f_band, v, p.d, memory);
+    // Period of the sampled g: 1.5 × the memory (aliasing from g(t + period), decayed).
+    let window = Window {
+        df: 1.0 / (1.5 * memory),
+        ..base
+    };
+    let narrow = window.narrowed(0.8);
+    let dt_max = 1.0 / (2.0 * window.f_stop);
+    // Force a periodic partition (per_bay) for every V > 0, however slow.
+    let part = Partition::new(dt_max, v, p.d, usize::MAX / 4);
+    let lags = (memory / part.dt).floor() as usize;
+    let receivers = part.per_bay.unwrap_or(1);
+    let lines = (window.f_stop / window.df).ceil();
+    let work = receivers as f64 * (lags + 1) as f64 * lines;
+    if work > MAX_KERNEL_WORK {
+        return Err(Error::param(
+            "--speed",
+            format!(
+                "at V = {v} m/s the wheel crosses a bay in {receivers} steps of {:.3e} s: the kernel needs {work:.2e} operations (at most {MAX_KERNEL_WORK:.0e}); raise the speed, lower --band or --memory",
+                part.dt
+            ),
+        ));
+    }
+    let spectrum = Spectrum::new(p, window)?;
+    let dt = part.dt;
+    // Receivers by local position from the sleeper, l_s = r0' + s·ds, s < N, r0' = r0 mod ds:
+    // all in one bay; step n is at receiver (first + n) mod N.
+    let ds = v * dt;
+    let (_, r0) = split(x0, p.d);
+    let (rstart, first) = if v > 0.0 {
+        let s = (r0 / ds + 1e-9).floor();
+        (r0 - s * ds, s as usize % receivers)
+    } else {
+        (r0, 0)
+    };
+    let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
+    let (g, hxx) = kernel_matrix(&spectrum, &[window, narrow], &locals, part, lags, v > 0.0);
+    let q0 = Frequency::new(p, 0.0)?;
+    let (mut alpha, mut compliance) = (vec![vec![]; 2], vec![vec![]; 2]);
+    for w in 0..2 {
+        for (i, &xi) in locals.iter().enumerate() {
+            let c = q0.driving_point(xi)?.re - hxx[w][i];
+            let a = 0.5 * g[w][i][0] * dt + c;
+            alpha[w].push(a);
+            compliance[w].push(g[w][i][1..].iter().sum::<f64>() * dt + a);
+        }
+    }
+    let x = locals;
+    let peak = g[0].iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+    let from = lags - lags / 10;
+    let last = g[0]
+        .iter()
+        .flat_map(|r| &r[from..])
+        .fold(0.0f64, |a, b| a.max(b.abs()));
+    if !(peak.is_finite() && alpha.iter().flatten().all(|a| a.is_finite() && *a > 0.0)) {
+        return Err(Error::param(
+            "model",
+            "the track's Green's function is not bounded and decaying (an undamped resonance?)",
+        ));
+    }
+    Ok(Kernel {
+        dt,
+        x,
+        first,
+        lags,
+        g,
+        alpha,
+        compliance,
+        tail: if peak > 0.0 { last / peak } else { 0.0 },
+        window,
+    })
+}
+
+/// G_ij = Σ_k w_k Re[H_k(x_i, x_i − V t_j) e^{iΩ_k t_j}] for receivers at the local positions
+/// l_i (one bay, step ds apart), per window, and Σ_j c_j g_W(l_i, l_i, t_j) dt (trapezoid,
+/// c_0 = ½) of the stationary driving point, for the lag-0 correction.
+///
+/// With the source s = (i − j) mod N steps along the bay and m bays back, j = i − s + mN, so
+/// H_k e^{iΩ_k t_j} = [ρ_k(s) e^{−iΩ_k s dt}] · [R_k e^{iΩ_k N dt}]^m · [a_k(i) e^{iΩ_k i dt}]
+/// (ρ the left row, R = R_L⁻¹ the bay step, a the left amplitude, [`Frequency::left_row`]):
+/// for each m one real matrix product (sources × receivers) over the lines, rows and
+/// amplitudes computed once per line. For a standing load (`moving` false) the source stays
+/// at the receiver: N = 1 and the cycle is one step without a bay step.
+fn kernel_matrix(
+    spectrum: &Spectrum,
+    wins: &[Window; 2],
+    locals: &[f64],
+    part: Partition,
+    lags: usize,
+    moving: bool,
+) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>) {
+    use nalgebra::DMatrix;
+    const BLOCK: usize = 128;
+    let n = locals.len();
+    let dt = part.dt;
+    let ds = if n > 1 { locals[1] - locals[0] } else { 0.0 };
+    let cycles = lags.div_ceil(n) + 1;
+    let mut gm: Vec<Vec<DMatrix<f64>>> = (0..2)
+        .map(|_| (0..cycles).map(|_| DMatrix::zeros(n, n)).collect())
+        .collect();
+    let mut hsum = vec![vec![0.0; n]; 2];
+    let kernel_sum = |om: f64| -> C64 {
+        let z = C64::from_polar(1.0, om * dt);
+        let s = if (z - 1.0).norm() < 1e-9 {
+            C64::new(lags as f64 + 1.0, 0.0)
+        } else {
+            (C64::new(1.0, 0.0) - C64::from_polar(1.0, om * dt * (lags as f64 + 1.0)))
+                / (C64::new(1.0, 0.0) - z)
+        };
+        (s - 0.5) * dt
+    };
+    let lines: Vec<&Line> = spectrum.lines.iter().collect();
+    for block in lines.chunks(BLOCK) {
+        let nb = block.len();
+        let wf: Vec<f64> = block.iter().map(|l| wins[0].w(l.k)).collect();
+        let dw: Vec<f64> = block
+            .iter()
+            .zip(&wf)
+            .map(|(l, w)| wins[1].w(l.k) - w)
+            .collect();
+        let narrow_differs = dw.iter().any(|w| *w != 0.0);
+        // U: sources × [Re | Im] of the 2 components per line; state of the amplitudes.
+        let mut um = DMatrix::<f64>::zeros(n, 4 * nb);
+        let mut amp = vec![[C64::new(0.0, 0.0); 2]; n * nb];
+        let mut steps = Vec::with_capacity(nb);
+        for (kk, line) in block.iter().enumerate() {
+            let (om, q) = (line.om, &line.q);
+            let ts = q.rail.transfer(ds);
+            let mut tr = q.rail.transfer_row(locals[0]);
+            let ks = kernel_sum(om);
+            for s in 0..n {
+                if s > 0 {
+                    tr = row_times(tr, &ts);
+                }
+                let (ro, a) = (q.left_row(tr), q.left_amplitude_at(tr));
+                let h = (ro[0] * a[0] + ro[1] * a[1]) * ks;
+                hsum[0][s] += wf[kk] * h.re;
+                hsum[1][s] += (wf[kk] + dw[kk]) * h.re;
+                let ph = C64::from_polar(1.0, om * s as f64 * dt);
+                for c in 0..2 {
+                    let u = ro[c] * ph.conj();
+                    um[(s, 2 * kk + c)] = u.re;
+                    um[(s, 2 * nb + 2 * kk + c)] = u.im;
+                }
+                amp[s * nb + kk] = [a[0] * ph, a[1] * ph];
+            }
+            let cyc = C64::from_polar(1.0, om * n as f64 * dt);
+            let step = if moving {
+                q.left_step() * cyc
+            } else {
+                crate::rail::M2::identity() * cyc
+            };
+            steps.push(step);
+        }
+        let mut bm = DMatrix::<f64>::zeros(4 * nb, n);
+        for m in 0..cycles {
+            for (which, gw) in gm.iter_mut().enumerate() {
+                if which == 1 && !narrow_differs {
+                    continue;
+                }
+                let wts = if which == 0 { &wf } else { &dw };
+                for i in 0..n {
+                    for kk in 0..nb {
+                        let a = amp[i * nb + kk];
+                        for c in 0..2 {
+                            let v = a[c] * wts[kk];
+                            bm[(2 * kk + c, i)] = v.re;
+                            bm[(2 * nb + 2 * kk + c, i)] = -v.im;
+                        }
+                    }
+                }
+                gw[m] += &um * &bm;
+            }
+            for i in 0..n {
+                for kk in 0..nb {
+                    amp[i * nb + kk] = mul_col(&steps[kk], amp[i * nb + kk]);
+                }
+            }
+        }
+    }
+    // The narrow window is the full one plus its difference.
+    let (full, narrow) = gm.split_at_mut(1);
+    for (nw, fw) in narrow[0].iter_mut().zip(&full[0]) {
+        *nw += fw;
+    }
+    let g = gm
+        .iter()
+        .map(|gw| {
+            (0..n)
+                .map(|i| {
+                    (0..=lags)
+                        .map(|j| {
+                            // j = i − s + m·n with 0 ≤ s < n.
+                            let s = (i as i64 - j as i64).rem_euclid(n as i64);
+                            let m = ((j as i64 - i as i64 + s) / n as i64) as usize;
+                            let s = s as usize;
+                            gw[m][(s, i)]
+                        })
+                        .collect()
+                })
+                .collect()
+        })
+        .collect();
+    (g, hsum)
 }

@@ -1,0 +1,425 @@
+//! Wheel–rail interaction in the time domain on the Green's matrix of the track (paper §1–2:
+//! the reason the Green's matrix is built).
+//!
+//! The rail under the moving contact is the convolution of eq. 2.8 with the moving kernel
+//! ([`crate::moving::moving_kernel`]); the wheel ([`crate::wheel`]) is integrated by the
+//! trapezoidal rule; at each step the Hertz contact is solved exactly (one scalar monotone
+//! equation, [`crate::wheel`]), contact loss included. Everything is written for the deviation
+//! f = F − P from the static load, starting from the steady state of the constant load P
+//! moving at V (static equilibrium: no start-up transient from switching the load on).
+//!
+//! Independent of the periodic-track machinery: the frequency-domain linear limit
+//! ([`linear_harmonic`], Hill's method over the sleeper-passing harmonics with H_V) and, in the
+//! tests, direct time stepping of a finite beam-element track with the same wheel and contact.
+
+use crate::error::Error;
+use crate::moving::{moving_kernel, moving_receptance, Kernel};
+use crate::params::Params;
+use crate::roughness::Roughness;
+use crate::wheel::{hertz, solve_contact, Wheel, WheelState};
+use num_complex::Complex64 as C64;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// What to roll: wheel, speed, path, excitation and resolution.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Setup {
+    /// Speed V, m/s (0: a standing wheel).
+    pub speed: f64,
+    /// Start position from a sleeper, m.
+    #[serde(default)]
+    pub x0: f64,
+    /// Rolling time, s.
+    pub duration: f64,
+    /// Frequency band resolved, Hz.
+    #[serde(default = "default_band")]
+    pub band: f64,
+    /// Memory of the kernel (lags over which the track's Green's function has decayed), s.
+    #[serde(default = "default_memory")]
+    pub memory: f64,
+    /// Start of the analysis window (spectra, harmonics, extremes), s.
+    #[serde(default)]
+    pub settle: Option<f64>,
+    #[serde(default)]
+    pub wheel: Wheel,
+    #[serde(default = "smooth")]
+    pub roughness: Roughness,
+}
+
+fn default_band() -> f64 {
+    2000.0
+}
+fn default_memory() -> f64 {
+    0.15
+}
+fn smooth() -> Roughness {
+    Roughness::Smooth
+}
+
+/// Longest rolling time, s.
+pub const MAX_ROLLING: f64 = 10.0;
+
+impl Setup {
+    pub fn validate(&self) -> Result<(), Error> {
+        self.wheel.validate()?;
+        self.roughness.validate()?;
+        if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= MAX_ROLLING) {
+            return Err(Error::param(
+                "--duration",
+                format!("T = {} s must be in (0, {MAX_ROLLING}] s", self.duration),
+            ));
+        }
+        if let Some(s) = self.settle {
+            if !(s.is_finite() && s >= 0.0 && s < self.duration) {
+                return Err(Error::param(
+                    "--settle",
+                    format!("{s} s must be in [0, duration)"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Analysis window start: as given, else 0.1 s (the wheel–track resonance's transient
+    /// from the initial conditions has decayed) or a fifth of a shorter run.
+    pub fn settle_time(&self) -> f64 {
+        self.settle.unwrap_or(0.1f64.min(0.2 * self.duration))
+    }
+}
+
+/// A spectral component at the sleeper-passing frequency n·V/d.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Harmonic {
+    pub n: usize,
+    /// Hz.
+    pub f: f64,
+    /// Amplitude (for n = 0 the mean), N.
+    pub amplitude: f64,
+    /// Phase of cos(2π n V t/d + φ) with t = 0 at the start, rad.
+    pub phase: f64,
+}
+
+/// One-sided amplitude spectra (Hann window, amplitude-corrected) over the analysis window.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Spectra {
+    pub f: Vec<f64>,
+    /// Contact force, N.
+    pub force: Vec<f64>,
+    /// Wheel displacement, m.
+    pub wheel: Vec<f64>,
+    /// Rail displacement under the wheel, m.
+    pub rail: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Interaction {
+    pub dt: f64,
+    pub t: Vec<f64>,
+    /// Contact position x0 + Vt, m.
+    pub x: Vec<f64>,
+    /// Contact force F, N (compressive positive).
+    pub force: Vec<f64>,
+    /// Wheel contact-point displacement, m (down positive, from the unloaded state).
+    pub wheel: Vec<f64>,
+    /// Rail displacement under the wheel, m.
+    pub rail: Vec<f64>,
+    /// Roughness under the wheel, m.
+    pub roughness: Vec<f64>,
+    /// Static Hertz compression (P/C_H)^{2/3}, m.
+    pub static_compression: f64,
+    /// Linearised contact stiffness 1.5 C_H^{2/3} P^{1/3}, N/m.
+    pub contact_stiffness: f64,
+    pub settle: f64,
+    /// Over t ≥ settle.
+    pub max_force: f64,
+    pub min_force: f64,
+    /// Time without contact (F = 0), s, and when it first happened.
+    pub loss_time: f64,
+    pub first_loss: Option<f64>,
+    /// Sleeper-passing harmonics of the contact force (V > 0).
+    pub harmonics: Vec<Harmonic>,
+    pub spectra: Spectra,
+    /// Estimated error of F from the band limit, relative to P (4 × the change when the band
+    /// is narrowed by 20 %), over t ≥ settle.
+    pub band_error: f64,
+    /// Kernel truncation: max |G| over the last 10 % of the memory relative to max |G|.
+    pub tail: f64,
+}
+
+/// The time series of one run with one kernel window.
+struct Run {
+    force: Vec<f64>,
+    wheel: Vec<f64>,
+    rail: Vec<f64>,
+}
+
+fn run(k: &Kernel, win: usize, setup: &Setup, r: &[f64], steps: usize) -> Run {
+    let wh = &setup.wheel;
+    let p = wh.load;
+    let n_rec = k.x.len();
+    let dt = k.dt;
+    let g = &k.g[win];
+    let (alpha, comp) = (&k.alpha[win], &k.compliance[win]);
+    // Rows reversed (lag L first) for a contiguous dot product with the force history, which
+    // is padded with `lags` zeros in front (f = 0 before t = 0).
+    let lags = k.lags;
+    let rev: Vec<Vec<f64>> = g
+        .iter()
+        .map(|row| row[1..=lags].iter().rev().map(|v| v * dt).collect())
+        .collect();
+    let mut hist = vec![0.0; lags + steps];
+    let at = |n: usize| (k.first + n) % n_rec;
+    let track_static = |n: usize| p * comp[at(n)];
+    let z_static = wh.static_compression() + track_static(0) - r[0];
+    // Start at rest relative to the contact: the wheel follows the steady rail and roughness.
+    let v0 = if steps > 1 {
+        ((track_static(1) - r[1]) - (track_static(0) - r[0])) / dt
+    } else {
+        0.0
+    };
+    let mut wheel = WheelState::new(wh, dt, v0);
+    let mut out = Run {
+        force: Vec::with_capacity(steps),
+        wheel: Vec::with_capacity(steps),
+        rail: Vec::with_capacity(steps),
+    };
+    out.force.push(p);
+    out.wheel.push(z_static);
+    out.rail.push(track_static(0));
+    for n in 1..steps {
+        let i = at(n);
+        // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L).
+        let conv: f64 = rev[i]
+            .iter()
+            .zip(&hist[n..n + lags])
+            .map(|(a, b)| a * b)
+            .sum();
+        let w_star = track_static(n) + conv;
+        let (z_star, cw) = wheel.predict();
+        let delta_star = z_static + z_star - w_star + r[n];
+        let c = cw + alpha[i];
+        let delta = solve_contact(delta_star, c, wh.c_h, p);
+        let force = hertz(wh.c_h, delta);
+        let f = force - p;
+        hist[lags + n] = f;
+        wheel.advance(f);
+        out.force.push(force);
+        out.wheel.push(z_static + wheel.displacement());
+        out.rail.push(w_star + alpha[i] * f);
+    }
+    out
+}
+
+/// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.
+pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
+    setup.validate()?;
+    let v = setup.speed;
+    let k = moving_kernel(p, v, setup.x0, setup.memory, setup.band)?;
+    let dt = k.dt;
+    let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
+    if steps > 2_000_000 {
+        return Err(Error::param(
+            "--duration",
+            format!("{steps} time steps are too many (at most 2e6)"),
+        ));
+    }
+    let r = setup.roughness.profile(setup.x0, v * dt, steps)?;
+    let full = run(&k, 0, setup, &r, steps);
+    let narrow = run(&k, 1, setup, &r, steps);
+    if !full.force.iter().chain(&full.wheel).all(|x| x.is_finite()) {
+        return Err(Error::param("model", "the interaction diverged"));
+    }
+    let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();
+    let settle = setup.settle_time();
+    let s0 = t.iter().position(|&x| x >= settle).unwrap_or(steps - 1);
+    let win = &full.force[s0..];
+    let max_force = win.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let min_force = win.iter().cloned().fold(f64::INFINITY, f64::min);
+    let lost: Vec<usize> = (0..steps).filter(|&n| full.force[n] == 0.0).collect();
+    let band_error = 4.0
+        * full.force[s0..]
+            .iter()
+            .zip(&narrow.force[s0..])
+            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()))
+        / setup.wheel.load;
+    let harmonics = if v > 0.0 {
+        sleeper_harmonics(&full.force, dt, s0, k.x.len(), v / p.d, setup.band)
+    } else {
+        Vec::new()
+    };
+    let spectra = Spectra::of(&full, dt, s0, setup.band);
+    Ok(Interaction {
+        dt,
+        x: t.iter().map(|t| setup.x0 + v * t).collect(),
+        t,
+        force: full.force,
+        wheel: full.wheel,
+        rail: full.rail,
+        roughness: r,
+        static_compression: setup.wheel.static_compression(),
+        contact_stiffness: setup.wheel.contact_stiffness(),
+        settle,
+        max_force,
+        min_force,
+        loss_time: lost.len() as f64 * dt,
+        first_loss: lost.first().map(|&n| n as f64 * dt),
+        harmonics,
+        spectra,
+        band_error,
+        tail: k.tail,
+    })
+}
+
+/// Components of F at n·V/d over the last whole number of bay crossings after `s0` (the
+/// partition has `per_bay` steps per crossing, so the sums are exact Fourier coefficients of
+/// the sampled periodic part).
+fn sleeper_harmonics(
+    force: &[f64],
+    dt: f64,
+    s0: usize,
+    per_bay: usize,
+    fp: f64,
+    band: f64,
+) -> Vec<Harmonic> {
+    let avail = force.len().saturating_sub(s0 + 1);
+    let cycles = avail / per_bay;
+    if cycles == 0 {
+        return Vec::new();
+    }
+    let len = cycles * per_bay;
+    let start = force.len() - len;
+    let nmax = ((band / fp).floor() as usize).min(per_bay / 2).min(20);
+    (0..=nmax)
+        .map(|n| {
+            let om = 2.0 * PI * n as f64 * fp;
+            let s: C64 = (start..force.len())
+                .map(|j| force[j] * C64::from_polar(1.0, -om * j as f64 * dt))
+                .sum::<C64>()
+                / len as f64;
+            let c = if n == 0 { s } else { 2.0 * s };
+            Harmonic {
+                n,
+                f: n as f64 * fp,
+                amplitude: c.norm(),
+                phase: if n == 0 { 0.0 } else { c.arg() },
+            }
+        })
+        .collect()
+}
+
+impl Spectra {
+    fn of(run: &Run, dt: f64, s0: usize, band: f64) -> Self {
+        let n = run.force.len() - s0;
+        if n < 8 {
+            return Spectra::default();
+        }
+        let len = n.next_power_of_two();
+        let hann: Vec<f64> = (0..n)
+            .map(|j| 0.5 - 0.5 * (2.0 * PI * j as f64 / (n - 1) as f64).cos())
+            .collect();
+        let norm: f64 = hann.iter().sum();
+        let df = 1.0 / (len as f64 * dt);
+        let m = ((band / df).floor() as usize + 1).min(len / 2);
+        use rustfft::Fft;
+        let fft = rustfft::algorithm::Radix4::<f64>::new(len, rustfft::FftDirection::Forward);
+        let amp = |x: &[f64]| -> Vec<f64> {
+            let seg = &x[s0..];
+            let mean = seg.iter().sum::<f64>() / n as f64;
+            let mut buf: Vec<C64> = (0..len)
+                .map(|j| {
+                    C64::new(
+                        if j < n {
+                            (seg[j] - mean) * hann[j]
+                        } else {
+                            0.0
+                        },
+                        0.0,
+                    )
+                })
+                .collect();
+            fft.process(&mut buf);
+            (0..m)
+                .map(|j| if j == 0 { 1.0 } else { 2.0 } * buf[j].norm() / norm)
+                .collect()
+        };
+        Spectra {
+            f: (0..m).map(|j| j as f64 * df).collect(),
+            force: amp(&run.force),
+            wheel: amp(&run.wheel),
+            rail: amp(&run.rail),
+        }
+    }
+}
+
+/// Linear limit for a harmonic roughness a cos(2πx/λ + φ) (frequency-domain, independent of
+/// the time stepping): with the linearised contact stiffness k_H, the wheel receptance α_W and
+/// the moving receptance H_V(x, f) (periodic in x), the dynamic contact force is
+/// Σ_l F_l e^{i(ω + lΩ)t}, Ω = 2πV/d, from the harmonic balance (Hill's method)
+///
+/// ```text
+///   (α_W(f_l) + 1/k_H) F_l + Σ_n ĥ_{l−n}(f_n) e^{i2π(l−n)x0/d} F_n = r̂ δ_l0,
+/// ```
+///
+/// ĥ_m(f) the Fourier coefficients of H_V over a bay (`positions` per bay), r̂ = a e^{i(2πx0/λ+φ)}.
+/// Returns (f_l, F_l) for l = −`sidebands`..=`sidebands` with f_l > 0.
+pub fn linear_harmonic(
+    p: &Params,
+    setup: &Setup,
+    sidebands: usize,
+    positions: usize,
+) -> Result<Vec<(f64, C64)>, Error> {
+    setup.validate()?;
+    let (lambda, a, phase) = match setup.roughness {
+        Roughness::Harmonic {
+            wavelength,
+            amplitude,
+            phase,
+        } => (wavelength, amplitude, phase),
+        _ => {
+            return Err(Error::param(
+                "--roughness",
+                "the linear limit needs a harmonic roughness",
+            ))
+        }
+    };
+    let v = setup.speed;
+    let f0 = v / lambda;
+    let fp = v / p.d;
+    let ls: Vec<i64> = (-(sidebands as i64)..=sidebands as i64)
+        .filter(|&l| f0 + l as f64 * fp > 0.0)
+        .collect();
+    let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
+    let xs: Vec<f64> = (0..positions)
+        .map(|q| q as f64 * p.d / positions as f64)
+        .collect();
+    let hv = moving_receptance(p, v, &freqs, &xs)?;
+    // ĥ_m(f_n), m = l − n.
+    let hhat = |m: i64, n: usize| -> C64 {
+        xs.iter()
+            .enumerate()
+            .map(|(q, &x)| hv.h[q][n] * C64::from_polar(1.0, -2.0 * PI * m as f64 * x / p.d))
+            .sum::<C64>()
+            / positions as f64
+    };
+    let nl = ls.len();
+    let kh = setup.wheel.contact_stiffness();
+    let mut m = nalgebra::DMatrix::<C64>::zeros(nl, nl);
+    let mut rhs = nalgebra::DVector::<C64>::zeros(nl);
+    for (row, &l) in ls.iter().enumerate() {
+        for (col, &n) in ls.iter().enumerate() {
+            let mm = l - n;
+            m[(row, col)] +=
+                hhat(mm, col) * C64::from_polar(1.0, 2.0 * PI * mm as f64 * setup.x0 / p.d);
+        }
+        m[(row, row)] += setup.wheel.receptance(freqs[row]) + 1.0 / kh;
+        if l == 0 {
+            rhs[row] = C64::from_polar(a, 2.0 * PI * setup.x0 / lambda + phase);
+        }
+    }
+    let sol = m
+        .lu()
+        .solve(&rhs)
+        .ok_or_else(|| Error::param("--roughness", "the linear system is singular"))?;
+    Ok(freqs.into_iter().zip(sol.iter().cloned()).collect())
+}

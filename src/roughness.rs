@@ -1,0 +1,289 @@
+//! Rail roughness r(x) under the rolling wheel (height of the running surface, m, positive up):
+//! smooth, one harmonic, measured samples, or a seeded random profile from a spectrum.
+//!
+//! Random profiles are sums of cosines with independent uniform phases (the spectral
+//! representation), r(x) = Σ_m √(2 S(k_m) Δk) cos(k_m x + φ_m) on the wavenumber grid
+//! k_m = mΔk of an inverse FFT, S one-sided in m²/(rad/m): the mean square of r is ∫ S dk.
+
+use crate::error::Error;
+use rand_core::{RngCore, SeedableRng};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// A roughness spectrum S(k), one-sided, m²/(rad/m), k in rad/m.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Spectrum {
+    /// US Federal Railroad Administration vertical profile, classes 1 (worst) to 6:
+    /// S(k) = κ A_v k_c² / (k² (k² + k_c²)) cm²/(rad/m), κ = 0.25, k_c = 0.8245 rad/m,
+    /// A_v = 1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339 cm²·rad/m; stated for
+    /// wavelengths 1.5–300 m (long-wave irregularity: low frequencies only).
+    Fra { class: u8 },
+    /// One-third-octave roughness levels L(λ) in dB re 1 µm at band-centre wavelengths λ (m),
+    /// as EN 15610 / ISO 3095 spectra are given: in each band S = r²_rms/Δk_band.
+    Bands {
+        wavelength: Vec<f64>,
+        level: Vec<f64>,
+    },
+}
+
+const FRA_AV: [f64; 6] = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
+
+impl Spectrum {
+    fn validate(&self) -> Result<(), Error> {
+        match self {
+            Spectrum::Fra { class } => {
+                if !(1..=6).contains(class) {
+                    return Err(Error::param(
+                        "--roughness",
+                        format!("FRA class {class} must be 1 to 6"),
+                    ));
+                }
+            }
+            Spectrum::Bands { wavelength, level } => {
+                if wavelength.is_empty()
+                    || wavelength.len() != level.len()
+                    || wavelength.len() > 200
+                {
+                    return Err(Error::param(
+                        "--roughness",
+                        "give 1 to 200 bands, one level (dB re 1 µm) per wavelength (m)",
+                    ));
+                }
+                for (l, db) in wavelength.iter().zip(level) {
+                    if !(l.is_finite()
+                        && *l > 0.0
+                        && *l < 1e4
+                        && db.is_finite()
+                        && db.abs() < 200.0)
+                    {
+                        return Err(Error::param(
+                            "--roughness",
+                            format!("band λ = {l} m, L = {db} dB: wavelengths must be > 0 m, levels finite (|L| < 200 dB)"),
+                        ));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// S(k), m²/(rad/m).
+    pub fn density(&self, k: f64) -> f64 {
+        match self {
+            Spectrum::Fra { class } => {
+                let (kap, kc) = (0.25, 0.8245);
+                let av = FRA_AV[(*class as usize).clamp(1, 6) - 1];
+                1e-4 * kap * av * kc * kc / (k * k * (k * k + kc * kc))
+            }
+            Spectrum::Bands { wavelength, level } => {
+                let step = 2f64.powf(1.0 / 6.0);
+                for (l, db) in wavelength.iter().zip(level) {
+                    let kc = 2.0 * PI / l;
+                    let (lo, hi) = (kc / step, kc * step);
+                    if k >= lo && k < hi {
+                        let rms = 1e-6 * 10f64.powf(db / 20.0);
+                        return rms * rms / (hi - lo);
+                    }
+                }
+                0.0
+            }
+        }
+    }
+
+    /// Wavelength range the spectrum is stated for, m.
+    fn range(&self) -> (f64, f64) {
+        match self {
+            Spectrum::Fra { .. } => (1.5, 300.0),
+            Spectrum::Bands { wavelength, .. } => {
+                let step = 2f64.powf(1.0 / 6.0);
+                let lo = wavelength.iter().cloned().fold(f64::INFINITY, f64::min);
+                let hi = wavelength.iter().cloned().fold(0.0, f64::max);
+                (lo / step, hi * step)
+            }
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Roughness {
+    /// Smooth rail: only the periodic support excites (parametric excitation).
+    Smooth,
+    /// r = a cos(2π x/λ + φ), amplitude a (m), wavelength λ (m), phase φ (rad).
+    Harmonic {
+        wavelength: f64,
+        amplitude: f64,
+        #[serde(default)]
+        phase: f64,
+    },
+    /// Measured heights r (m) at increasing positions x (m), linearly interpolated.
+    Samples { x: Vec<f64>, r: Vec<f64> },
+    /// Seeded random profile with the given spectrum, wavelengths clipped to what the path
+    /// and the sampling resolve.
+    Random { spectrum: Spectrum, seed: u64 },
+}
+
+/// Most samples of a random profile's FFT grid.
+const MAX_GRID: usize = 1 << 22;
+
+impl Roughness {
+    pub fn validate(&self) -> Result<(), Error> {
+        match self {
+            Roughness::Smooth => Ok(()),
+            Roughness::Harmonic {
+                wavelength,
+                amplitude,
+                phase,
+            } => {
+                if !(wavelength.is_finite() && *wavelength > 0.0) {
+                    return Err(Error::param(
+                        "--roughness",
+                        format!("wavelength {wavelength} m must be > 0"),
+                    ));
+                }
+                if !(amplitude.is_finite() && amplitude.abs() <= 0.01 && phase.is_finite()) {
+                    return Err(Error::param(
+                        "--roughness",
+                        format!("amplitude {amplitude} m must be finite and at most 10 mm; phase finite"),
+                    ));
+                }
+                Ok(())
+            }
+            Roughness::Samples { x, r } => {
+                if x.len() < 2 || x.len() != r.len() {
+                    return Err(Error::param(
+                        "--roughness",
+                        "roughness samples need at least two (x, r) rows",
+                    ));
+                }
+                for (i, (a, b)) in x.iter().zip(r).enumerate() {
+                    if !(a.is_finite() && b.is_finite() && b.abs() <= 0.01) {
+                        return Err(Error::param(
+                            "--roughness",
+                            format!(
+                                "sample {}: x = {a} m, r = {b} m must be finite, |r| ≤ 10 mm",
+                                i + 1
+                            ),
+                        ));
+                    }
+                    if i > 0 && *a <= x[i - 1] {
+                        return Err(Error::param(
+                            "--roughness",
+                            format!(
+                                "sample {}: positions must increase (x = {a} m after {} m)",
+                                i + 1,
+                                x[i - 1]
+                            ),
+                        ));
+                    }
+                }
+                Ok(())
+            }
+            Roughness::Random { spectrum, .. } => spectrum.validate(),
+        }
+    }
+
+    /// Heights at x0 + i·ds, i < n, m.
+    pub fn profile(&self, x0: f64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
+        self.validate()?;
+        let at = |i: usize| x0 + i as f64 * ds;
+        Ok(match self {
+            Roughness::Smooth => vec![0.0; n],
+            Roughness::Harmonic {
+                wavelength,
+                amplitude,
+                phase,
+            } => (0..n)
+                .map(|i| amplitude * (2.0 * PI * at(i) / wavelength + phase).cos())
+                .collect(),
+            Roughness::Samples { x, r } => {
+                let end = at(n.saturating_sub(1));
+                if x0 < x[0] || end > x[x.len() - 1] {
+                    return Err(Error::param(
+                        "--roughness",
+                        format!(
+                            "the samples cover {} to {} m but the wheel runs from {x0} to {end} m",
+                            x[0],
+                            x[x.len() - 1]
+                        ),
+                    ));
+                }
+                let mut j = 0;
+                (0..n)
+                    .map(|i| {
+                        let xi = at(i);
+                        while j + 2 < x.len() && x[j + 1] < xi {
+                            j += 1;
+                        }
+                        let s = (xi - x[j]) / (x[j + 1] - x[j]);
+                        r[j] + s.clamp(0.0, 1.0) * (r[j + 1] - r[j])
+                    })
+                    .collect()
+            }
+            Roughness::Random { spectrum, seed } => random_profile(spectrum, *seed, ds, n)?,
+        })
+    }
+}
+
+/// A random profile on n samples of step ds by inverse FFT (periodic over the grid, which is
+/// at least twice the path so the profile does not repeat along it).
+fn random_profile(s: &Spectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
+    if !(ds.is_finite() && ds > 0.0) {
+        // A standing wheel sees one height.
+        return Ok(vec![0.0; n]);
+    }
+    let (lmin, lmax) = s.range();
+    let m = (2 * n).max((lmax / ds).ceil() as usize).next_power_of_two();
+    let m = m.min(MAX_GRID).max((2 * n).next_power_of_two());
+    if m > MAX_GRID {
+        return Err(Error::param(
+            "--duration",
+            format!("the random profile would need {m} samples (at most {MAX_GRID})"),
+        ));
+    }
+    let dk = 2.0 * PI / (m as f64 * ds);
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+    let mut spec = vec![num_complex::Complex64::new(0.0, 0.0); m];
+    for (j, c) in spec.iter_mut().enumerate().take(m / 2).skip(1) {
+        let phase = 2.0 * PI * (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let k = j as f64 * dk;
+        let lambda = 2.0 * PI / k;
+        if lambda < lmin || lambda > lmax || lambda < 2.0 * ds {
+            continue;
+        }
+        let amp = (2.0 * s.density(k) * dk).sqrt();
+        *c = num_complex::Complex64::from_polar(amp, phase);
+    }
+    use rustfft::Fft;
+    rustfft::algorithm::Radix4::<f64>::new(m, rustfft::FftDirection::Inverse).process(&mut spec);
+    Ok(spec.iter().take(n).map(|c| c.re).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The random profile's mean square equals ∫ S dk over the resolved band (Parseval), and
+    /// the same seed gives the same profile.
+    #[test]
+    fn random_profile_has_the_spectrum_variance() {
+        let s = Spectrum::Bands {
+            wavelength: vec![0.1, 0.05, 0.025],
+            level: vec![10.0, 5.0, 0.0],
+        };
+        let r = Roughness::Random {
+            spectrum: s.clone(),
+            seed: 7,
+        };
+        let n = 1 << 16;
+        let a = r.profile(0.0, 0.001, n).unwrap();
+        let ms = a.iter().map(|x| x * x).sum::<f64>() / n as f64;
+        let expect: f64 = [10.0f64, 5.0, 0.0]
+            .iter()
+            .map(|db| (1e-6 * 10f64.powf(db / 20.0)).powi(2))
+            .sum();
+        assert!((ms / expect - 1.0).abs() < 0.05, "{ms} vs {expect}");
+        assert_eq!(a, r.profile(0.0, 0.001, n).unwrap());
+    }
+}

@@ -1,0 +1,246 @@
+//! The wheel and the wheel–rail contact of the interaction model ([`crate::interaction`]).
+//!
+//! Conventions: displacements positive downwards (along the static load, as the rail's w);
+//! the contact force F is compressive positive and acts down on the rail, up on the wheel.
+//!
+//! - Wheel: unsprung mass M (rigid) carrying the static load P (gravity and suspension,
+//!   constant: the sprung mass is isolated above the frequencies of interest), optionally with
+//!   modal terms at the contact point: mode k (modal mass m_k, f_k, ζ_k) adds
+//!   1/(m_k (ω_k² − ω² + 2iζ_k ω_k ω)) to the wheel receptance −1/(Mω²).
+//! - Hertz contact: F = C_H δ^{3/2} for compression δ > 0, F = 0 otherwise (loss of contact);
+//!   δ = z_wheel − w_rail + r with r the rail roughness (height, positive up).
+
+use crate::error::Error;
+use num_complex::Complex64 as C64;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+/// One wheel mode seen at the contact point.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Mode {
+    /// Natural frequency, Hz.
+    pub f: f64,
+    /// Modal mass at the contact point, kg.
+    pub mass: f64,
+    /// Damping ratio.
+    pub zeta: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wheel {
+    /// Unsprung mass per wheel, kg.
+    pub mass: f64,
+    /// Static wheel load P, N.
+    pub load: f64,
+    /// Hertz constant C_H, N/m^{3/2}.
+    pub c_h: f64,
+    #[serde(default)]
+    pub modes: Vec<Mode>,
+}
+
+impl Default for Wheel {
+    /// Half of a 1200 kg wheelset under a 20 t axle; C_H = G^{−3/2} with G = 4.57e-8 m/N^{2/3}
+    /// (worn-profile wheel on rail, Zhai's vehicle–track coupled dynamics).
+    fn default() -> Self {
+        Wheel {
+            mass: 600.0,
+            load: 98_100.0,
+            c_h: 1.0236e11,
+            modes: Vec::new(),
+        }
+    }
+}
+
+impl Wheel {
+    pub fn validate(&self) -> Result<(), Error> {
+        let pos = |v: f64, name: &str, what: &str| -> Result<(), Error> {
+            if v.is_finite() && v > 0.0 && v < 1e15 {
+                Ok(())
+            } else {
+                Err(Error::param(
+                    name,
+                    format!("{what} = {v} must be > 0 and finite"),
+                ))
+            }
+        };
+        pos(self.mass, "--wheel-mass", "the unsprung mass (kg)")?;
+        pos(self.load, "--load", "the static wheel load (N)")?;
+        if self.load > 1e7 {
+            return Err(Error::param(
+                "--load",
+                format!("{} N is more than 10 MN", self.load),
+            ));
+        }
+        pos(self.c_h, "--hertz", "the Hertz constant (N/m^1.5)")?;
+        if self.modes.len() > 50 {
+            return Err(Error::param("--wheel-mode", "at most 50 wheel modes"));
+        }
+        for m in &self.modes {
+            pos(m.f, "--wheel-mode", "the mode frequency (Hz)")?;
+            pos(m.mass, "--wheel-mode", "the modal mass (kg)")?;
+            if !(m.zeta.is_finite() && (0.0..10.0).contains(&m.zeta)) {
+                return Err(Error::param(
+                    "--wheel-mode",
+                    format!("damping ratio {} must be in [0, 10)", m.zeta),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Static Hertz compression (P/C_H)^{2/3}, m.
+    pub fn static_compression(&self) -> f64 {
+        (self.load / self.c_h).powf(2.0 / 3.0)
+    }
+
+    /// Linearised contact stiffness at the static load: dF/dδ = 1.5 C_H^{2/3} P^{1/3}, N/m.
+    pub fn contact_stiffness(&self) -> f64 {
+        1.5 * self.c_h.powf(2.0 / 3.0) * self.load.powf(1.0 / 3.0)
+    }
+
+    /// Wheel receptance at the contact point, m/N (downward displacement per downward force).
+    pub fn receptance(&self, f: f64) -> C64 {
+        let om = 2.0 * PI * f;
+        let rigid = C64::new(-1.0 / (self.mass * om * om), 0.0);
+        self.modes.iter().fold(rigid, |acc, m| {
+            let wk = 2.0 * PI * m.f;
+            acc + 1.0 / (m.mass * C64::new(wk * wk - om * om, 2.0 * m.zeta * wk * om))
+        })
+    }
+}
+
+/// Contact force C_H δ^{3/2} (δ > 0), else 0.
+pub fn hertz(c_h: f64, delta: f64) -> f64 {
+    if delta > 0.0 {
+        c_h * delta * delta.sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// The wheel's dofs (rigid mass, then modes) as deviations from static equilibrium, integrated
+/// by Newmark's average-acceleration rule (trapezoidal: unconditionally stable, no numerical
+/// damping) under the deviation f = F − P of the contact force.
+#[derive(Clone, Debug)]
+pub(crate) struct WheelState {
+    dt: f64,
+    /// Per dof: (mass, ω², 2ζω); the rigid mass has ω = 0.
+    dofs: Vec<(f64, f64, f64)>,
+    u: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+}
+
+impl WheelState {
+    /// At rest relative to static equilibrium, except the rigid mass moving at `v0` m/s.
+    pub(crate) fn new(w: &Wheel, dt: f64, v0: f64) -> Self {
+        let mut dofs = vec![(w.mass, 0.0, 0.0)];
+        for m in &w.modes {
+            let wk = 2.0 * PI * m.f;
+            dofs.push((m.mass, wk * wk, 2.0 * m.zeta * wk));
+        }
+        let n = dofs.len();
+        let mut v = vec![0.0; n];
+        v[0] = v0;
+        WheelState {
+            dt,
+            dofs,
+            u: vec![0.0; n],
+            v,
+            a: vec![0.0; n],
+        }
+    }
+
+    /// Contact-point displacement at the next step as (known part, compliance): z = z* − c·f.
+    pub(crate) fn predict(&self) -> (f64, f64) {
+        let dt = self.dt;
+        let (mut z, mut c) = (0.0, 0.0);
+        for (k, &(m, w2, cz)) in self.dofs.iter().enumerate() {
+            let keff = w2 + 2.0 * cz / dt + 4.0 / (dt * dt);
+            let rhs = (4.0 / (dt * dt)) * (self.u[k] + dt * self.v[k] + 0.25 * dt * dt * self.a[k])
+                + cz * (2.0 / dt * self.u[k] + self.v[k]);
+            z += rhs / keff;
+            c += 1.0 / (m * keff);
+        }
+        (z, c)
+    }
+
+    /// Advance one step with the contact-force deviation f at the new time.
+    pub(crate) fn advance(&mut self, f: f64) {
+        let dt = self.dt;
+        for (k, &(m, w2, cz)) in self.dofs.iter().enumerate() {
+            let keff = w2 + 2.0 * cz / dt + 4.0 / (dt * dt);
+            let rhs = (4.0 / (dt * dt)) * (self.u[k] + dt * self.v[k] + 0.25 * dt * dt * self.a[k])
+                + cz * (2.0 / dt * self.u[k] + self.v[k])
+                - f / m;
+            let un = rhs / keff;
+            let an = 4.0 / (dt * dt) * (un - self.u[k]) - 4.0 / dt * self.v[k] - self.a[k];
+            self.v[k] += 0.5 * dt * (self.a[k] + an);
+            self.a[k] = an;
+            self.u[k] = un;
+        }
+    }
+
+    /// Contact-point displacement (sum of the dofs), m.
+    pub(crate) fn displacement(&self) -> f64 {
+        self.u.iter().sum()
+    }
+}
+
+/// Solves δ = δ* − c (C_H δ₊^{3/2} − P) for δ (c > 0): the left side minus the right is
+/// increasing in δ, so the root is unique; Newton from the linear guess, safeguarded by
+/// bisection. Loss of contact (δ < 0) when δ* + cP ≤ 0.
+pub(crate) fn solve_contact(delta_star: f64, c: f64, c_h: f64, p: f64) -> f64 {
+    let free = delta_star + c * p;
+    if free <= 0.0 {
+        return free;
+    }
+    let r = |d: f64| d - delta_star + c * (hertz(c_h, d) - p);
+    // Bracket: r(0) = −free < 0, r(free) = c·F(free) > 0.
+    let (mut lo, mut hi) = (0.0, free);
+    let mut d = free.min((p / c_h).powf(2.0 / 3.0).max(0.0));
+    for _ in 0..100 {
+        let val = r(d);
+        if val.abs() <= 1e-15 * free {
+            break;
+        }
+        if val > 0.0 {
+            hi = d;
+        } else {
+            lo = d;
+        }
+        let slope = 1.0 + c * 1.5 * c_h * d.max(0.0).sqrt();
+        let mut next = d - val / slope;
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        if (next - d).abs() <= 1e-16 * free.max(1e-30) {
+            d = next;
+            break;
+        }
+        d = next;
+    }
+    d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn contact_root_satisfies_the_equation() {
+        let (ch, p) = (1e11, 1e5);
+        for (ds, c) in [(1e-4, 1e-9), (3e-5, 5e-9), (-1e-4, 2e-9), (2e-3, 1e-12)] {
+            let d = solve_contact(ds, c, ch, p);
+            let res = d - ds + c * (hertz(ch, d) - p);
+            assert!(res.abs() < 1e-12 * (ds.abs() + c * p), "{ds} {c}: {res}");
+        }
+    }
+
+    #[test]
+    fn static_compression_is_hertz_inverse() {
+        let w = Wheel::default();
+        assert!((hertz(w.c_h, w.static_compression()) / w.load - 1.0).abs() < 1e-12);
+    }
+}
