@@ -32,7 +32,7 @@ pub struct Setup {
     pub x0: f64,
     /// Rolling time, s.
     pub duration: f64,
-    /// Frequency band resolved, Hz.
+    /// Frequency band resolved, Hz (at least [`MIN_BAND`] is used).
     #[serde(default = "default_band")]
     pub band: f64,
     /// Memory of the kernel (lags over which the track's Green's function has decayed), s.
@@ -56,6 +56,12 @@ fn default_memory() -> f64 {
 fn smooth() -> Roughness {
     Roughness::Smooth
 }
+
+/// Lowest band of the kernel, Hz: the time step must resolve the wheel–rail contact
+/// resonance (wheel and rail bouncing on the Hertz spring, several hundred Hz). With a 200 Hz
+/// band (Nyquist 720 Hz) the coupled discrete system was measured to go unstable at slow
+/// speeds; from 250 Hz it is stable, so a margin of 2× is kept.
+pub const MIN_BAND: f64 = 500.0;
 
 /// Longest rolling time, s.
 pub const MAX_ROLLING: f64 = 10.0;
@@ -215,7 +221,7 @@ fn run(k: &Kernel, win: usize, setup: &Setup, r: &[f64], steps: usize) -> Run {
 pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     setup.validate()?;
     let v = setup.speed;
-    let k = moving_kernel(p, v, setup.x0, setup.memory, setup.band)?;
+    let k = moving_kernel(p, v, setup.x0, setup.memory, setup.band.max(MIN_BAND))?;
     let dt = k.dt;
     let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
@@ -227,7 +233,12 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let r = setup.roughness.profile(setup.x0, v * dt, steps)?;
     let full = run(&k, 0, setup, &r, steps);
     let narrow = run(&k, 1, setup, &r, steps);
-    if !full.force.iter().chain(&full.wheel).all(|x| x.is_finite()) {
+    if !full
+        .force
+        .iter()
+        .chain(&full.wheel)
+        .all(|x| x.is_finite() && x.abs() < 1e6 * setup.wheel.load)
+    {
         return Err(Error::param("model", "the interaction diverged"));
     }
     let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();

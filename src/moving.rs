@@ -1000,7 +1000,20 @@ fn kernel_matrix(
                         }
                     }
                 }
-                gw[m] += &um * &bm;
+                // Only the pairs with lag j = i − s + m·n in [0, lags]: receivers in chunks,
+                // sources s ∈ [i + m·n − lags, i + m·n] (banded when n > lags, slow loads).
+                const CHUNK: usize = 64;
+                for i0 in (0..n).step_by(CHUNK) {
+                    let i1 = (i0 + CHUNK).min(n);
+                    let lo = (i0 + m * n).saturating_sub(lags);
+                    let hi = (i1 - 1 + m * n).min(n - 1);
+                    if lo > hi {
+                        continue;
+                    }
+                    let part = um.rows(lo, hi - lo + 1) * bm.columns(i0, i1 - i0);
+                    let mut target = gw[m].view_mut((lo, i0), (hi - lo + 1, i1 - i0));
+                    target += part;
+                }
             }
             for i in 0..n {
                 for kk in 0..nb {
@@ -1033,4 +1046,33 @@ fn kernel_matrix(
         })
         .collect();
     (g, hsum)
+}
+
+#[cfg(test)]
+mod kernel_tests {
+    use super::*;
+    use crate::green::green_at;
+
+    /// Kernel entries = the direct sum over lines of H(x_i, x_i − V t_j) e^{iΩ t_j}
+    /// ([`green_at`], one point solve per line), for receivers before and after the memory's
+    /// reach into the bay and sources one bay back.
+    #[test]
+    fn kernel_entries_are_the_direct_sum() {
+        let p = Params::default();
+        for (v, x0) in [(80.0, 0.17), (2.0, 0.0), (0.0, 0.2)] {
+            let k = moving_kernel(&p, v, x0, 0.05, 200.0).unwrap();
+            let n = k.x.len();
+            let mut worst: f64 = 0.0;
+            let peak = k.g[0].iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+            for i in [0, n / 3, n / 2, n - 1] {
+                for j in [0, 1, k.lags / 3, k.lags / 2, k.lags] {
+                    let t = j as f64 * k.dt;
+                    let g = green_at(&p, k.x[i], k.x[i] - v * t, &[t], k.window).unwrap()[0];
+                    worst = worst.max((g - k.g[0][i][j]).abs() / peak);
+                }
+            }
+            println!("V = {v}: N = {n}, lags = {}, worst {worst:.2e}", k.lags);
+            assert!(worst < 1e-10, "V = {v}: {worst}");
+        }
+    }
 }

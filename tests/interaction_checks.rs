@@ -1,0 +1,319 @@
+//! Wheel–rail interaction (issue 6): the Green's-matrix time stepping against an independent
+//! direct time stepping of a finite beam-element track with the same wheel and contact, the
+//! linear limit against the frequency-domain solution, and the static limit.
+mod independent;
+
+use independent as ind;
+use std::f64::consts::PI;
+use trackvib::interaction::{interaction, Setup};
+use trackvib::roughness::Roughness;
+use trackvib::wheel::Wheel;
+use trackvib::Params;
+
+/// FE contact force at the GF's times: (t, F) of a run with `sub` FE steps per GF step.
+fn fe_force(p: &Params, s: &Setup, ne: usize, sub: usize, gf_dt: f64) -> Vec<(f64, f64)> {
+    let nb = 80;
+    let x_start = 20.0 * p.d + s.x0;
+    let rough = |dist: f64| match s.roughness {
+        Roughness::Harmonic {
+            wavelength,
+            amplitude,
+            phase,
+        } => amplitude * (2.0 * PI * (s.x0 + dist) / wavelength + phase).cos(),
+        _ => 0.0,
+    };
+    let w = &s.wheel;
+    ind::fe_wheel_rail(
+        p,
+        s.speed,
+        (w.mass, w.load, w.c_h),
+        &rough,
+        nb,
+        ne,
+        gf_dt / sub as f64,
+        x_start,
+        s.duration,
+        sub,
+    )
+    .into_iter()
+    .map(|(t, _, f, _, _)| (t, f))
+    .collect()
+}
+
+/// The independent check: the same wheel (rigid mass, Hertz contact) rolling at 80 m/s over a
+/// finite track of linear Timoshenko beam elements on the same supports, integrated directly
+/// in time (no Green's functions, no Floquet waves, no frequency domain), on three meshes
+/// (h = d/12, d/24, d/48 with dt = GF dt/2, /4, /8) and extrapolated with the observed order.
+/// A linear element under a moving point load makes its own roughness of wavelength h (the
+/// shear cusp under the load is interpolated linearly), so all histories are compared after
+/// the same boxcar over the coarsest element-passing time h/V, which removes it. Cases: the
+/// parametric excitation alone (smooth rail), two harmonic roughnesses, and one deep enough
+/// for the wheel to lose contact once per wavelength. Contact force histories after the
+/// start-up (t ≥ 0.15 s) must agree within the FE's own error plus the GF's reported band
+/// bound, and within 1.5 % of the dynamic force (3 % with loss of contact); the contact-loss
+/// time steps must be the same.
+#[test]
+fn contact_force_matches_direct_time_stepping() {
+    let p = Params::default();
+    println!("contact force: Green's matrix vs direct FE time stepping (80 m/s, 2 kHz band):");
+    for (rough, limit) in [
+        (Roughness::Smooth, 1.5e-2),
+        (
+            Roughness::Harmonic {
+                wavelength: 0.1,
+                amplitude: 5e-6,
+                phase: 0.0,
+            },
+            1.5e-2,
+        ),
+        (
+            Roughness::Harmonic {
+                wavelength: 0.2,
+                amplitude: 60e-6,
+                phase: 0.0,
+            },
+            1.5e-2,
+        ),
+        (
+            Roughness::Harmonic {
+                wavelength: 0.1,
+                amplitude: 130e-6,
+                phase: 0.0,
+            },
+            3e-2,
+        ),
+    ] {
+        let s = Setup {
+            speed: 80.0,
+            x0: 0.17,
+            duration: 0.3,
+            band: 2000.0,
+            memory: 0.15,
+            settle: Some(0.15),
+            wheel: Wheel::default(),
+            roughness: rough,
+        };
+        let gf = interaction(&p, &s).unwrap();
+        let a = fe_force(&p, &s, 12, 2, gf.dt);
+        let b = fe_force(&p, &s, 24, 4, gf.dt);
+        let c = fe_force(&p, &s, 48, 8, gf.dt);
+        let boxcar = |f: &[f64]| -> Vec<f64> {
+            (0..f.len())
+                .map(|n| {
+                    if n < 5 {
+                        f[n]
+                    } else {
+                        f[n - 5..n].iter().sum::<f64>() / 5.0
+                    }
+                })
+                .collect()
+        };
+        let only_f = |v: &[(f64, f64)]| boxcar(&v.iter().map(|x| x.1).collect::<Vec<_>>());
+        let (fa, fb, fc, fg) = (only_f(&a), only_f(&b), only_f(&c), boxcar(&gf.force));
+        let s0 = gf.t.iter().position(|&t| t >= 0.15).unwrap();
+        assert!(c[s0..]
+            .iter()
+            .zip(&gf.t[s0..])
+            .all(|(c, t)| (c.0 - t).abs() < 1e-9));
+        let amp = fg[s0..]
+            .iter()
+            .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()));
+        let dmax = |x: &[f64], y: &[f64]| {
+            (s0..x.len()).fold(0.0f64, |m, n| m.max((x[n] - y[n]).abs())) / amp
+        };
+        let order = dmax(&fa, &fb) / dmax(&fb, &fc);
+        let rich: Vec<f64> = fb
+            .iter()
+            .zip(&fc)
+            .map(|(b, c)| c + (c - b) / (order - 1.0))
+            .collect();
+        let fe_err = dmax(&fc, &rich);
+        let diff = dmax(&fg, &rich);
+        let band = gf.band_error * s.wheel.load / amp;
+        let lost = |f: &[f64]| f[s0..].iter().filter(|x| **x == 0.0).count();
+        let lost_fe = c[s0..].iter().filter(|x| x.1 == 0.0).count();
+        println!(
+            "  {:?}: dynamic {amp:.0} N, F {:.0}..{:.0} N; GF − FE {diff:.2e} (FE error {fe_err:.2e}, mesh ratio {order:.2}, GF band bound {band:.2e}); lost steps GF {} FE {lost_fe}",
+            s.roughness, gf.min_force, gf.max_force, lost(&gf.force)
+        );
+        assert!(order > 2.0, "FE not converging: ratio {order}");
+        assert!(
+            diff <= fe_err + band && diff < limit,
+            "{diff} vs {fe_err} + {band}"
+        );
+        assert!(lost(&gf.force).abs_diff(lost_fe) <= 2);
+    }
+}
+
+/// Static deflection of the periodic track at x (m from a sleeper) per unit load, from exact
+/// static beam elements (independent of the solver).
+fn static_w(p: &Params, x: f64) -> f64 {
+    let s = ind::section(p, 0.0);
+    let ks = ind::support_stiffness(p, 0.0);
+    let side = 150;
+    let (mut elems, mut springs, mut load) = (Vec::new(), Vec::new(), 0);
+    for b in 0..(2 * side + 1) {
+        springs.push((elems.len(), ks));
+        if b == side && x > 0.0 {
+            elems.push(ind::static_element(&s, x));
+            load = elems.len();
+            elems.push(ind::static_element(&s, p.d - x));
+        } else {
+            if b == side {
+                load = elems.len();
+            }
+            elems.push(ind::static_element(&s, p.d));
+        }
+    }
+    springs.push((elems.len(), ks));
+    ind::solve_beam(&elems, &springs, load)[load][0].re
+}
+
+/// Static limit: a constant load on a smooth rail. A standing wheel sits at the Hertz
+/// compression (P/C_H)^{2/3} plus the static track deflection P·w(x) (static beam elements);
+/// a slowly rolling one follows that influence line, the difference ∝ V (inertia and damping
+/// of the moving load ∝ V, the wheel's inertia ∝ V²): each halving of V must at least halve it.
+#[test]
+fn static_limit_is_hertz_plus_static_deflection() {
+    let p = Params::default();
+    let wheel = Wheel::default();
+    let d0 = (wheel.load / wheel.c_h).powf(2.0 / 3.0);
+    let standing = |x0: f64| Setup {
+        speed: 0.0,
+        x0,
+        duration: 0.05,
+        band: 200.0,
+        memory: 0.15,
+        settle: None,
+        wheel: wheel.clone(),
+        roughness: Roughness::Smooth,
+    };
+    for x0 in [0.0, 0.15, 0.3] {
+        let r = interaction(&p, &standing(x0)).unwrap();
+        let expect = d0 + wheel.load * static_w(&p, x0);
+        let worst = r
+            .wheel
+            .iter()
+            .fold(0.0f64, |m, z| m.max((z / expect - 1.0).abs()));
+        println!("standing wheel at x = {x0}: z = {:.9e} m, Hertz + static beam {expect:.9e} m (rel. {worst:.1e}); F = {:.3} N", r.wheel[0], r.force[r.force.len() - 1]);
+        assert!(worst < 1e-8);
+        assert!(r.force.iter().all(|f| (f / wheel.load - 1.0).abs() < 1e-9));
+    }
+    // Rolling slowly over three bays.
+    let mut devs = Vec::new();
+    for v in [2.0, 1.0, 0.5] {
+        let s = Setup {
+            speed: v,
+            duration: 3.0 * p.d / v,
+            settle: Some(0.0),
+            ..standing(0.0)
+        };
+        let r = interaction(&p, &s).unwrap();
+        let step = (r.x.len() / 40).max(1);
+        let (mut dev, mut top) = (0.0f64, 0.0f64);
+        for n in (r.x.len() / 3..r.x.len()).step_by(step) {
+            let expect = d0 + wheel.load * static_w(&p, r.x[n].rem_euclid(p.d));
+            dev = dev.max((r.wheel[n] - expect).abs());
+            top = top.max(expect);
+        }
+        println!(
+            "rolling at {v} m/s: max |z − (Hertz + static influence line)| = {:.3e} of z",
+            dev / top
+        );
+        devs.push(dev / top);
+    }
+    let ratios = [devs[0] / devs[1], devs[1] / devs[2]];
+    println!(
+        "  ratios per halving of V: {:.3}, {:.3}",
+        ratios[0], ratios[1]
+    );
+    // Vanishes at least linearly in V (a damping term ∝ V plus wheel inertia ∝ V²).
+    assert!(devs[0] < 1e-3 && ratios.iter().all(|r| (1.8..4.2).contains(r)));
+}
+
+/// Linear limit: for a small harmonic roughness (0.05 µm, so the contact is linear to 1e-4),
+/// the roughness-driven contact force (the run minus the same run on a smooth rail) must be
+/// the frequency-domain solution built from the wheel receptance −1/(Mω²), the linearised
+/// contact stiffness 1.5 C_H^{2/3} P^{1/3} and the moving receptance H_V over the bay, with the
+/// sleeper-passing sidebands f ± n·V/d coupled by Hill's method ([`linear_harmonic`]).
+/// Components are fitted by least squares over 0.1–1 s.
+///
+/// At 500 Hz the carrier and the first sidebands must agree within 0.5 % of the carrier. At
+/// the pinned-pinned frequency (1067 Hz at 80 m/s) the time stepping converges only
+/// algebraically in its band (the sleepers kink the moving load's influence line, as for H_V
+/// itself), so there the check is a convergence study: the difference must shrink as the
+/// band grows (1.5, 2, 3 kHz) and be below 1 % at 3 kHz. The first sidebands also carry the
+/// modulation of k_H by the parametric force variation (±2.7 % of P at V/d, ±0.9 % of k_H),
+/// which the linear model with a constant k_H leaves out.
+#[test]
+fn small_roughness_gives_the_frequency_domain_force() {
+    use nalgebra::{DMatrix, DVector};
+    use trackvib::interaction::linear_harmonic;
+    let p = Params::default();
+    let v = 80.0;
+    for (wavelength, bands) in [(0.16, vec![2000.0]), (0.075, vec![1500.0, 2000.0, 3000.0])] {
+        let mut carrier_err = Vec::new();
+        for band in bands {
+            let s = Setup {
+                speed: v,
+                x0: 0.1,
+                duration: 1.0,
+                band,
+                memory: 0.15,
+                settle: Some(0.1),
+                wheel: Wheel::default(),
+                roughness: Roughness::Harmonic {
+                    wavelength,
+                    amplitude: 5e-8,
+                    phase: 0.3,
+                },
+            };
+            let rough = interaction(&p, &s).unwrap();
+            let smooth = interaction(
+                &p,
+                &Setup {
+                    roughness: Roughness::Smooth,
+                    ..s.clone()
+                },
+            )
+            .unwrap();
+            let hill = linear_harmonic(&p, &s, 4, 24).unwrap();
+            let rows: Vec<usize> = (0..rough.t.len()).filter(|&n| rough.t[n] >= 0.1).collect();
+            let mut a = DMatrix::<f64>::zeros(rows.len(), 2 * hill.len());
+            let mut b = DVector::<f64>::zeros(rows.len());
+            for (r, &n) in rows.iter().enumerate() {
+                let t = rough.t[n];
+                for (c, (f, _)) in hill.iter().enumerate() {
+                    a[(r, 2 * c)] = (2.0 * PI * f * t).cos();
+                    a[(r, 2 * c + 1)] = -(2.0 * PI * f * t).sin();
+                }
+                b[r] = rough.force[n] - smooth.force[n];
+            }
+            let sol = a.svd(true, true).solve(&b, 1e-12).unwrap();
+            let carrier = hill.iter().map(|h| h.1.norm()).fold(0.0, f64::max);
+            let mut worst = [0.0f64; 2];
+            println!(
+                "λ = {wavelength} m (f = {:.1} Hz), band {band} Hz:",
+                v / wavelength
+            );
+            for (c, (f, h)) in hill.iter().enumerate() {
+                let fit = num_complex::Complex64::new(sol[2 * c], sol[2 * c + 1]);
+                let err = (fit - h).norm() / carrier;
+                println!("  {f:8.2} Hz: time stepping {:8.4} N ∠{:+.4}, frequency domain {:8.4} N ∠{:+.4} (diff {err:.1e} of the carrier)", fit.norm(), fit.arg(), h.norm(), h.arg());
+                let sideband = ((f - v / wavelength) / (v / p.d)).round().abs() as usize;
+                if sideband <= 1 {
+                    worst[sideband] = worst[sideband].max(err);
+                }
+            }
+            if wavelength > 0.1 {
+                assert!(worst[0] < 5e-3 && worst[1] < 5e-3, "{worst:?}");
+            }
+            carrier_err.push(worst[0]);
+        }
+        if carrier_err.len() > 1 {
+            println!("  carrier difference by band: {carrier_err:?}");
+            assert!(carrier_err.windows(2).all(|w| w[1] < w[0]));
+            assert!(carrier_err[carrier_err.len() - 1] < 1e-2);
+        }
+    }
+}
