@@ -2,8 +2,8 @@
 //! in-browser wasm benchmark). Prints the median wall time over repeated runs, one core.
 use std::time::Instant;
 use trackvib::api::{
-    DecayRequest, DispersionRequest, FitRequest, HistoryRequest, ModelsRequest, MovingRequest,
-    ReceptanceRequest, SupportHistoryRequest, SweepRequest,
+    DecayRequest, DispersionRequest, FitRequest, HistoryRequest, InteractionRequest, ModelsRequest,
+    MovingRequest, ReceptanceRequest, SupportHistoryRequest, SweepRequest,
 };
 
 fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
@@ -48,6 +48,9 @@ fn main() {
             Some("sweep") => time::<SweepRequest, _>(req, runs, |r| r.run(1).map(|_| ())),
             Some("support_history") => {
                 time::<SupportHistoryRequest, _>(req, runs, |r| r.run().map(|_| ()))
+            }
+            Some("interaction") => {
+                time::<InteractionRequest, _>(req, runs, |r| r.run().map(|_| ()))
             }
             Some("fit") => time::<FitRequest, _>(req, runs, |r| r.run().map(|_| ())),
             _ => time::<ReceptanceRequest, _>(req, runs, |r| r.run().map(|_| ())),

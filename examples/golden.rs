@@ -1,10 +1,13 @@
 //! Writes the native results of the standard cases (tests/golden/cases.json,
 //! tests/golden/moving_cases.json) to tests/golden/receptance.json and moving.json, and the
-//! support receptance and notable frequencies of the paper's track to support.json, which the
-//! wasm tests compare against.
+//! support receptance and notable frequencies of the paper's track to support.json and the
+//! interaction cases (interaction_cases.json) to interaction.json, which the wasm tests
+//! compare against.
 //! Regenerate with: cargo run --release --example golden
 use serde_json::{json, Value};
-use trackvib::api::{HistoryRequest, MovingRequest, ReceptanceRequest, SupportReceptanceRequest};
+use trackvib::api::{
+    HistoryRequest, InteractionRequest, MovingRequest, ReceptanceRequest, SupportReceptanceRequest,
+};
 
 fn main() {
     let cases: Vec<Value> =
@@ -25,6 +28,21 @@ fn main() {
         .expect("moving_cases.json");
     let out: Vec<Value> = cases.iter().map(moving_case).collect();
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/moving.json");
+    std::fs::write(path, serde_json::to_string(&out).expect("json") + "\n").expect("write");
+    eprintln!("wrote {path}");
+    let cases: Vec<Value> =
+        serde_json::from_str(include_str!("../tests/golden/interaction_cases.json"))
+            .expect("interaction_cases.json");
+    let out: Vec<Value> = cases
+        .iter()
+        .map(|c| {
+            let req: InteractionRequest =
+                serde_json::from_value(c["request"].clone()).expect("request");
+            let r = req.run().expect("standard case runs");
+            json!({"name": c["name"], "request": c["request"], "force": r.force, "wheel": r.wheel, "rail": r.rail})
+        })
+        .collect();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/interaction.json");
     std::fs::write(path, serde_json::to_string(&out).expect("json") + "\n").expect("write");
     eprintln!("wrote {path}");
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/support.json");

@@ -783,3 +783,88 @@ pub fn fit_csv(r: &crate::fit::Fitted) -> String {
     }
     out
 }
+
+/// A wheel rolling over the track (wheel–rail interaction in the time domain).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InteractionRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub setup: crate::interaction::Setup,
+}
+
+impl InteractionRequest {
+    pub fn run(&self) -> Result<crate::interaction::Interaction, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::interaction::interaction(&p, &self.setup)
+    }
+}
+
+/// CSV `t_s,x_m,force_N,wheel_m,rail_m,roughness_m` (displacements down positive, roughness
+/// up positive).
+pub fn interaction_csv(r: &crate::interaction::Interaction) -> String {
+    let mut out = String::from("t_s,x_m,force_N,wheel_m,rail_m,roughness_m\n");
+    for i in 0..r.t.len() {
+        out.push_str(&format!(
+            "{},{},{},{:e},{:e},{:e}\n",
+            r.t[i], r.x[i], r.force[i], r.wheel[i], r.rail[i], r.roughness[i]
+        ));
+    }
+    out
+}
+
+/// CSV `f_hz,force_N,wheel_m,rail_m`: amplitude spectra over the analysis window.
+pub fn interaction_spectrum_csv(r: &crate::interaction::Interaction) -> String {
+    let s = &r.spectra;
+    let mut out = String::from("f_hz,force_N,wheel_m,rail_m\n");
+    for i in 0..s.f.len() {
+        out.push_str(&format!(
+            "{},{:e},{:e},{:e}\n",
+            s.f[i], s.force[i], s.wheel[i], s.rail[i]
+        ));
+    }
+    out
+}
+
+/// CSV `n,f_hz,amplitude_N,phase_rad`: contact force at the sleeper-passing harmonics.
+pub fn interaction_harmonics_csv(r: &crate::interaction::Interaction) -> String {
+    let mut out = String::from("n,f_hz,amplitude_N,phase_rad\n");
+    for h in &r.harmonics {
+        out.push_str(&format!("{},{},{},{}\n", h.n, h.f, h.amplitude, h.phase));
+    }
+    out
+}
+
+/// One paragraph for people: extremes, contact loss, harmonics, error estimates.
+pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
+    let mut s = format!(
+        "contact force {:.1} to {:.1} kN after {:.3} s; static Hertz compression {:.2} µm, k_H = {:.3e} N/m; ",
+        r.min_force / 1e3,
+        r.max_force / 1e3,
+        r.settle,
+        r.static_compression * 1e6,
+        r.contact_stiffness
+    );
+    match r.first_loss {
+        Some(t) => s.push_str(&format!(
+            "contact LOST for {:.4} s in all, first at {t:.4} s; ",
+            r.loss_time
+        )),
+        None => s.push_str("contact never lost; "),
+    }
+    let h: Vec<String> = r
+        .harmonics
+        .iter()
+        .skip(1)
+        .take(4)
+        .map(|h| format!("{:.0} Hz {:.2} kN", h.f, h.amplitude / 1e3))
+        .collect();
+    if !h.is_empty() {
+        s.push_str(&format!("sleeper passing: {}; ", h.join(", ")));
+    }
+    s.push_str(&format!(
+        "step {:.3e} s; estimated error {:.1e} of the static load (band), kernel tail {:.1e}",
+        r.dt, r.band_error, r.tail
+    ));
+    s
+}

@@ -186,6 +186,61 @@ enum Command {
         )]
         static_force: f64,
     },
+    /// A wheel rolling at V over the track (wheel–rail interaction on the Green's matrix,
+    /// Hertz contact, from static equilibrium) as CSV: t, position, contact force, wheel and
+    /// rail displacement, roughness (--output spectrum|harmonics for the spectra or the
+    /// sleeper-passing components); a summary goes to stderr
+    Interaction {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Wheel speed V in m/s (0: standing wheel)
+        #[arg(long, value_name = "V")]
+        speed: f64,
+        /// Rolling time T in s
+        #[arg(long, value_name = "T")]
+        duration: f64,
+        /// Start position in m from a sleeper
+        #[arg(
+            long,
+            value_name = "X",
+            default_value_t = 0.0,
+            allow_hyphen_values = true
+        )]
+        x0: f64,
+        /// Frequency band resolved in Hz (at least 500)
+        #[arg(long, value_name = "F", default_value_t = 2000.0)]
+        band: f64,
+        /// Memory of the track's Green's function in s (lags kept in the convolution)
+        #[arg(long, value_name = "S", default_value_t = 0.15)]
+        memory: f64,
+        /// Start of the analysis window (extremes, spectra, harmonics) in s [default: 0.1]
+        #[arg(long, value_name = "S")]
+        settle: Option<f64>,
+        /// Unsprung mass per wheel in kg
+        #[arg(long, value_name = "KG", default_value_t = 600.0)]
+        wheel_mass: f64,
+        /// Static wheel load P in N
+        #[arg(long, value_name = "N", default_value_t = 98_100.0)]
+        load: f64,
+        /// Hertz contact constant C_H in N/m^1.5 (F = C_H δ^1.5)
+        #[arg(long, value_name = "C", default_value_t = 1.0236e11)]
+        hertz: f64,
+        /// Wheel mode at the contact point F:MASS:ZETA (Hz, kg, damping ratio; repeatable)
+        #[arg(long = "wheel-mode", value_name = "F:MASS:ZETA")]
+        wheel_mode: Vec<String>,
+        /// Rail roughness: smooth, harmonic:WAVELENGTH:AMPLITUDE[:PHASE] (m, m, rad),
+        /// fra:CLASS[:SEED] (FRA class 1-6 random profile), samples (x m, r m rows of
+        /// --roughness-file) or bands[:SEED] (third-octave wavelength m, level dB re 1 µm rows
+        /// of --roughness-file)
+        #[arg(long, value_name = "SPEC", default_value = "smooth")]
+        roughness: String,
+        /// CSV file for --roughness samples or bands
+        #[arg(long, value_name = "FILE.csv")]
+        roughness_file: Option<String>,
+        /// What to write: history, spectrum or harmonics
+        #[arg(long, value_name = "WHAT", default_value = "history")]
+        output: String,
+    },
     /// Parameter sweep as CSV (one row per value and frequency): the receptance H(x, x, f) as
     /// PARAM runs over FROM:TO in N steps (--log: log spacing), on all cores
     Sweep {
@@ -543,6 +598,74 @@ fn run(cli: Cli) -> Result<String, Error> {
                 h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
             );
             out = api::support_history_csv(&h);
+        }
+        Command::Interaction {
+            model,
+            speed,
+            duration,
+            x0,
+            band,
+            memory,
+            settle,
+            wheel_mass,
+            load,
+            hertz,
+            wheel_mode,
+            roughness,
+            roughness_file,
+            output,
+        } => {
+            let p = load_model(&model)?;
+            let file = match &roughness_file {
+                Some(path) => Some(std::fs::read_to_string(path).map_err(|e| {
+                    Error::param("--roughness-file", format!("cannot read '{path}': {e}"))
+                })?),
+                None => None,
+            };
+            let modes = wheel_mode
+                .iter()
+                .map(|m| {
+                    let v: Vec<f64> = m.split(':').filter_map(|x| x.trim().parse().ok()).collect();
+                    match v[..] {
+                        [f, mass, zeta] => Ok(crate::wheel::Mode { f, mass, zeta }),
+                        _ => Err(Error::param(
+                            "--wheel-mode",
+                            format!("'{m}' is not F:MASS:ZETA"),
+                        )),
+                    }
+                })
+                .collect::<Result<Vec<_>, Error>>()?;
+            let r = api::InteractionRequest {
+                model: Some(p.to_json()),
+                setup: crate::interaction::Setup {
+                    speed,
+                    x0,
+                    duration,
+                    band,
+                    memory,
+                    settle,
+                    wheel: crate::wheel::Wheel {
+                        mass: wheel_mass,
+                        load,
+                        c_h: hertz,
+                        modes,
+                    },
+                    roughness: crate::roughness::Roughness::from_spec(&roughness, file.as_deref())?,
+                },
+            }
+            .run()?;
+            eprintln!("trackvib: {}", api::interaction_summary(&r));
+            out = match output.as_str() {
+                "history" => api::interaction_csv(&r),
+                "spectrum" => api::interaction_spectrum_csv(&r),
+                "harmonics" => api::interaction_harmonics_csv(&r),
+                other => {
+                    return Err(Error::param(
+                        "--output",
+                        format!("'{other}' is not history, spectrum or harmonics"),
+                    ))
+                }
+            };
         }
         Command::Sweep {
             model,

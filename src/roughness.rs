@@ -260,6 +260,115 @@ fn random_profile(s: &Spectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>
     Ok(spec.iter().take(n).map(|c| c.re).collect())
 }
 
+/// Two numeric columns of a CSV text (comma, semicolon, tab or space separated; lines that
+/// do not start with a number are headers or comments), naming `what` in errors.
+pub fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for (i, line) in text.lines().enumerate() {
+        let cells: Vec<&str> = line
+            .split([',', ';', '\t', ' '])
+            .filter(|c| !c.trim().is_empty())
+            .collect();
+        let Some(first) = cells.first() else { continue };
+        let Ok(x) = first.trim().parse::<f64>() else {
+            continue;
+        };
+        let y = cells
+            .get(1)
+            .and_then(|c| c.trim().parse::<f64>().ok())
+            .ok_or_else(|| {
+                Error::param(
+                    "--roughness",
+                    format!("{what} line {}: needs two numbers", i + 1),
+                )
+            })?;
+        a.push(x);
+        b.push(y);
+    }
+    if a.is_empty() {
+        return Err(Error::param(
+            "--roughness",
+            format!("{what}: no numeric rows"),
+        ));
+    }
+    Ok((a, b))
+}
+
+impl Roughness {
+    /// The CLI's spec: `smooth`, `harmonic:λ:a[:φ]` (m, m, rad), `fra:CLASS[:SEED]`, or with a
+    /// file's text: `samples` (x m, r m rows) and `bands[:SEED]` (λ m, L dB re 1 µm rows).
+    pub fn from_spec(spec: &str, file: Option<&str>) -> Result<Self, Error> {
+        let parts: Vec<&str> = spec.split(':').collect();
+        let num = |i: usize, what: &str| -> Result<f64, Error> {
+            parts
+                .get(i)
+                .and_then(|s| s.trim().parse::<f64>().ok())
+                .ok_or_else(|| {
+                    Error::param(
+                        "--roughness",
+                        format!("'{spec}': {what} missing or not a number"),
+                    )
+                })
+        };
+        let seed = |i: usize| -> Result<u64, Error> {
+            match parts.get(i) {
+                None => Ok(1),
+                Some(s) => s.trim().parse().map_err(|_| {
+                    Error::param(
+                        "--roughness",
+                        format!("'{spec}': seed must be a whole number"),
+                    )
+                }),
+            }
+        };
+        let file_text = || {
+            file.ok_or_else(|| {
+                Error::param(
+                    "--roughness-file",
+                    format!("'{spec}' needs --roughness-file"),
+                )
+            })
+        };
+        let r = match parts[0].trim() {
+            "smooth" => Roughness::Smooth,
+            "harmonic" => Roughness::Harmonic {
+                wavelength: num(1, "wavelength (m)")?,
+                amplitude: num(2, "amplitude (m)")?,
+                phase: if parts.len() > 3 {
+                    num(3, "phase (rad)")?
+                } else {
+                    0.0
+                },
+            },
+            "fra" => Roughness::Random {
+                spectrum: Spectrum::Fra {
+                    class: num(1, "FRA class (1-6)")? as u8,
+                },
+                seed: seed(2)?,
+            },
+            "samples" => {
+                let (x, r) = parse_columns(file_text()?, "roughness samples")?;
+                Roughness::Samples { x, r }
+            }
+            "bands" => {
+                let (wavelength, level) = parse_columns(file_text()?, "roughness bands")?;
+                Roughness::Random {
+                    spectrum: Spectrum::Bands { wavelength, level },
+                    seed: seed(1)?,
+                }
+            }
+            other => {
+                return Err(Error::param(
+                    "--roughness",
+                    format!("'{other}' is not smooth, harmonic, fra, samples or bands"),
+                ))
+            }
+        };
+        r.validate()?;
+        Ok(r)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

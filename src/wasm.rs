@@ -248,6 +248,88 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
+/// `interaction({model, setup})` (setup as [`crate::interaction::Setup`]) → `{dt, t, x,
+/// force, wheel, rail, roughness, spectra: {f, force, wheel, rail}, harmonics: [{n, f,
+/// amplitude, phase}], minForce, maxForce, lossTime, firstLoss, staticCompression,
+/// contactStiffness, settle, bandError, tail, summary}`.
+#[wasm_bindgen]
+pub fn interaction(request: JsValue) -> Result<JsValue, JsError> {
+    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let r = req.run().map_err(js_err)?;
+    let obj = Object::new();
+    for (name, v) in [
+        ("t", &r.t),
+        ("x", &r.x),
+        ("force", &r.force),
+        ("wheel", &r.wheel),
+        ("rail", &r.rail),
+        ("roughness", &r.roughness),
+    ] {
+        set(&obj, name, &Float64Array::from(v.as_slice()).into())?;
+    }
+    let spectra = Object::new();
+    for (name, v) in [
+        ("f", &r.spectra.f),
+        ("force", &r.spectra.force),
+        ("wheel", &r.spectra.wheel),
+        ("rail", &r.spectra.rail),
+    ] {
+        set(&spectra, name, &Float64Array::from(v.as_slice()).into())?;
+    }
+    set(&obj, "spectra", &spectra.into())?;
+    let harmonics = js_sys::Array::new();
+    for h in &r.harmonics {
+        let o = Object::new();
+        set(&o, "n", &(h.n as f64).into())?;
+        set(&o, "f", &h.f.into())?;
+        set(&o, "amplitude", &h.amplitude.into())?;
+        set(&o, "phase", &h.phase.into())?;
+        harmonics.push(&o);
+    }
+    set(&obj, "harmonics", &harmonics.into())?;
+    for (name, v) in [
+        ("dt", r.dt),
+        ("minForce", r.min_force),
+        ("maxForce", r.max_force),
+        ("lossTime", r.loss_time),
+        ("staticCompression", r.static_compression),
+        ("contactStiffness", r.contact_stiffness),
+        ("settle", r.settle),
+        ("bandError", r.band_error),
+        ("tail", r.tail),
+    ] {
+        set(&obj, name, &v.into())?;
+    }
+    set(
+        &obj,
+        "firstLoss",
+        &r.first_loss.map_or(JsValue::NULL, JsValue::from),
+    )?;
+    set(&obj, "summary", &crate::api::interaction_summary(&r).into())?;
+    Ok(obj.into())
+}
+
+/// `interactionCsv({model, setup, output?})`: the CLI's CSV (history, spectrum or harmonics).
+#[wasm_bindgen(js_name = interactionCsv)]
+pub fn interaction_csv(request: JsValue, output: String) -> Result<String, JsError> {
+    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let r = req.run().map_err(js_err)?;
+    Ok(match output.as_str() {
+        "spectrum" => crate::api::interaction_spectrum_csv(&r),
+        "harmonics" => crate::api::interaction_harmonics_csv(&r),
+        _ => crate::api::interaction_csv(&r),
+    })
+}
+
+/// `parseRoughness(spec, text?)`: a roughness as the CLI's --roughness spec (with a CSV file's
+/// text for samples and bands) → the JSON object `interaction` takes in `setup.roughness`.
+#[wasm_bindgen(js_name = parseRoughness)]
+pub fn parse_roughness(spec: String, text: Option<String>) -> Result<JsValue, JsError> {
+    let r = crate::roughness::Roughness::from_spec(&spec, text.as_deref()).map_err(js_err)?;
+    let json = serde_json::to_string(&r).map_err(|e| JsError::new(&e.to_string()))?;
+    js_sys::JSON::parse(&json).map_err(|_| JsError::new("roughness: cannot convert"))
+}
+
 /// `sweepValues({param, from, to, n, log})` → Float64Array of the values (checked).
 #[wasm_bindgen(js_name = sweepValues)]
 pub fn sweep_values(request: JsValue) -> Result<Float64Array, JsError> {

@@ -104,3 +104,43 @@ fn support_golden_values_match_the_native_build() {
         assert_eq!(serde_json::to_value(&found).unwrap(), feat["found"]);
     }
 }
+
+/// The same for the wheel–rail interaction cases: contact force relative to the static load,
+/// wheel and rail displacement relative to their largest value.
+#[test]
+fn interaction_golden_values_match_the_native_build() {
+    use trackvib::api::InteractionRequest;
+    let cases: Vec<Value> =
+        serde_json::from_str(include_str!("golden/interaction_cases.json")).unwrap();
+    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/interaction.json")).unwrap();
+    assert_eq!(cases.len(), golden.len(), "regenerate the golden file");
+    for (c, g) in cases.iter().zip(&golden) {
+        assert_eq!(c["request"], g["request"], "regenerate the golden file");
+        let r = serde_json::from_value::<InteractionRequest>(c["request"].clone())
+            .unwrap()
+            .run()
+            .unwrap();
+        let err = interaction_difference(&r.force, &r.wheel, &r.rail, g);
+        assert!(err <= 1e-12, "{}: {err:e}", c["name"]);
+    }
+}
+
+/// Largest difference of (force, wheel, rail) from a golden case, each relative to its
+/// largest golden value.
+pub fn interaction_difference(force: &[f64], wheel: &[f64], rail: &[f64], g: &Value) -> f64 {
+    let mut worst: f64 = 0.0;
+    for (name, v) in [("force", force), ("wheel", wheel), ("rail", rail)] {
+        let gv: Vec<f64> = g[name]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(gv.len(), v.len(), "{name}");
+        let peak = gv.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        for (a, b) in v.iter().zip(&gv) {
+            worst = worst.max((a - b).abs() / peak);
+        }
+    }
+    worst
+}

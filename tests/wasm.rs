@@ -172,3 +172,35 @@ fn wasm_support_and_features_match_native_golden_values() {
         "wasm vs native support receptance: worst {worst:.1e} of each dof's peak; notable frequencies equal"
     );
 }
+
+/// The wheel–rail interaction through the wasm API agrees with the native golden values
+/// (force, wheel and rail displacement, each relative to its largest value) to 1e-12.
+#[wasm_bindgen_test]
+fn wasm_interaction_matches_native_golden_values() {
+    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/interaction.json")).unwrap();
+    let mut worst: f64 = 0.0;
+    for g in &golden {
+        let out = trackvib::wasm::interaction(to_js(&g["request"]))
+            .unwrap_or_else(|e| panic!("{}: {:?}", g["name"], JsValue::from(e)));
+        let arr = |k: &str| get(&out, k).dyn_into::<Float64Array>().unwrap().to_vec();
+        let (f, w, r) = (arr("force"), arr("wheel"), arr("rail"));
+        for (name, v) in [("force", &f), ("wheel", &w), ("rail", &r)] {
+            let gv: Vec<f64> = g[name]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            assert_eq!(gv.len(), v.len());
+            let peak = gv.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            for (a, b) in v.iter().zip(&gv) {
+                let err = (a - b).abs() / peak;
+                worst = worst.max(err);
+                assert!(err <= 1e-12, "{} {name}: {err:e}", g["name"]);
+            }
+        }
+    }
+    wasm_bindgen_test::console_log!(
+        "wasm vs native wheel-rail interaction: worst relative difference {worst:.1e}"
+    );
+}
