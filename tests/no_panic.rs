@@ -209,3 +209,46 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+    /// The wheel–rail interaction gives finite histories or a named error on any wheel,
+    /// roughness and speed (including contact loss and absurd values).
+    #[test]
+    fn interaction_never_panics(
+        model in prop::option::of(model()),
+        speed in prop_oneof![4 => 20.0f64..220.0, 1 => num()],
+        duration in prop_oneof![3 => -0.01f64..0.03, 1 => num()],
+        band in prop_oneof![3 => 100.0f64..3000.0, 1 => num()],
+        memory in prop_oneof![3 => 0.0f64..0.2, 1 => num()],
+        mass in prop_oneof![3 => 1.0f64..3000.0, 1 => num()],
+        load in prop_oneof![3 => 1.0f64..3e5, 1 => num()],
+        c_h in prop_oneof![3 => 1e9f64..1e12, 1 => num()],
+        mode in prop::option::of((prop_oneof![3 => 1.0f64..3000.0, 1 => num()], prop_oneof![3 => 1.0f64..500.0, 1 => num()], prop_oneof![3 => 0.0f64..0.5, 1 => num()])),
+        kind in 0usize..5,
+        a in prop_oneof![3 => -1e-3f64..1e-3, 1 => num()],
+        l in prop_oneof![3 => 0.01f64..2.0, 1 => num()],
+        samples in prop::collection::vec((prop_oneof![4 => -1.0f64..10.0, 1 => num()], prop_oneof![4 => -1e-4f64..1e-4, 1 => num()]), 0..6),
+    ) {
+        let roughness = match kind {
+            0 => json!({"kind": "smooth"}),
+            1 => json!({"kind": "harmonic", "wavelength": l, "amplitude": a}),
+            2 => json!({"kind": "random", "seed": 5, "spectrum": {"kind": "fra", "class": (l * 4.0) as i64}}),
+            3 => json!({"kind": "random", "seed": 5, "spectrum": {"kind": "bands", "wavelength": [l, l / 2.0], "level": [a * 1e5, 3.0]}}),
+            _ => json!({"kind": "samples", "x": samples.iter().map(|s| s.0).collect::<Vec<_>>(), "r": samples.iter().map(|s| s.1).collect::<Vec<_>>()}),
+        };
+        let modes: Vec<Value> = mode.map(|(f, m, z)| json!({"f": f, "mass": m, "zeta": z})).into_iter().collect();
+        let setup = json!({"speed": speed, "duration": duration, "band": band, "memory": memory,
+            "wheel": {"mass": mass, "load": load, "c_h": c_h, "modes": modes}, "roughness": roughness});
+        let req = json!({"model": model, "setup": setup});
+        // Non-finite numbers are not JSON: they become null and must be refused by name.
+        match serde_json::from_value::<trackvib::api::InteractionRequest>(req) {
+            Err(_) => {}
+            Ok(r) => match r.run() {
+                Ok(out) => prop_assert!(out.force.iter().chain(&out.wheel).chain(&out.rail).chain(&out.spectra.force).all(|v| v.is_finite())),
+                Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
+            },
+        }
+    }
+}
