@@ -35,6 +35,9 @@ pub struct ReceptanceRequest {
     /// otherwise the driving-point receptance H(x, x).
     #[serde(default)]
     pub source: Option<f64>,
+    /// Supports with their own parameters (a hanging sleeper, a soft pad, …).
+    #[serde(default)]
+    pub defects: Vec<crate::defects::Defect>,
 }
 
 /// Receptance table: `re[j][i]`, `im[j][i]` for position j and frequency i, m/N.
@@ -136,7 +139,7 @@ impl ReceptanceRequest {
         if let Some(xi) = self.source {
             check_positions(&[xi], "--source")?;
         }
-        let table = receptance::table(&p, &f, &self.at, m, self.source)?;
+        let table = receptance::table(&p, &f, &self.at, m, self.source, &self.defects)?;
         let n = self.at.len();
         let re = (0..n)
             .map(|j| table.iter().map(|row| row[j].re).collect())

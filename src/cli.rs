@@ -52,6 +52,11 @@ enum Command {
         /// Source position in m: print the transfer receptance H(x, source) at each --at x
         #[arg(long, value_name = "XI", allow_hyphen_values = true)]
         source: Option<f64>,
+        /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n sits
+        /// at x = n·d; e.g. 0:kb*0.01 hanging sleeper, 0:kr*0.2 soft pad; repeatable); positions
+        /// are then along the track, not wrapped
+        #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
+        defect: Vec<String>,
     },
     /// Moving-load receptance H_V(x, f) as CSV (same columns as receptance), load at speed V
     Moving {
@@ -343,6 +348,13 @@ fn unit_harmonic(freq: f64, static_force: f64) -> api::ForceSpec {
     }
 }
 
+fn defects(specs: &[String]) -> Result<Vec<crate::defects::Defect>, Error> {
+    specs
+        .iter()
+        .map(|s| crate::defects::Defect::from_spec(s))
+        .collect()
+}
+
 /// "A:B" → (A, B), or an error naming `flag` and the expected `form`.
 fn parse_pair(text: &str, flag: &str, form: &str) -> Result<(f64, f64), Error> {
     text.split_once(':')
@@ -383,6 +395,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             method: m,
             source,
             bays,
+            defect,
         } => {
             let p = load_model(&model)?;
             let (fmin, fmax, df) = grid::parse_range(&freqs)?;
@@ -395,6 +408,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                 method: Some(m),
                 bays,
                 source,
+                defects: defects(&defect)?,
             };
             out = req.run()?.to_csv();
         }

@@ -14,6 +14,7 @@
 pub mod api;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
+pub mod defects;
 pub mod dispersion;
 pub mod error;
 pub mod features;

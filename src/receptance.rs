@@ -1,5 +1,6 @@
 //! Receptance tables: H(x, x, f) over a frequency grid at several positions, by either method.
 
+use crate::defects::{Defect, DefectFrequency};
 use crate::error::Error;
 use crate::params::Params;
 use crate::{finite, grid, periodic};
@@ -15,15 +16,24 @@ pub enum Method {
 }
 
 /// Receptances, one row per frequency, one column per receiver position, m/N: the
-/// driving point H(x, x) when `source` is None, else the transfer H(x, ξ = source).
+/// driving point H(x, x) when `source` is None, else the transfer H(x, ξ = source); with
+/// `defects`, of the periodic track with those supports changed ([`crate::defects`]).
 pub fn table(
     p: &Params,
     freqs: &[f64],
     at: &[f64],
     method: Method,
     source: Option<f64>,
+    defects: &[Defect],
 ) -> Result<Vec<Vec<C64>>, Error> {
     p.validate()?;
+    let supports = crate::defects::check(p, defects)?;
+    if !defects.is_empty() && method != Method::Periodic {
+        return Err(Error::param(
+            "--defect",
+            "defective supports need --method periodic",
+        ));
+    }
     grid::positions(at, "--at")?;
     if let Some(f) = freqs
         .iter()
@@ -47,6 +57,13 @@ pub fn table(
         .iter()
         .map(|&f| {
             let row = match (method, source) {
+                (Method::Periodic, _) if !defects.is_empty() => {
+                    let plan = periodic::Frequency::new(p, f)?;
+                    let with = DefectFrequency::new(&plan, defects, &supports)?;
+                    at.iter()
+                        .map(|&x| with.receptance(x, source.unwrap_or(x)))
+                        .collect::<Result<Vec<_>, _>>()?
+                }
                 (Method::Periodic, None) => {
                     let plan = periodic::Frequency::new(p, f)?;
                     at.iter()

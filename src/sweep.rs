@@ -59,7 +59,7 @@ pub fn sweep(
     let one = |v: f64| -> Result<Vec<C64>, Error> {
         let mut p = base.clone();
         p.set(name, v)?;
-        let t = table(&p, freqs, &[x], Method::Periodic, None)?;
+        let t = table(&p, freqs, &[x], Method::Periodic, None, &[])?;
         Ok(t.into_iter().map(|row| row[0]).collect())
     };
     // No threads in the browser: the page splits a sweep across Web Workers instead.

@@ -22,11 +22,11 @@ fn finite_track_converges_to_the_periodic_one() {
     let p = Params::default();
     let freqs: Vec<f64> = (1..=1600).map(f64::from).collect();
     let at = [0.3, 0.0];
-    let exact = table(&p, &freqs, &at, Method::Periodic, None).unwrap();
+    let exact = table(&p, &freqs, &at, Method::Periodic, None, &[]).unwrap();
     let mut last = f64::INFINITY;
     println!("finite N-bay track vs exact periodic track, max relative error over 1-1600 Hz:");
     for bays in [11, 51, 201, 401] {
-        let fin = table(&p, &freqs, &at, Method::Finite { bays }, None).unwrap();
+        let fin = table(&p, &freqs, &at, Method::Finite { bays }, None, &[]).unwrap();
         let (mut worst, mut at_f) = (0.0f64, 0.0);
         for (i, (e, n)) in exact.iter().zip(&fin).enumerate() {
             for j in 0..2 {
@@ -303,4 +303,72 @@ fn support_forces_balance_the_load_statically() {
     println!("  Σ pad forces {pad:.12} N, Σ subgrade forces {subgrade:.12} N per 1 N");
     assert!((pad - 1.0).abs() < 1e-9, "{pad}");
     assert!((subgrade - 1.0).abs() < 1e-9, "{subgrade}");
+}
+
+/// (e) Track defects: the Woodbury correction of the periodic solution (src/defects.rs) for a
+/// hanging sleeper (ballast stiffness and damping × 0.01) and a soft pad two bays away,
+/// against the same beam finite elements as (b) with those two supports' springs changed
+/// (601 bays, h = d/48, d/96, d/192, Richardson twice): driving point over the hanging
+/// sleeper and at mid-span next to it, transfer to 1 m ahead. The defect must change H
+/// visibly (else the check proves nothing) and the two must agree to 1e-5.
+#[test]
+fn defective_supports_agree_with_beam_finite_elements() {
+    use trackvib::defects::{Defect, DefectFrequency};
+    let p = Params::default();
+    let defects = vec![
+        Defect::from_spec("0:kb*0.01,cb*0.01").unwrap(),
+        Defect::from_spec("2:kr*0.2").unwrap(),
+    ];
+    let supports: Vec<Params> = defects.iter().map(|d| d.params(&p).unwrap()).collect();
+    let side = 300;
+    let fe = |f: f64, ne: usize, load_offset: usize, recv: &[i64]| -> Vec<C> {
+        let h = p.d / ne as f64;
+        let s = ind::section(&p, f);
+        let el = ind::linear_element(&s, h, 2.0 * PI * f);
+        let bays = 2 * side + 1;
+        let elems = vec![el; bays * ne];
+        let ks = ind::support_stiffness(&p, f);
+        let springs: Vec<(usize, [C; 3])> = (0..=bays)
+            .map(|b| {
+                let sleeper = b as i64 - side as i64;
+                match defects.iter().position(|d| d.sleeper == sleeper) {
+                    Some(i) => (b * ne, ind::support_stiffness(&supports[i], f)),
+                    None => (b * ne, ks),
+                }
+            })
+            .collect();
+        let load = side * ne + load_offset;
+        let u = ind::solve_beam(&elems, &springs, load);
+        recv.iter().map(|&r| u[(load as i64 + r) as usize][0]).collect()
+    };
+    println!("defects (hanging sleeper at 0, soft pad at 2·d) vs beam FE with those supports:");
+    let mut worst: f64 = 0.0;
+    for f in [0.0, 40.0, 123.0, 300.0, 700.0, 1074.0, 1500.0] {
+        let q = Frequency::new(&p, f).unwrap();
+        let with = DefectFrequency::new(&q, &defects, &supports).unwrap();
+        for (xi, off) in [(0.0, 0usize), (0.3, 24)] {
+            let recv = [0i64, 80];
+            let recv2: Vec<i64> = recv.iter().map(|r| 2 * r).collect();
+            let recv4: Vec<i64> = recv.iter().map(|r| 4 * r).collect();
+            let (c1, c2, c4) = (fe(f, 48, off, &recv), fe(f, 96, 2 * off, &recv2), fe(f, 192, 4 * off, &recv4));
+            for (k, dx) in [0.0, 1.0].iter().enumerate() {
+                let exact = with.receptance(xi + dx, xi).unwrap();
+                let periodic = q.receptance(xi + dx, xi).unwrap();
+                let r1 = (c2[k] * 4.0 - c1[k]) / 3.0;
+                let r2 = (c4[k] * 4.0 - c2[k]) / 3.0;
+                let rich = (r2 * 16.0 - r1) / 15.0;
+                let e = ind::rel(rich, exact);
+                let change = ind::rel(periodic, exact);
+                if k == 0 {
+                    println!("  f = {f:6} Hz, x = ξ = {xi}: defect changes H by {change:.2}, FE vs Woodbury {e:.1e}");
+                }
+                assert!(e < 1e-5, "f={f} xi={xi} dx={dx}: {e:e}");
+                if k == 0 && f < 800.0 {
+                    assert!(change > 0.05, "f={f}: the defect should matter ({change})");
+                }
+                worst = worst.max(e);
+            }
+        }
+    }
+    println!("  worst: {worst:.1e}");
 }
