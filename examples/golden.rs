@@ -71,6 +71,7 @@ pub fn support_case() -> Value {
         method: None,
         bays: None,
         source: None,
+        defects: vec![],
     }
     .run()
     .expect("standard case runs");

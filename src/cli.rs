@@ -245,6 +245,10 @@ enum Command {
         /// What to write: history, spectrum or harmonics
         #[arg(long, value_name = "WHAT", default_value = "history")]
         output: String,
+        /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n at
+        /// n·d; e.g. 5:kb*0.01 hanging sleeper; repeatable)
+        #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
+        defect: Vec<String>,
     },
     /// Parameter sweep as CSV (one row per value and frequency): the receptance H(x, x, f) as
     /// PARAM runs over FROM:TO in N steps (--log: log spacing), on all cores
@@ -628,6 +632,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             roughness,
             roughness_file,
             output,
+            defect,
         } => {
             let p = load_model(&model)?;
             let file = match &roughness_file {
@@ -665,6 +670,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                         modes,
                     },
                     roughness: crate::roughness::Roughness::from_spec(&roughness, file.as_deref())?,
+                    defects: defects(&defect)?,
                 },
             }
             .run()?;

@@ -20,7 +20,7 @@
 
 use crate::error::Error;
 use crate::params::{Params, PARAMS};
-use crate::periodic::{split, Frequency, Source};
+use crate::periodic::{Frequency, Source};
 use crate::support::Support;
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C64;
@@ -48,9 +48,10 @@ impl Defect {
     pub fn params(&self, p: &Params) -> Result<Params, Error> {
         let mut q = p.clone();
         let group_ok = |name: &str| -> Result<(), Error> {
-            let info = PARAMS.iter().find(|i| i.name == name).ok_or_else(|| {
-                Error::param("--defect", format!("unknown parameter '{name}'"))
-            })?;
+            let info = PARAMS
+                .iter()
+                .find(|i| i.name == name)
+                .ok_or_else(|| Error::param("--defect", format!("unknown parameter '{name}'")))?;
             if matches!(info.group, "rail") || name == "eta_rail" {
                 return Err(Error::param(
                     "--defect",
@@ -61,20 +62,25 @@ impl Defect {
         };
         for (name, v) in &self.set {
             group_ok(name)?;
-            q.set(name, *v)
-                .map_err(|e| Error::param("--defect", format!("sleeper {}: {}", self.sleeper, e)))?;
+            q.set(name, *v).map_err(|e| {
+                Error::param("--defect", format!("sleeper {}: {}", self.sleeper, e))
+            })?;
         }
         for (name, f) in &self.scale {
             group_ok(name)?;
             if !(f.is_finite() && *f >= 0.0) {
                 return Err(Error::param(
                     "--defect",
-                    format!("sleeper {}: factor {f} for {name} must be ≥ 0", self.sleeper),
+                    format!(
+                        "sleeper {}: factor {f} for {name} must be ≥ 0",
+                        self.sleeper
+                    ),
                 ));
             }
             let v = q.get(name).unwrap_or(f64::NAN) * f;
-            q.set(name, v)
-                .map_err(|e| Error::param("--defect", format!("sleeper {}: {}", self.sleeper, e)))?;
+            q.set(name, v).map_err(|e| {
+                Error::param("--defect", format!("sleeper {}: {}", self.sleeper, e))
+            })?;
         }
         Ok(q)
     }
@@ -94,11 +100,15 @@ impl Defect {
         };
         for c in changes.split(',').filter(|c| !c.trim().is_empty()) {
             if let Some((name, v)) = c.split_once('=') {
-                d.set
-                    .insert(name.trim().to_string(), v.trim().parse().map_err(|_| bad())?);
+                d.set.insert(
+                    name.trim().to_string(),
+                    v.trim().parse().map_err(|_| bad())?,
+                );
             } else if let Some((name, f)) = c.split_once('*') {
-                d.scale
-                    .insert(name.trim().to_string(), f.trim().parse().map_err(|_| bad())?);
+                d.scale.insert(
+                    name.trim().to_string(),
+                    f.trim().parse().map_err(|_| bad())?,
+                );
             } else {
                 return Err(bad());
             }
@@ -144,11 +154,7 @@ pub struct DefectFrequency<'a> {
 
 impl<'a> DefectFrequency<'a> {
     /// `supports`: the defects' parameters (from [`check`]), sleepers as in `defects`.
-    pub fn new(
-        q: &'a Frequency,
-        defects: &[Defect],
-        supports: &[Params],
-    ) -> Result<Self, Error> {
+    pub fn new(q: &'a Frequency, defects: &[Defect], supports: &[Params]) -> Result<Self, Error> {
         let nd = defects.len();
         let positions: Vec<f64> = defects.iter().map(|d| d.sleeper as f64 * q.d).collect();
         let sources = positions
@@ -212,14 +218,7 @@ impl<'a> DefectFrequency<'a> {
 
     /// Φ(x) M Φ(ξ)ᵀ: what the defects add to H(x, ξ).
     pub fn correction(&self, phx: &[C64], phxi: &[C64]) -> C64 {
-        let n = phx.len();
-        let mut s = C64::new(0.0, 0.0);
-        for i in 0..n {
-            for j in 0..n {
-                s += phx[i] * self.m[(i, j)] * phxi[j];
-            }
-        }
-        s
+        bilinear(&self.m, phx, phxi)
     }
 
     /// H'(x, ξ) of the track with the defects, m/N.
@@ -227,9 +226,232 @@ impl<'a> DefectFrequency<'a> {
         let h = self.q.receptance(x, xi)?;
         Ok(h + self.correction(&self.phi(x), &self.phi(xi)))
     }
+}
 
-    /// Bay of a sleeper position (for the time-domain tables).
-    pub(crate) fn bays(&self) -> Vec<i64> {
-        self.positions.iter().map(|&s| split(s, self.q.d).0).collect()
+/// aᵀ M b.
+fn bilinear(m: &DMatrix<C64>, a: &[C64], b: &[C64]) -> C64 {
+    a.iter()
+        .enumerate()
+        .map(|(i, ai)| {
+            ai * b
+                .iter()
+                .enumerate()
+                .map(|(j, bj)| m[(i, j)] * bj)
+                .sum::<C64>()
+        })
+        .sum()
+}
+
+/// Most stored complex numbers of a moving contact's defect tables (memory bound, 16 B each).
+const MAX_TABLE: usize = 20_000_000;
+
+/// One spectral line of the defect correction along a moving contact's path.
+struct PathLine {
+    om: f64,
+    /// Window weight w_k and w_k (½dt − Σ_j c_j e^{iΩ t_j} dt) for the instantaneous part.
+    weight: f64,
+    inst: C64,
+    m: DMatrix<C64>,
+    /// First rows of the right/left-decaying solutions at the kernel's local positions.
+    row_r: Vec<[C64; 2]>,
+    row_l: Vec<[C64; 2]>,
+    /// Per defect and bay b of the path (from `bay_min`): R_R^{b−b_a} a_R or R_L^{-(b_a−b)} a_L.
+    amp: Vec<Vec<[C64; 4]>>,
+    /// Σ_{j=n−L}^{n−1} Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt.
+    sum: Vec<C64>,
+}
+
+/// The defects' part of the rail displacement under a moving contact: with the correction
+/// ΔH = Φ(x) M Φ(ξ)ᵀ per line, Σ_j Δg(x_n, x_j, t_n − t_j) F_j dt over the kernel's memory is
+/// Re Σ_k w_k e^{iΩ_k t_n} Φ_k(x_n) M_k S_k(n) with S_k a sliding sum over the last `lags`
+/// steps (the total force F = P before t = 0: the steady state of the moving static load);
+/// the lag-0 term carries the same static correction as the periodic kernel.
+pub(crate) struct DefectPath {
+    lines: Vec<PathLine>,
+    /// ΔH(x, x, 0) line (exact static correction), weight unused.
+    zero: PathLine,
+    defect_bays: Vec<i64>,
+    bay0: i64,
+    bay_min: i64,
+    first: usize,
+    n_local: usize,
+    lags: usize,
+    dt: f64,
+    moving: bool,
+}
+
+impl DefectPath {
+    /// For the path of a kernel (`locals` from the sleeper of x0's bay `bay0`, step n at local
+    /// index (first + n) mod N), `steps` steps, `weights` per line of `spectrum`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        p: &Params,
+        defects: &[Defect],
+        spectrum: &crate::green::Spectrum,
+        weights: &[f64],
+        locals: &[f64],
+        first: usize,
+        bay0: i64,
+        dt: f64,
+        lags: usize,
+        steps: usize,
+        load: f64,
+        moving: bool,
+    ) -> Result<Self, Error> {
+        let supports = check(p, defects)?;
+        let n_local = locals.len();
+        let bay_of = |n: i64| {
+            if moving {
+                bay0 + (first as i64 + n).div_euclid(n_local as i64)
+            } else {
+                bay0
+            }
+        };
+        let bay_min = bay_of(-(lags as i64));
+        let bay_max = bay_of(steps as i64);
+        let nbays = (bay_max - bay_min + 1) as usize;
+        let cells = (spectrum.lines.len() + 1) * defects.len() * nbays * 4;
+        if cells > MAX_TABLE {
+            return Err(Error::param(
+                "--defect",
+                format!("{} defects over {nbays} bays need {cells} table entries (at most {MAX_TABLE}); shorten the run or use fewer defects", defects.len()),
+            ));
+        }
+        let defect_bays: Vec<i64> = defects.iter().map(|d| d.sleeper).collect();
+        let kernel_sum = |om: f64| -> C64 {
+            let z = C64::from_polar(1.0, om * dt);
+            let s = if (z - 1.0).norm() < 1e-9 {
+                C64::new(lags as f64 + 1.0, 0.0)
+            } else {
+                (C64::new(1.0, 0.0) - C64::from_polar(1.0, om * dt * (lags as f64 + 1.0)))
+                    / (C64::new(1.0, 0.0) - z)
+            };
+            (s - 0.5) * dt
+        };
+        let build = |q: &Frequency, om: f64, weight: f64| -> Result<PathLine, Error> {
+            let with = DefectFrequency::new(q, defects, &supports)?;
+            let ts = q.rail.transfer(if n_local > 1 {
+                locals[1] - locals[0]
+            } else {
+                0.0
+            });
+            let mut tr = q.rail.transfer_row(locals[0]);
+            let (mut row_r, mut row_l) = (Vec::with_capacity(n_local), Vec::with_capacity(n_local));
+            for s in 0..n_local {
+                if s > 0 {
+                    tr = crate::rail::row_times(tr, &ts);
+                }
+                row_r.push(q.right_row(tr));
+                row_l.push(q.left_row(tr));
+            }
+            let amp = with
+                .sources
+                .iter()
+                .zip(&defect_bays)
+                .map(|(src, &ba)| {
+                    (0..nbays)
+                        .map(|i| {
+                            let b = bay_min + i as i64;
+                            let m = if b >= ba {
+                                crate::periodic::mat_pow(q.right_step(), (b - ba) as u64) * src.a_r
+                            } else {
+                                crate::periodic::mat_pow(q.left_step(), (ba - b) as u64) * src.a_l
+                            };
+                            [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
+                        })
+                        .collect()
+                })
+                .collect();
+            Ok(PathLine {
+                om,
+                weight,
+                inst: weight * (0.5 * dt - kernel_sum(om)),
+                m: with.m,
+                row_r,
+                row_l,
+                amp,
+                sum: vec![C64::new(0.0, 0.0); 2 * defects.len()],
+            })
+        };
+        let lines = spectrum
+            .lines
+            .iter()
+            .zip(weights)
+            .map(|(l, &w)| build(&l.q, l.om, w))
+            .collect::<Result<Vec<_>, _>>()?;
+        let zero = build(&Frequency::new(p, 0.0)?, 0.0, 0.0)?;
+        let mut path = DefectPath {
+            lines,
+            zero,
+            defect_bays,
+            bay0,
+            bay_min,
+            first,
+            n_local,
+            lags,
+            dt,
+            moving,
+        };
+        for j in -(lags as i64)..0 {
+            path.add(j, load, 1.0);
+        }
+        Ok(path)
+    }
+
+    /// Φ(x_n) of one line (rail w at the path's step n per unit force/moment at each defect).
+    fn phi(&self, line: &PathLine, n: i64, out: &mut [C64]) {
+        let idx = (self.first as i64 + n).rem_euclid(self.n_local as i64) as usize;
+        let b = if self.moving {
+            self.bay0 + (self.first as i64 + n).div_euclid(self.n_local as i64)
+        } else {
+            self.bay0
+        };
+        for (a, &ba) in self.defect_bays.iter().enumerate() {
+            let row = if b >= ba {
+                line.row_r[idx]
+            } else {
+                line.row_l[idx]
+            };
+            let m = &line.amp[a][(b - self.bay_min) as usize];
+            out[2 * a] = row[0] * m[0] + row[1] * m[2];
+            out[2 * a + 1] = row[0] * m[1] + row[1] * m[3];
+        }
+    }
+
+    /// Adds sign·Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt to every line's sliding sum.
+    fn add(&mut self, j: i64, force: f64, sign: f64) {
+        let mut ph = vec![C64::new(0.0, 0.0); 2 * self.defect_bays.len()];
+        let t = j as f64 * self.dt;
+        for k in 0..self.lines.len() {
+            self.phi(&self.lines[k], j, &mut ph);
+            let c = C64::from_polar(sign * force * self.dt, -self.lines[k].om * t);
+            for (s, v) in self.lines[k].sum.iter_mut().zip(&ph) {
+                *s += v * c;
+            }
+        }
+    }
+
+    /// At step n before the force is known: (the defects' displacement from the past forces,
+    /// their instantaneous compliance).
+    pub(crate) fn predict(&self, n: usize) -> (f64, f64) {
+        let nd = 2 * self.defect_bays.len();
+        let mut ph = vec![C64::new(0.0, 0.0); nd];
+        let t = n as f64 * self.dt;
+        let (mut known, mut inst) = (0.0, 0.0);
+        for line in &self.lines {
+            self.phi(line, n as i64, &mut ph);
+            let v = bilinear(&line.m, &ph, &line.sum);
+            known += line.weight * (C64::from_polar(1.0, line.om * t) * v).re;
+            inst += (bilinear(&line.m, &ph, &ph) * line.inst).re;
+        }
+        self.phi(&self.zero, n as i64, &mut ph);
+        inst += bilinear(&self.zero.m, &ph, &ph).re;
+        (known, inst)
+    }
+
+    /// Records the force at step n: it enters the sums, the one `lags` steps back leaves.
+    pub(crate) fn push(&mut self, n: usize, force: f64, old: f64) {
+        self.add(n as i64, force, 1.0);
+        self.add(n as i64 - self.lags as i64, old, -1.0);
     }
 }

@@ -12,6 +12,7 @@
 //! ([`linear_harmonic`], Hill's method over the sleeper-passing harmonics with H_V) and, in the
 //! tests, direct time stepping of a finite beam-element track with the same wheel and contact.
 
+use crate::defects::{Defect, DefectPath};
 use crate::error::Error;
 use crate::moving::{moving_kernel, moving_receptance, Kernel};
 use crate::params::Params;
@@ -45,6 +46,9 @@ pub struct Setup {
     pub wheel: Wheel,
     #[serde(default = "smooth")]
     pub roughness: Roughness,
+    /// Supports with their own parameters along the path (sleeper n at n·d).
+    #[serde(default)]
+    pub defects: Vec<Defect>,
 }
 
 fn default_band() -> f64 {
@@ -160,7 +164,14 @@ struct Run {
     rail: Vec<f64>,
 }
 
-fn run(k: &Kernel, win: usize, setup: &Setup, r: &[f64], steps: usize) -> Run {
+fn run(
+    k: &Kernel,
+    win: usize,
+    setup: &Setup,
+    r: &[f64],
+    steps: usize,
+    mut defects: Option<DefectPath>,
+) -> Run {
     let wh = &setup.wheel;
     let p = wh.load;
     let n_rec = k.x.len();
@@ -177,7 +188,12 @@ fn run(k: &Kernel, win: usize, setup: &Setup, r: &[f64], steps: usize) -> Run {
     let mut hist = vec![0.0; lags + steps];
     let at = |n: usize| (k.first + n) % n_rec;
     let track_static = |n: usize| p * comp[at(n)];
-    let z_static = wh.static_compression() + track_static(0) - r[0];
+    // The defects' part of the steady state at the start (F = P so far).
+    let d0 = defects.as_ref().map_or(0.0, |d| {
+        let (known, inst) = d.predict(0);
+        known + inst * p
+    });
+    let z_static = wh.static_compression() + track_static(0) + d0 - r[0];
     // Start at rest relative to the contact: the wheel follows the steady rail and roughness.
     let v0 = if steps > 1 {
         ((track_static(1) - r[1]) - (track_static(0) - r[0])) / dt
@@ -192,7 +208,10 @@ fn run(k: &Kernel, win: usize, setup: &Setup, r: &[f64], steps: usize) -> Run {
     };
     out.force.push(p);
     out.wheel.push(z_static);
-    out.rail.push(track_static(0));
+    out.rail.push(track_static(0) + d0);
+    if let Some(d) = defects.as_mut() {
+        d.push(0, p, p);
+    }
     for n in 1..steps {
         let i = at(n);
         // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L).
@@ -201,18 +220,24 @@ fn run(k: &Kernel, win: usize, setup: &Setup, r: &[f64], steps: usize) -> Run {
             .zip(&hist[n..n + lags])
             .map(|(a, b)| a * b)
             .sum();
-        let w_star = track_static(n) + conv;
+        // Defects: displacement from the past total forces, their instantaneous compliance.
+        let (dk, da) = defects.as_ref().map_or((0.0, 0.0), |d| d.predict(n));
+        let w_star = track_static(n) + conv + dk + da * p;
         let (z_star, cw) = wheel.predict();
         let delta_star = z_static + z_star - w_star + r[n];
-        let c = cw + alpha[i];
+        let c = cw + alpha[i] + da;
         let delta = solve_contact(delta_star, c, wh.c_h, p);
         let force = hertz(wh.c_h, delta);
         let f = force - p;
         hist[lags + n] = f;
         wheel.advance(f);
+        if let Some(d) = defects.as_mut() {
+            // The force leaving the defects' window: f_{n−L} at hist[n] (0 before t = 0).
+            d.push(n, force, p + hist[n]);
+        }
         out.force.push(force);
         out.wheel.push(z_static + wheel.displacement());
-        out.rail.push(w_star + alpha[i] * f);
+        out.rail.push(w_star + (alpha[i] + da) * f);
     }
     out
 }
@@ -231,8 +256,34 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         ));
     }
     let r = setup.roughness.profile(setup.x0, v * dt, steps)?;
-    let full = run(&k, 0, setup, &r, steps);
-    let narrow = run(&k, 1, setup, &r, steps);
+    let paths = if setup.defects.is_empty() {
+        [None, None]
+    } else {
+        let spectrum = crate::green::Spectrum::new(p, k.window)?;
+        let narrow = k.window.narrowed(0.8);
+        let bay0 = crate::periodic::split(setup.x0, p.d).0;
+        let path = |w: &crate::green::Window| -> Result<DefectPath, Error> {
+            let weights: Vec<f64> = spectrum.lines.iter().map(|l| w.w(l.k)).collect();
+            DefectPath::new(
+                p,
+                &setup.defects,
+                &spectrum,
+                &weights,
+                &k.x,
+                k.first,
+                bay0,
+                dt,
+                k.lags,
+                steps,
+                setup.wheel.load,
+                v > 0.0,
+            )
+        };
+        [Some(path(&k.window)?), Some(path(&narrow)?)]
+    };
+    let [pf, pn] = paths;
+    let full = run(&k, 0, setup, &r, steps, pf);
+    let narrow = run(&k, 1, setup, &r, steps, pn);
     if !full
         .force
         .iter()

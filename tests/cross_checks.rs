@@ -339,7 +339,9 @@ fn defective_supports_agree_with_beam_finite_elements() {
             .collect();
         let load = side * ne + load_offset;
         let u = ind::solve_beam(&elems, &springs, load);
-        recv.iter().map(|&r| u[(load as i64 + r) as usize][0]).collect()
+        recv.iter()
+            .map(|&r| u[(load as i64 + r) as usize][0])
+            .collect()
     };
     println!("defects (hanging sleeper at 0, soft pad at 2·d) vs beam FE with those supports:");
     let mut worst: f64 = 0.0;
@@ -350,7 +352,11 @@ fn defective_supports_agree_with_beam_finite_elements() {
             let recv = [0i64, 80];
             let recv2: Vec<i64> = recv.iter().map(|r| 2 * r).collect();
             let recv4: Vec<i64> = recv.iter().map(|r| 4 * r).collect();
-            let (c1, c2, c4) = (fe(f, 48, off, &recv), fe(f, 96, 2 * off, &recv2), fe(f, 192, 4 * off, &recv4));
+            let (c1, c2, c4) = (
+                fe(f, 48, off, &recv),
+                fe(f, 96, 2 * off, &recv2),
+                fe(f, 192, 4 * off, &recv4),
+            );
             for (k, dx) in [0.0, 1.0].iter().enumerate() {
                 let exact = with.receptance(xi + dx, xi).unwrap();
                 let periodic = q.receptance(xi + dx, xi).unwrap();

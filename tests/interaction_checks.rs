@@ -12,6 +12,11 @@ use trackvib::Params;
 
 /// FE contact force at the GF's times: (t, F) of a run with `sub` FE steps per GF step.
 fn fe_force(p: &Params, s: &Setup, ne: usize, sub: usize, gf_dt: f64) -> Vec<(f64, f64)> {
+    // The FE track starts 20 bays before the GF's sleeper 0.
+    let defect = s
+        .defects
+        .first()
+        .map(|d| (20 + d.sleeper as usize, d.params(p).unwrap()));
     let nb = 80;
     let x_start = 20.0 * p.d + s.x0;
     let rough = |dist: f64| match s.roughness {
@@ -34,6 +39,7 @@ fn fe_force(p: &Params, s: &Setup, ne: usize, sub: usize, gf_dt: f64) -> Vec<(f6
         x_start,
         s.duration,
         sub,
+        defect.as_ref().map(|(b, q)| (*b, q)),
     )
     .into_iter()
     .map(|(t, _, f, _, _)| (t, f))
@@ -92,6 +98,7 @@ fn contact_force_matches_direct_time_stepping() {
             settle: Some(0.15),
             wheel: Wheel::default(),
             roughness: rough,
+            defects: vec![],
         };
         let gf = interaction(&p, &s).unwrap();
         let a = fe_force(&p, &s, 12, 2, gf.dt);
@@ -187,6 +194,7 @@ fn static_limit_is_hertz_plus_static_deflection() {
         settle: None,
         wheel: wheel.clone(),
         roughness: Roughness::Smooth,
+        defects: vec![],
     };
     for x0 in [0.0, 0.15, 0.3] {
         let r = interaction(&p, &standing(x0)).unwrap();
@@ -267,6 +275,7 @@ fn small_roughness_gives_the_frequency_domain_force() {
                     amplitude: 5e-8,
                     phase: 0.3,
                 },
+                defects: vec![],
             };
             let rough = interaction(&p, &s).unwrap();
             let smooth = interaction(
@@ -315,5 +324,97 @@ fn small_roughness_gives_the_frequency_domain_force() {
             assert!(carrier_err.windows(2).all(|w| w[1] < w[0]));
             assert!(carrier_err[carrier_err.len() - 1] < 1e-2);
         }
+    }
+}
+
+/// A track defect in the time domain: the wheel at 80 m/s (smooth rail, and a 10 µm
+/// roughness at 0.2 m) rolls over a hanging sleeper (ballast stiffness and damping × 0.01)
+/// 15 m ahead; the defect enters the Green's-matrix route as per-line running sums of the
+/// Woodbury correction. The FE track of the independent check gets the same support
+/// parameters at that sleeper. Contact force histories over the approach and the passage
+/// (0.15–0.3 s) must agree as in the periodic check (FE error + GF band bound, and 2 % of the
+/// dynamic force), and the defect must raise the dynamic force clearly (else the check shows
+/// nothing).
+#[test]
+fn hanging_sleeper_matches_direct_time_stepping() {
+    use trackvib::defects::Defect;
+    let p = Params::default();
+    for rough in [
+        Roughness::Smooth,
+        Roughness::Harmonic {
+            wavelength: 0.2,
+            amplitude: 10e-6,
+            phase: 0.0,
+        },
+    ] {
+        let s = Setup {
+            speed: 80.0,
+            x0: 0.17,
+            duration: 0.3,
+            band: 2000.0,
+            memory: 0.15,
+            settle: Some(0.15),
+            wheel: Wheel::default(),
+            roughness: rough,
+            defects: vec![Defect::from_spec("25:kb*0.01,cb*0.01").unwrap()],
+        };
+        let gf = interaction(&p, &s).unwrap();
+        let plain = interaction(
+            &p,
+            &Setup {
+                defects: vec![],
+                ..s.clone()
+            },
+        )
+        .unwrap();
+        let runs: Vec<Vec<f64>> = [(12, 2), (24, 4), (48, 8)]
+            .iter()
+            .map(|&(ne, sub)| {
+                fe_force(&p, &s, ne, sub, gf.dt)
+                    .iter()
+                    .map(|x| x.1)
+                    .collect()
+            })
+            .collect();
+        let boxcar = |f: &[f64]| -> Vec<f64> {
+            (0..f.len())
+                .map(|n| {
+                    if n < 5 {
+                        f[n]
+                    } else {
+                        f[n - 5..n].iter().sum::<f64>() / 5.0
+                    }
+                })
+                .collect()
+        };
+        let (fa, fb, fc) = (boxcar(&runs[0]), boxcar(&runs[1]), boxcar(&runs[2]));
+        let (fg, fp) = (boxcar(&gf.force), boxcar(&plain.force));
+        let s0 = gf.t.iter().position(|&t| t >= 0.15).unwrap();
+        let amp = |f: &[f64]| {
+            f[s0..]
+                .iter()
+                .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()))
+        };
+        let a = amp(&fg);
+        let dmax = |x: &[f64], y: &[f64]| {
+            (s0..x.len()).fold(0.0f64, |m, n| m.max((x[n] - y[n]).abs())) / a
+        };
+        let order = dmax(&fa, &fb) / dmax(&fb, &fc);
+        let rich: Vec<f64> = fb
+            .iter()
+            .zip(&fc)
+            .map(|(b, c)| c + (c - b) / (order - 1.0))
+            .collect();
+        let (fe_err, diff) = (dmax(&fc, &rich), dmax(&fg, &rich));
+        let band = gf.band_error * s.wheel.load / a;
+        println!(
+            "hanging sleeper, {:?}: dynamic {a:.0} N (without the defect {:.0} N); GF − FE {diff:.2e} (FE error {fe_err:.2e}, mesh ratio {order:.2}, GF band bound {band:.2e})",
+            s.roughness, amp(&fp)
+        );
+        assert!(a > 1.5 * amp(&fp), "the defect must matter");
+        assert!(
+            order > 2.0 && diff <= fe_err + band && diff < 2e-2,
+            "{diff}"
+        );
     }
 }

@@ -202,6 +202,7 @@ fn doppler_splitting_of_the_pinned_pinned_peak() {
         &[0.3, 0.0],
         trackvib::receptance::Method::Periodic,
         None,
+        &[],
     )
     .unwrap();
     let mid0: Vec<f64> = stat.iter().map(|r| r[0].norm()).collect();

@@ -65,8 +65,13 @@ proptest! {
         method in prop::option::of(prop::sample::select(vec!["periodic", "finite", "fem"])),
         bays in prop::option::of(0usize..60),
         source in prop::option::of(prop_oneof![-3.0f64..3.0, num()]),
+        defect in prop::option::of((-3i64..3, prop::sample::select(vec!["kr", "kb", "cb", "Ms", "E", "bogus"]), prop_oneof![3 => 0.0f64..2.0, 1 => num()])),
     ) {
         let fmax = fmin + steps as f64 * df;
+        let defects: Vec<trackvib::defects::Defect> = defect
+            .map(|(n, name, f)| trackvib::defects::Defect { sleeper: n, scale: [(name.to_string(), f)].into(), ..Default::default() })
+            .into_iter()
+            .collect();
         let sup = trackvib::api::SupportRequest { model: model.clone(), fmin, fmax, df };
         match sup.run() {
             Ok(r) => prop_assert!(r.k.iter().flatten().all(|v| v.is_finite())),
@@ -74,7 +79,7 @@ proptest! {
         }
         let req = ReceptanceRequest {
             model, fmin, fmax, df, at,
-            method: method.map(String::from), bays, source,
+            method: method.map(String::from), bays, source, defects,
         };
         match req.run() {
             Ok(r) => {
@@ -239,8 +244,9 @@ proptest! {
             _ => json!({"kind": "samples", "x": samples.iter().map(|s| s.0).collect::<Vec<_>>(), "r": samples.iter().map(|s| s.1).collect::<Vec<_>>()}),
         };
         let modes: Vec<Value> = mode.map(|(f, m, z)| json!({"f": f, "mass": m, "zeta": z})).into_iter().collect();
+        let defects: Vec<Value> = if kind % 2 == 1 { vec![json!({"sleeper": 1, "scale": {"kb": l}})] } else { vec![] };
         let setup = json!({"speed": speed, "duration": duration, "band": band, "memory": memory,
-            "wheel": {"mass": mass, "load": load, "c_h": c_h, "modes": modes}, "roughness": roughness});
+            "wheel": {"mass": mass, "load": load, "c_h": c_h, "modes": modes}, "roughness": roughness, "defects": defects});
         let req = json!({"model": model, "setup": setup});
         // Non-finite numbers are not JSON: they become null and must be refused by name.
         match serde_json::from_value::<trackvib::api::InteractionRequest>(req) {

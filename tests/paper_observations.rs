@@ -14,7 +14,7 @@ struct Curve {
 
 fn curve(p: &Params) -> Curve {
     let f: Vec<f64> = (1..=6400).map(|i| f64::from(i) * 0.25).collect();
-    let t = table(p, &f, &[p.d / 2.0, 0.0], Method::Periodic, None).unwrap();
+    let t = table(p, &f, &[p.d / 2.0, 0.0], Method::Periodic, None, &[]).unwrap();
     Curve {
         mid: t.iter().map(|r| r[0].norm()).collect(),
         sleeper: t.iter().map(|r| r[1].norm()).collect(),

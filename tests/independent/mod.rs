@@ -572,6 +572,7 @@ pub fn fe_wheel_rail(
     x_start: f64,
     t_end: f64,
     out_every: usize,
+    defect: Option<(usize, &Params)>,
 ) -> Vec<(f64, f64, f64, f64, f64)> {
     assert!(p.eta_rail == 0.0 && p.eta_kr == 0.0 && p.eta_kb == 0.0 && p.ks.is_finite());
     let (mass, load, c_h) = wheel;
@@ -608,19 +609,6 @@ pub fn fe_wheel_rail(
             3000.0 * s * s
         })
         .collect();
-    // Support matrices on [w, θ, x, z, α, u, v].
-    let (mut ks, mut cs, mut ms) = ([[0.0; 7]; 7], [[0.0; 7]; 7], [[0.0; 7]; 7]);
-    for (strain, k, cd) in support_elements(p) {
-        for &(i, ci) in &strain {
-            for &(j, cj) in &strain {
-                ks[i][j] += k * ci * cj;
-                cs[i][j] += cd * ci * cj;
-            }
-        }
-    }
-    for (dof, m) in [(2usize, p.Ms), (3, p.Ms), (4, p.Js), (5, p.Mb)] {
-        ms[dof][dof] += m;
-    }
     // Inverse of the internal 5×5 block of a 7×7 support matrix, and its condensation.
     let condense = |k7: &[[f64; 7]; 7]| -> ([[f64; 5]; 5], [[f64; 2]; 2]) {
         let mut a = [[0.0; 10]; 5];
@@ -667,14 +655,57 @@ pub fn fe_wheel_rail(
         }
         (inv, cond)
     };
-    let mut keff_s = [[0.0; 7]; 7];
-    for i in 0..7 {
-        for j in 0..7 {
-            keff_s[i][j] = ks[i][j] + a0 * ms[i][j] + a1 * cs[i][j];
-        }
+    // Support matrices on [w, θ, x, z, α, u, v], per support (one may be a defect).
+    struct Sup {
+        ks: [[f64; 7]; 7],
+        cs: [[f64; 7]; 7],
+        ms: [[f64; 7]; 7],
+        keff: [[f64; 7]; 7],
+        kii_inv: [[f64; 5]; 5],
+        cond: [[f64; 2]; 2],
+        kii_static: [[f64; 5]; 5],
+        cond_static: [[f64; 2]; 2],
     }
-    let (kii_inv, cond) = condense(&keff_s);
-    let (kii_static, cond_static) = condense(&ks);
+    let make = |q: &Params| -> Sup {
+        let (mut ks, mut cs, mut ms) = ([[0.0; 7]; 7], [[0.0; 7]; 7], [[0.0; 7]; 7]);
+        for (strain, k, cd) in support_elements(q) {
+            for &(i, ci) in &strain {
+                for &(j, cj) in &strain {
+                    ks[i][j] += k * ci * cj;
+                    cs[i][j] += cd * ci * cj;
+                }
+            }
+        }
+        for (dof, m) in [(2usize, q.Ms), (3, q.Ms), (4, q.Js), (5, q.Mb)] {
+            ms[dof][dof] += m;
+        }
+        let mut keff = [[0.0; 7]; 7];
+        for i in 0..7 {
+            for j in 0..7 {
+                keff[i][j] = ks[i][j] + a0 * ms[i][j] + a1 * cs[i][j];
+            }
+        }
+        let (kii_inv, cond) = condense(&keff);
+        let (kii_static, cond_static) = condense(&ks);
+        Sup {
+            ks,
+            cs,
+            ms,
+            keff,
+            kii_inv,
+            cond,
+            kii_static,
+            cond_static,
+        }
+    };
+    let normal = make(p);
+    let odd = defect.map(|(_, q)| make(q));
+    let sup_of = |si: usize| -> &Sup {
+        match (&odd, defect) {
+            (Some(o), Some((b, _))) if b == si => o,
+            _ => &normal,
+        }
+    };
     let supports: Vec<usize> = (0..=nb).map(|b| b * ne).collect();
     // Block LU of a symmetric block-tridiagonal matrix (2×2 blocks), factorised once.
     type B = [[f64; 2]; 2];
@@ -705,7 +736,7 @@ pub fn fe_wheel_rail(
         up: Vec<[[f64; 2]; 2]>,
         lo: Vec<[[f64; 2]; 2]>,
     }
-    let factor = |mass_coef: f64, damp_coef: f64, sup: &[[f64; 2]; 2]| -> Lu {
+    let factor = |mass_coef: f64, damp_coef: f64, statik: bool| -> Lu {
         let (mut di, mut up, mut lo) = (
             vec![[[0.0; 2]; 2]; nn],
             vec![[[0.0; 2]; 2]; nn],
@@ -724,7 +755,9 @@ pub fn fe_wheel_rail(
                 }
             }
         }
-        for &n in &supports {
+        for (si, &n) in supports.iter().enumerate() {
+            let s7 = sup_of(si);
+            let sup = if statik { &s7.cond_static } else { &s7.cond };
             for r in 0..2 {
                 for s in 0..2 {
                     di[n][r][s] += sup[r][s];
@@ -757,8 +790,8 @@ pub fn fe_wheel_rail(
             rhs[i] = mulv(&lu.dinv[i], [rhs[i][0] - y[0], rhs[i][1] - y[1]]);
         }
     };
-    let dynamic = factor(a0, a1, &cond);
-    let statik = factor(0.0, 0.0, &cond_static);
+    let dynamic = factor(a0, a1, false);
+    let statik = factor(0.0, 0.0, true);
     let shape = |xl: f64| -> (usize, f64) {
         let e = ((xl / h).floor() as usize).min(nel - 1);
         (e, xl / h - e as f64)
@@ -786,7 +819,8 @@ pub fn fe_wheel_rail(
     let ns = supports.len();
     let mut us: Vec<[f64; 5]> = supports
         .iter()
-        .map(|&n| internal(&kii_static, &ks, u[n], [0.0; 5]))
+        .enumerate()
+        .map(|(si, &n)| internal(&sup_of(si).kii_static, &sup_of(si).ks, u[n], [0.0; 5]))
         .collect();
     let (mut vel, mut acc) = (vec![[0.0; 2]; nn], vec![[0.0; 2]; nn]);
     let (mut vs, mut as_) = (vec![[0.0; 5]; ns], vec![[0.0; 5]; ns]);
@@ -821,6 +855,7 @@ pub fn fe_wheel_rail(
             }
         }
         for (si, &n) in supports.iter().enumerate() {
+            let sp = sup_of(si);
             let fu = [
                 u[n][0], u[n][1], us[si][0], us[si][1], us[si][2], us[si][3], us[si][4],
             ];
@@ -833,8 +868,8 @@ pub fn fe_wheel_rail(
             let mut r7 = [0.0; 7];
             for i in 0..7 {
                 for j in 0..7 {
-                    r7[i] += (fu[j] * a0 + fv[j] * (4.0 / dt) + fa[j]) * ms[i][j]
-                        + (fu[j] * a1 + fv[j]) * cs[i][j];
+                    r7[i] += (fu[j] * a0 + fv[j] * (4.0 / dt) + fa[j]) * sp.ms[i][j]
+                        + (fu[j] * a1 + fv[j]) * sp.cs[i][j];
                 }
             }
             let ri = [r7[2], r7[3], r7[4], r7[5], r7[6]];
@@ -842,7 +877,7 @@ pub fn fe_wheel_rail(
                 rhs[n][r] += r7[r];
                 for i in 0..5 {
                     for j in 0..5 {
-                        rhs[n][r] -= keff_s[r][i + 2] * kii_inv[i][j] * ri[j];
+                        rhs[n][r] -= sp.keff[r][i + 2] * sp.kii_inv[i][j] * ri[j];
                     }
                 }
             }
@@ -894,7 +929,8 @@ pub fn fe_wheel_rail(
             }
         }
         for (si, &n) in supports.iter().enumerate() {
-            let val = internal(&kii_inv, &keff_s, u[n], ri_all[si]);
+            let sp = sup_of(si);
+            let val = internal(&sp.kii_inv, &sp.keff, u[n], ri_all[si]);
             for i in 0..5 {
                 let an = (val[i] - us[si][i]) * a0 - vs[si][i] * (4.0 / dt) - as_[si][i];
                 vs[si][i] += (as_[si][i] + an) * (dt / 2.0);
