@@ -309,16 +309,29 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
-/// `interactionCsv({model, setup, output?})`: the CLI's CSV (history, spectrum or harmonics).
+/// `interactionCsv({model, setup})`: the CLI's default CSV (the histories).
 #[wasm_bindgen(js_name = interactionCsv)]
-pub fn interaction_csv(request: JsValue, output: String) -> Result<String, JsError> {
+pub fn interaction_csv(request: JsValue) -> Result<String, JsError> {
     let req: crate::api::InteractionRequest = from_js(request, "request")?;
-    let r = req.run().map_err(js_err)?;
-    Ok(match output.as_str() {
-        "spectrum" => crate::api::interaction_spectrum_csv(&r),
-        "harmonics" => crate::api::interaction_harmonics_csv(&r),
-        _ => crate::api::interaction_csv(&r),
-    })
+    Ok(crate::api::interaction_csv(&req.run().map_err(js_err)?))
+}
+
+/// `parseDefects("20:kb*0.01,cb*0.01; 25:kr=5e7")`: the CLI's --defect specs, separated by
+/// semicolons → the JSON array `interaction` takes in `setup.defects` (checked against
+/// `model`).
+#[wasm_bindgen(js_name = parseDefects)]
+pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsError> {
+    let v: serde_json::Value = from_js(model, "model")?;
+    let p = crate::api::model(Some(&v)).map_err(js_err)?;
+    let defects = text
+        .split(';')
+        .filter(|s| !s.trim().is_empty())
+        .map(crate::defects::Defect::from_spec)
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(js_err)?;
+    crate::defects::check(&p, &defects).map_err(js_err)?;
+    let json = serde_json::to_string(&defects).map_err(|e| JsError::new(&e.to_string()))?;
+    js_sys::JSON::parse(&json).map_err(|_| JsError::new("defects: cannot convert"))
 }
 
 /// `parseRoughness(spec, text?)`: a roughness as the CLI's --roughness spec (with a CSV file's

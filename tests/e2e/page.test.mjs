@@ -404,10 +404,36 @@ test('measured data: a mobility file is read, the fit equals the CLI\'s, and its
   assert.deepEqual(errors, []);
 });
 
+test('wheel–rail view: contact force, wheel and rail equal the CLI\'s interaction (with a hanging sleeper), bad input is named at its field', async () => {
+  const { page, errors } = await open('#view=wheel&wv=60&wT=0.25&wr=harmonic&wl=0.12&wa=20&wdef=20:kb*0.01,cb*0.01');
+  const r = await page.evaluate(() => { const x = window.trackvib.last.results[0]; return { force: Array.from(x.force), wheel: Array.from(x.wheel), rail: Array.from(x.rail), summary: x.summary }; });
+  const c = cli('interaction', '--preset', 'mazilu2010', '--speed', '60', '--duration', '0.25', '--roughness', 'harmonic:0.12:20e-6', '--defect', '20:kb*0.01,cb*0.01');
+  assert.equal(c.rows.length, r.force.length);
+  let worst = 0;
+  [[2, r.force], [3, r.wheel], [4, r.rail]].forEach(([col, v]) => {
+    const peak = Math.max(...c.rows.map((row) => Math.abs(row[col])));
+    c.rows.forEach((row, i) => { worst = Math.max(worst, Math.abs(row[col] - v[i]) / peak); });
+  });
+  console.log(`  wheel-rail page vs CLI: ${r.force.length} steps, worst ${worst.toExponential(1)} of each column's peak; ${r.summary}`);
+  assert.ok(worst <= 1e-9);
+  assert.match(await page.textContent('#wsummary'), /contact force/);
+  assert.equal(await page.locator('.uplot').count(), 4);
+  const csv = (await readFile((await download(page, '#datacsv')).path, 'utf8')).trim().split('\n');
+  assert.equal(csv[0], c.header);
+  assert.equal(csv.length - 1, c.rows.length);
+  await after_(page, () => page.fill('#wdef', '20:E*2'));
+  assert.match(await page.textContent('#wdef-msg'), /rail/);
+  assert.equal(await page.inputValue('#wdef'), '20:E*2');
+  await after_(page, () => page.fill('#wdef', ''));
+  await after_(page, () => page.fill('#wM', '-3'));
+  assert.match(await page.textContent('#wM-msg'), /mass/);
+  assert.deepEqual(errors, []);
+});
+
 test('screenshots of every view, desktop and phone, and dark mode (for the README)', async () => {
   await mkdir(`${root}docs/screenshots`, { recursive: true });
   const sizes = { desktop: [1280, 860], phone: [360, 780] };
-  const views = { receptance: '', compare: '', moving: '&speeds=0,20,80', history: '', support: '', dispersion: '', decay: '', sweep: '', models: '', fit: '' };
+  const views = { receptance: '', compare: '', moving: '&speeds=0,20,80', history: '', support: '', dispersion: '', decay: '', sweep: '', models: '', fit: '', wheel: '' };
   for (const [size, [width, height]] of Object.entries(sizes)) {
     for (const [v, extra] of Object.entries(views)) {
       const { page, errors } = await open(`#view=${v}${extra}`, { width, height });

@@ -17,10 +17,12 @@ let notice = ''; // problems found in the link, shown with the next status
 
 // Inputs whose text is part of the state (id = URL key), with their defaults.
 const INPUTS = ['fmin', 'fmax', 'df', 'scale', 'method', 'bays', 'at', 'cmp', 'cmpv', 'speeds', 'x', 'hv', 'hf', 'T', 'x0', 'P0', 'src',
-  'sv', 'sF', 'sx0', 'sT', 'bmin', 'bmax', 'sparam', 'sfrom', 'sto', 'sn', 'slog', 'sxx', 'mx', 'mq', 'mdb', 'fx', 'free'];
-const SELECTS = ['scale', 'method', 'cmp', 'sparam', 'slog', 'mq', 'mdb'];
+  'sv', 'sF', 'sx0', 'sT', 'bmin', 'bmax', 'sparam', 'sfrom', 'sto', 'sn', 'slog', 'sxx', 'mx', 'mq', 'mdb', 'fx', 'free',
+  'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef'];
+const SELECTS = ['scale', 'method', 'cmp', 'sparam', 'slog', 'mq', 'mdb', 'wr'];
 let measured = null; // the measured curve (receptance), from the Measured & fit view
 let fitNow = false;  // the next computation of the fit view runs the fit
+let roughnessFile = null; // {name, text} of the wheel–rail view's roughness CSV
 const DEFAULTS = {};
 
 function status(msg, kind = '') {
@@ -196,6 +198,41 @@ function applyHash(hash) {
   notice = problems.length ? `Link: ${problems.join('; ')}. ` : '';
 }
 
+// ---- the wheel–rail view's setup (units and the roughness/defect specs, checked by the module)
+
+/// The interaction setup from the form: kN and GN/m^1.5 to SI, the roughness and the defects
+/// through the module's own parsers (the CLI's --roughness and --defect).
+function wheelSetup(ctx) {
+  const s = ctx.s;
+  const fail = (message, ids) => Object.assign(new Error(message), { ids });
+  const modes = s.wmodes.split(',').filter((m) => m.trim()).map((m) => {
+    const v = m.split(':').map((x) => Number(x.trim()));
+    if (v.length !== 3 || v.some((x) => !Number.isFinite(x))) throw fail(`--wheel-mode '${m.trim()}' is not F:MASS:ZETA`, ['wmodes']);
+    return { f: v[0], mass: v[1], zeta: v[2] };
+  });
+  let roughness;
+  try {
+    if (s.wr === 'harmonic') roughness = tv.parseRoughness(`harmonic:${s.wl}:${toSI(s.wa, -6)}`);
+    else if (s.wr === 'fra') roughness = tv.parseRoughness(`fra:${s.wcls}:${s.wseed}`);
+    else if (s.wr === 'smooth') roughness = tv.parseRoughness('smooth');
+    else {
+      if (!roughnessFile) throw new Error('--roughness-file: load a roughness CSV first');
+      roughness = tv.parseRoughness(s.wr === 'bands' ? `bands:${s.wseed}` : 'samples', roughnessFile.text);
+    }
+  } catch (e) {
+    const m = String(e.message || e);
+    throw fail(m, m.startsWith('--roughness-file') ? ['wfile'] : { harmonic: ['wl', 'wa'], fra: ['wcls', 'wseed'] }[s.wr] || ['wfile']);
+  }
+  let defects;
+  try { defects = tv.parseDefects(s.wdef, ctx.model); } catch (e) { throw fail(String(e.message || e), ['wdef']); }
+  const num = (t) => (t.trim() === '' ? NaN : Number(t));
+  return {
+    speed: num(s.wv), duration: num(s.wT), x0: num(s.wx0), band: num(s.wband),
+    wheel: { mass: num(s.wM), load: toSI(s.wP, 3), c_h: toSI(s.wCH, 9), modes },
+    roughness, defects,
+  };
+}
+
 // ---- computing --------------------------------------------------------------------------
 
 function clearErrors() {
@@ -288,6 +325,9 @@ async function computeView(gen) {
     fitNow = false;
   }
   if (view === 'models') ctx.modelList = tv.modelList();
+  if (view === 'wheel') {
+    try { ctx.setup = wheelSetup(ctx); } catch (e) { showError(e.message, e.ids); return; }
+  }
   $('cli').textContent = def.cli(ctx);
   const calls = def.lists ? def.lists(ctx) : def.calls(ctx);
   const started = performance.now();
@@ -446,6 +486,12 @@ async function main() {
     compute();
   };
   $('mfile').addEventListener('change', readMeasured);
+  $('wfile').addEventListener('change', async () => {
+    const file = $('wfile').files[0];
+    roughnessFile = file ? { name: file.name, text: await file.text() } : null;
+    if (roughnessFile && !['bands', 'samples'].includes($('wr').value)) $('wr').value = 'samples';
+    compute();
+  });
   $('mq').addEventListener('change', readMeasured);
   $('mdb').addEventListener('change', readMeasured);
   $('dofit').addEventListener('click', () => {

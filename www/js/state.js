@@ -28,7 +28,7 @@ export function fromSI(value, power) {
   return String(v);
 }
 
-export const VIEWS = ['receptance', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit'];
+export const VIEWS = ['receptance', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
 
 const num = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 const list = (s) => s.split(',').every((x) => num.test(x.trim()));
@@ -72,6 +72,20 @@ export const KEYS = {
   mdb: [(s) => ['lin', 'db'].includes(s), 'lin or db'],
   fx: [isNum, 'a position in m'],
   free: [(s) => /^[A-Za-z0-9_ .,+\-eE]*$/.test(s) && s.length < 200, 'NAME LO..HI, …'],
+  wv: [isNum, 'a speed in m/s'],
+  wT: [isNum, 'a duration in s'],
+  wx0: [isNum, 'a start position in m'],
+  wband: [isNum, 'a band in Hz'],
+  wM: [isNum, 'a mass in kg'],
+  wP: [isNum, 'a load in kN'],
+  wCH: [isNum, 'a Hertz constant in GN/m^1.5'],
+  wmodes: [(s) => /^[0-9 .,:eE+-]*$/.test(s) && s.length < 200, 'F:MASS:ZETA, …'],
+  wr: [(s) => ['harmonic', 'smooth', 'fra', 'bands', 'samples'].includes(s), 'harmonic, smooth, fra, bands or samples'],
+  wl: [isNum, 'a wavelength in m'],
+  wa: [isNum, 'an amplitude in µm'],
+  wcls: [(s) => /^[1-6]$/.test(s), 'an FRA class 1-6'],
+  wseed: [(s) => /^\d{1,9}$/.test(s), 'a whole number'],
+  wdef: [(s) => /^[A-Za-z0-9_ .,:;*=eE+-]*$/.test(s) && s.length < 300, 'SLEEPER:NAME*FACTOR, …; …'],
   embed: [(s) => s === '1', '1'],
   big: [(s) => s === '1', '1'],
 };

@@ -343,6 +343,58 @@ export const VIEW_DEFS = {
   },
 };
 
+const cliRoughness = (s) => ({
+  harmonic: `harmonic:${s.wl}:${Number(`${s.wa}e-6`)}`, smooth: 'smooth', fra: `fra:${s.wcls}:${s.wseed}`,
+  bands: `bands:${s.wseed} --roughness-file FILE.csv`, samples: 'samples --roughness-file FILE.csv',
+}[s.wr]);
+
+VIEW_DEFS.wheel = {
+  calls: (ctx) => [{ fn: 'interaction', arg: { model: ctx.model, setup: ctx.setup } }],
+  render(ctx, [r]) {
+    const t = Array.from(r.t);
+    const kn = (a) => Array.from(a, (v) => v / 1e3);
+    const mm = (a) => Array.from(a, (v) => v * 1e3);
+    const settle = `after ${r.settle} s`;
+    const marks = r.harmonics.slice(1, 7).map((h) => ({ x: h.f, label: `${h.n}·V/d`, color: ctx.colors[4] }));
+    const spec = r.spectra;
+    ctx.root.ownerDocument.getElementById('wsummary').textContent = r.summary;
+    const lost = r.firstLoss === null ? 'contact never lost' : `contact lost for ${(1e3 * r.lossTime).toFixed(2)} ms (first at ${r.firstLoss.toFixed(4)} s)`;
+    return [
+      card(ctx.root, {
+        id: 'wheel-force', title: 'Contact force F(t)', xLabel: 'time (s)', yLabel: 'F (kN)', x: t,
+        series: [{ label: 'contact force', y: kn(r.force), color: ctx.colors[0] }], csvHeader: ['t_s', 'force_kN'],
+        note: `F ${(r.minForce / 1e3).toFixed(2)} … ${(r.maxForce / 1e3).toFixed(2)} kN ${settle}; ${lost}; estimated error ≤ ${(100 * r.bandError).toFixed(2)} % of P.`,
+      }),
+      card(ctx.root, {
+        id: 'wheel-disp', title: 'Wheel and rail under the wheel (down positive), roughness', xLabel: 'time (s)', yLabel: 'displacement (mm)', x: t,
+        series: [
+          { label: 'wheel', y: mm(r.wheel), color: ctx.colors[1] },
+          { label: 'rail', y: mm(r.rail), color: ctx.colors[2] },
+          { label: 'roughness (up positive)', y: mm(r.roughness), color: ctx.colors[3], dash: [5, 3] },
+        ],
+        csvHeader: ['t_s', 'wheel_mm', 'rail_mm', 'roughness_mm'],
+      }),
+      card(ctx.root, {
+        id: 'wheel-spectrum', title: `Contact force spectrum ${settle} (Hann window)`, xLabel: 'frequency (Hz)', yLabel: 'amplitude (N)', x: Array.from(spec.f), log: true,
+        series: [{ label: 'contact force', y: Array.from(spec.force), color: ctx.colors[0] }], markers: marks, csvHeader: ['f_hz', 'force_N'],
+        note: `Sleeper passing V/d = ${(r.harmonics[1]?.f ?? 0).toFixed(1)} Hz: ${r.harmonics.slice(1, 5).map((h) => `${(h.amplitude / 1e3).toFixed(2)} kN`).join(', ')} at 1–4·V/d.`,
+      }),
+      card(ctx.root, {
+        id: 'wheel-disp-spectrum', title: 'Wheel and rail displacement spectra', xLabel: 'frequency (Hz)', yLabel: 'amplitude (m)', x: Array.from(spec.f), log: true,
+        series: [{ label: 'wheel', y: Array.from(spec.wheel), color: ctx.colors[1] }, { label: 'rail', y: Array.from(spec.rail), color: ctx.colors[2] }],
+        csvHeader: ['f_hz', 'wheel_m', 'rail_m'],
+      }),
+    ];
+  },
+  dataCsv: (ctx) => ({ fn: 'interactionCsv', arg: { model: ctx.model, setup: ctx.setup }, name: 'trackvib-interaction.csv' }),
+  cli: (ctx) => {
+    const s = ctx.s;
+    const modes = s.wmodes.split(',').filter((m) => m.trim()).map((m) => ` --wheel-mode ${m.trim()}`).join('');
+    const defects = s.wdef.split(';').filter((d) => d.trim()).map((d) => ` --defect ${d.trim().replaceAll(' ', '')}`).join('');
+    return `trackvib interaction ${cliModel(ctx)} --speed ${s.wv} --duration ${s.wT} --x0 ${s.wx0} --band ${s.wband} --wheel-mass ${s.wM} --load ${ctx.setup.wheel.load} --hertz ${ctx.setup.wheel.c_h}${modes} --roughness ${cliRoughness(s)}${defects}`;
+  },
+};
+
 function fitRequest(ctx) {
   return { model: ctx.model, data: { f: Array.from(ctx.measured.f), mag: Array.from(ctx.measured.mag) }, x: num(ctx.s.fx), free: ctx.freeSI };
 }
@@ -378,5 +430,12 @@ export function inputsFor(flag, view) {
   if (view === 'models' && flag === '--at') return ['mx'];
   if (view === 'sweep' && flag === '--at') return ['sxx'];
   if (view === 'fit' && flag === '--at') return ['fx'];
+  if (view === 'wheel') {
+    return {
+      '--speed': ['wv'], '--duration': ['wT'], '--x0': ['wx0'], '--band': ['wband'], '--memory': ['wband'], '--settle': ['wT'],
+      '--wheel-mass': ['wM'], '--load': ['wP'], '--hertz': ['wCH'], '--wheel-mode': ['wmodes'], '--roughness': ['wl', 'wa', 'wcls', 'wfile'],
+      '--defect': ['wdef'],
+    }[flag] || null;
+  }
   return map[flag] || null;
 }

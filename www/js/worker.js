@@ -25,6 +25,8 @@ const CALLS = {
   modelsCsv: tv.modelsCsv,
   fit: tv.fit,
   fitCsv: tv.fitCsv,
+  interaction: tv.interaction,
+  interactionCsv: tv.interactionCsv,
 };
 
 let ready = null;
