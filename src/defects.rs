@@ -218,7 +218,7 @@ impl<'a> DefectFrequency<'a> {
 
     /// Φ(x) M Φ(ξ)ᵀ: what the defects add to H(x, ξ).
     pub fn correction(&self, phx: &[C64], phxi: &[C64]) -> C64 {
-        bilinear(&self.m, phx, phxi)
+        bilinear(self.m.as_slice(), phxi, phx)
     }
 
     /// H'(x, ξ) of the track with the defects, m/N.
@@ -228,17 +228,13 @@ impl<'a> DefectFrequency<'a> {
     }
 }
 
-/// aᵀ M b.
-fn bilinear(m: &DMatrix<C64>, a: &[C64], b: &[C64]) -> C64 {
+/// Σ_rc a_r m[r·n + c] b_c for a square matrix stored as a slice (n = len of b). With
+/// nalgebra's column-major slice of M this is bᵀ M a.
+fn bilinear(m: &[C64], a: &[C64], b: &[C64]) -> C64 {
+    let n = b.len();
     a.iter()
-        .enumerate()
-        .map(|(i, ai)| {
-            ai * b
-                .iter()
-                .enumerate()
-                .map(|(j, bj)| m[(i, j)] * bj)
-                .sum::<C64>()
-        })
+        .zip(m.chunks_exact(n))
+        .map(|(ar, row)| ar * row.iter().zip(b).map(|(mrc, bc)| mrc * bc).sum::<C64>())
         .sum()
 }
 
@@ -251,7 +247,8 @@ struct PathLine {
     /// Window weight w_k and w_k (½dt − Σ_j c_j e^{iΩ t_j} dt) for the instantaneous part.
     weight: f64,
     inst: C64,
-    m: DMatrix<C64>,
+    /// M, column-major.
+    m: Vec<C64>,
     /// First rows of the right/left-decaying solutions at the kernel's local positions.
     row_r: Vec<[C64; 2]>,
     row_l: Vec<[C64; 2]>,
@@ -259,6 +256,10 @@ struct PathLine {
     amp: Vec<Vec<[C64; 4]>>,
     /// Σ_{j=n−L}^{n−1} Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt.
     sum: Vec<C64>,
+    /// e^{−iΩ dt}, and e^{−iΩ t_j} at j = n (entering) and j = n − L (leaving).
+    rot: C64,
+    ph_new: C64,
+    ph_old: C64,
 }
 
 /// The defects' part of the rail displacement under a moving contact: with the correction
@@ -366,17 +367,22 @@ impl DefectPath {
                 om,
                 weight,
                 inst: weight * (0.5 * dt - kernel_sum(om)),
-                m: with.m,
+                m: with.m.as_slice().to_vec(),
                 row_r,
                 row_l,
                 amp,
                 sum: vec![C64::new(0.0, 0.0); 2 * defects.len()],
+                rot: C64::from_polar(1.0, -om * dt),
+                ph_new: C64::new(1.0, 0.0),
+                ph_old: C64::from_polar(1.0, om * lags as f64 * dt),
             })
         };
+        // Lines outside this window's band carry nothing.
         let lines = spectrum
             .lines
             .iter()
             .zip(weights)
+            .filter(|(_, &w)| w != 0.0)
             .map(|(l, &w)| build(&l.q, l.om, w))
             .collect::<Result<Vec<_>, _>>()?;
         let zero = build(&Frequency::new(p, 0.0)?, 0.0, 0.0)?;
@@ -393,19 +399,13 @@ impl DefectPath {
             moving,
         };
         for j in -(lags as i64)..0 {
-            path.add(j, load, 1.0);
+            path.add(j, load, 1.0, None);
         }
         Ok(path)
     }
 
     /// Φ(x_n) of one line (rail w at the path's step n per unit force/moment at each defect).
-    fn phi(&self, line: &PathLine, n: i64, out: &mut [C64]) {
-        let idx = (self.first as i64 + n).rem_euclid(self.n_local as i64) as usize;
-        let b = if self.moving {
-            self.bay0 + (self.first as i64 + n).div_euclid(self.n_local as i64)
-        } else {
-            self.bay0
-        };
+    fn phi(&self, line: &PathLine, (idx, b): (usize, i64), out: &mut [C64]) {
         for (a, &ba) in self.defect_bays.iter().enumerate() {
             let row = if b >= ba {
                 line.row_r[idx]
@@ -418,14 +418,33 @@ impl DefectPath {
         }
     }
 
-    /// Adds sign·Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt to every line's sliding sum.
-    fn add(&mut self, j: i64, force: f64, sign: f64) {
+    /// Local position index and bay of the path's step n.
+    fn at(&self, n: i64) -> (usize, i64) {
+        let k = self.first as i64 + n;
+        let idx = k.rem_euclid(self.n_local as i64) as usize;
+        if self.moving {
+            (idx, self.bay0 + k.div_euclid(self.n_local as i64))
+        } else {
+            (idx, self.bay0)
+        }
+    }
+
+    /// Adds sign·Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt to every line's sliding sum; e^{−iΩ t_j} from
+    /// `phase(line)` (the running phasors of [`DefectPath::push`]) or computed.
+    fn add(&mut self, j: i64, force: f64, sign: f64, cached: Option<bool>) {
         let mut ph = vec![C64::new(0.0, 0.0); 2 * self.defect_bays.len()];
         let t = j as f64 * self.dt;
+        let at = self.at(j);
         for k in 0..self.lines.len() {
-            self.phi(&self.lines[k], j, &mut ph);
-            let c = C64::from_polar(sign * force * self.dt, -self.lines[k].om * t);
-            for (s, v) in self.lines[k].sum.iter_mut().zip(&ph) {
+            self.phi(&self.lines[k], at, &mut ph);
+            let line = &mut self.lines[k];
+            let e = match cached {
+                Some(true) => line.ph_new,
+                Some(false) => line.ph_old,
+                None => C64::from_polar(1.0, -line.om * t),
+            };
+            let c = e * (sign * force * self.dt);
+            for (s, v) in line.sum.iter_mut().zip(&ph) {
                 *s += v * c;
             }
         }
@@ -436,22 +455,36 @@ impl DefectPath {
     pub(crate) fn predict(&self, n: usize) -> (f64, f64) {
         let nd = 2 * self.defect_bays.len();
         let mut ph = vec![C64::new(0.0, 0.0); nd];
-        let t = n as f64 * self.dt;
         let (mut known, mut inst) = (0.0, 0.0);
+        let at = self.at(n as i64);
         for line in &self.lines {
-            self.phi(line, n as i64, &mut ph);
-            let v = bilinear(&line.m, &ph, &line.sum);
-            known += line.weight * (C64::from_polar(1.0, line.om * t) * v).re;
+            self.phi(line, at, &mut ph);
+            let v = bilinear(&line.m, &line.sum, &ph);
+            known += line.weight * (line.ph_new.conj() * v).re;
             inst += (bilinear(&line.m, &ph, &ph) * line.inst).re;
         }
-        self.phi(&self.zero, n as i64, &mut ph);
+        self.phi(&self.zero, at, &mut ph);
         inst += bilinear(&self.zero.m, &ph, &ph).re;
         (known, inst)
     }
 
     /// Records the force at step n: it enters the sums, the one `lags` steps back leaves.
     pub(crate) fn push(&mut self, n: usize, force: f64, old: f64) {
-        self.add(n as i64, force, 1.0);
-        self.add(n as i64 - self.lags as i64, old, -1.0);
+        self.add(n as i64, force, 1.0, Some(true));
+        self.add(n as i64 - self.lags as i64, old, -1.0, Some(false));
+        // Advance the phasors to step n + 1 (exact every 256 steps, else by rotation).
+        let (next, back) = (
+            (n + 1) as f64 * self.dt,
+            (n + 1) as f64 * self.dt - self.lags as f64 * self.dt,
+        );
+        for line in &mut self.lines {
+            if (n + 1) % 256 == 0 {
+                line.ph_new = C64::from_polar(1.0, -line.om * next);
+                line.ph_old = C64::from_polar(1.0, -line.om * back);
+            } else {
+                line.ph_new *= line.rot;
+                line.ph_old *= line.rot;
+            }
+        }
     }
 }

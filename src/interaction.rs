@@ -215,11 +215,7 @@ fn run(
     for n in 1..steps {
         let i = at(n);
         // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L).
-        let conv: f64 = rev[i]
-            .iter()
-            .zip(&hist[n..n + lags])
-            .map(|(a, b)| a * b)
-            .sum();
+        let conv = dot(&rev[i], &hist[n..n + lags]);
         // Defects: displacement from the past total forces, their instantaneous compliance.
         let (dk, da) = defects.as_ref().map_or((0.0, 0.0), |d| d.predict(n));
         let w_star = track_static(n) + conv + dk + da * p;
@@ -240,6 +236,21 @@ fn run(
         out.rail.push(w_star + (alpha[i] + da) * f);
     }
     out
+}
+
+/// Σ a_i b_i with four running sums (so the loop vectorises; the order is fixed, so native
+/// and wasm agree to round-off).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.

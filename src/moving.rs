@@ -1010,9 +1010,12 @@ fn kernel_matrix(
                     if lo > hi {
                         continue;
                     }
-                    let part = um.rows(lo, hi - lo + 1) * bm.columns(i0, i1 - i0);
-                    let mut target = gw[m].view_mut((lo, i0), (hi - lo + 1, i1 - i0));
-                    target += part;
+                    gw[m].view_mut((lo, i0), (hi - lo + 1, i1 - i0)).gemm(
+                        1.0,
+                        &um.rows(lo, hi - lo + 1),
+                        &bm.columns(i0, i1 - i0),
+                        1.0,
+                    );
                 }
             }
             for i in 0..n {

@@ -10,9 +10,10 @@ use rand_core::{RngCore, SeedableRng};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// A roughness spectrum S(k), one-sided, m²/(rad/m), k in rad/m.
+/// A roughness spectrum S(k), one-sided, m²/(rad/m), k in rad/m. JSON: `{"kind": "fra",
+/// "class": 4}` or `{"kind": "bands", "wavelength": [...], "level": [...]}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[serde(try_from = "Flat", into = "Flat")]
 pub enum Spectrum {
     /// US Federal Railroad Administration vertical profile, classes 1 (worst) to 6:
     /// S(k) = κ A_v k_c² / (k² (k² + k_c²)) cm²/(rad/m), κ = 0.25, k_c = 0.8245 rad/m,
@@ -105,8 +106,9 @@ impl Spectrum {
     }
 }
 
+/// JSON: `{"kind": "smooth" | "harmonic" | "samples" | "random", …}` with the variant's fields.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+#[serde(try_from = "Flat", into = "Flat")]
 pub enum Roughness {
     /// Smooth rail: only the periodic support excites (parametric excitation).
     Smooth,
@@ -122,6 +124,143 @@ pub enum Roughness {
     /// Seeded random profile with the given spectrum, wavelengths clipped to what the path
     /// and the sampling resolve.
     Random { spectrum: Spectrum, seed: u64 },
+}
+
+/// The JSON of [`Roughness`] and [`Spectrum`]: one flat object tagged by `kind` (a plain
+/// struct, so that the wasm module does not carry serde's buffering of tagged enums).
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Flat {
+    kind: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    wavelength: Option<Values>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    amplitude: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    phase: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    x: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    r: Option<Vec<f64>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    spectrum: Option<Box<Flat>>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    seed: Option<u64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    class: Option<u8>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    level: Option<Vec<f64>>,
+}
+
+/// One number (a harmonic's wavelength) or a list (band wavelengths).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(untagged)]
+enum Values {
+    One(f64),
+    Many(Vec<f64>),
+}
+
+fn need<T>(v: Option<T>, kind: &str, field: &str) -> Result<T, String> {
+    v.ok_or_else(|| format!("roughness kind '{kind}' needs '{field}'"))
+}
+
+impl TryFrom<Flat> for Spectrum {
+    type Error = String;
+    fn try_from(f: Flat) -> Result<Self, String> {
+        match f.kind.as_str() {
+            "fra" => Ok(Spectrum::Fra {
+                class: need(f.class, "fra", "class")?,
+            }),
+            "bands" => Ok(Spectrum::Bands {
+                wavelength: match need(f.wavelength, "bands", "wavelength")? {
+                    Values::Many(v) => v,
+                    Values::One(v) => vec![v],
+                },
+                level: need(f.level, "bands", "level")?,
+            }),
+            k => Err(format!("spectrum kind '{k}' is not fra or bands")),
+        }
+    }
+}
+
+impl From<Spectrum> for Flat {
+    fn from(s: Spectrum) -> Self {
+        match s {
+            Spectrum::Fra { class } => Flat {
+                kind: "fra".into(),
+                class: Some(class),
+                ..Flat::default()
+            },
+            Spectrum::Bands { wavelength, level } => Flat {
+                kind: "bands".into(),
+                wavelength: Some(Values::Many(wavelength)),
+                level: Some(level),
+                ..Flat::default()
+            },
+        }
+    }
+}
+
+impl TryFrom<Flat> for Roughness {
+    type Error = String;
+    fn try_from(f: Flat) -> Result<Self, String> {
+        match f.kind.as_str() {
+            "smooth" => Ok(Roughness::Smooth),
+            "harmonic" => Ok(Roughness::Harmonic {
+                wavelength: match need(f.wavelength, "harmonic", "wavelength")? {
+                    Values::One(v) => v,
+                    Values::Many(_) => return Err("a harmonic has one wavelength".into()),
+                },
+                amplitude: need(f.amplitude, "harmonic", "amplitude")?,
+                phase: f.phase.unwrap_or(0.0),
+            }),
+            "samples" => Ok(Roughness::Samples {
+                x: need(f.x, "samples", "x")?,
+                r: need(f.r, "samples", "r")?,
+            }),
+            "random" => Ok(Roughness::Random {
+                spectrum: Spectrum::try_from(*need(f.spectrum, "random", "spectrum")?)?,
+                seed: f.seed.unwrap_or(1),
+            }),
+            k => Err(format!(
+                "roughness kind '{k}' is not smooth, harmonic, samples or random"
+            )),
+        }
+    }
+}
+
+impl From<Roughness> for Flat {
+    fn from(r: Roughness) -> Self {
+        match r {
+            Roughness::Smooth => Flat {
+                kind: "smooth".into(),
+                ..Flat::default()
+            },
+            Roughness::Harmonic {
+                wavelength,
+                amplitude,
+                phase,
+            } => Flat {
+                kind: "harmonic".into(),
+                wavelength: Some(Values::One(wavelength)),
+                amplitude: Some(amplitude),
+                phase: Some(phase),
+                ..Flat::default()
+            },
+            Roughness::Samples { x, r } => Flat {
+                kind: "samples".into(),
+                x: Some(x),
+                r: Some(r),
+                ..Flat::default()
+            },
+            Roughness::Random { spectrum, seed } => Flat {
+                kind: "random".into(),
+                spectrum: Some(Box::new(spectrum.into())),
+                seed: Some(seed),
+                ..Flat::default()
+            },
+        }
+    }
 }
 
 /// Most samples of a random profile's FFT grid.

@@ -330,17 +330,14 @@ pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsError> {
         .collect::<Result<Vec<_>, _>>()
         .map_err(js_err)?;
     crate::defects::check(&p, &defects).map_err(js_err)?;
-    let json = serde_json::to_string(&defects).map_err(|e| JsError::new(&e.to_string()))?;
-    js_sys::JSON::parse(&json).map_err(|_| JsError::new("defects: cannot convert"))
+    to_js(&defects)
 }
 
 /// `parseRoughness(spec, text?)`: a roughness as the CLI's --roughness spec (with a CSV file's
 /// text for samples and bands) → the JSON object `interaction` takes in `setup.roughness`.
 #[wasm_bindgen(js_name = parseRoughness)]
 pub fn parse_roughness(spec: String, text: Option<String>) -> Result<JsValue, JsError> {
-    let r = crate::roughness::Roughness::from_spec(&spec, text.as_deref()).map_err(js_err)?;
-    let json = serde_json::to_string(&r).map_err(|e| JsError::new(&e.to_string()))?;
-    js_sys::JSON::parse(&json).map_err(|_| JsError::new("roughness: cannot convert"))
+    to_js(&crate::roughness::Roughness::from_spec(&spec, text.as_deref()).map_err(js_err)?)
 }
 
 /// `sweepValues({param, from, to, n, log})` → Float64Array of the values (checked).
