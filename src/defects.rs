@@ -478,7 +478,7 @@ impl DefectPath {
             (n + 1) as f64 * self.dt - self.lags as f64 * self.dt,
         );
         for line in &mut self.lines {
-            if (n + 1) % 256 == 0 {
+            if (n + 1).is_multiple_of(256) {
                 line.ph_new = C64::from_polar(1.0, -line.om * next);
                 line.ph_old = C64::from_polar(1.0, -line.om * back);
             } else {
