@@ -319,16 +319,7 @@ impl DefectPath {
             ));
         }
         let defect_bays: Vec<i64> = defects.iter().map(|d| d.sleeper).collect();
-        let kernel_sum = |om: f64| -> C64 {
-            let z = C64::from_polar(1.0, om * dt);
-            let s = if (z - 1.0).norm() < 1e-9 {
-                C64::new(lags as f64 + 1.0, 0.0)
-            } else {
-                (C64::new(1.0, 0.0) - C64::from_polar(1.0, om * dt * (lags as f64 + 1.0)))
-                    / (C64::new(1.0, 0.0) - z)
-            };
-            (s - 0.5) * dt
-        };
+        let kernel_sum = |om: f64| crate::green::trapezoid_phasor_sum(om, dt, lags as f64);
         let build = |q: &Frequency, om: f64, weight: f64| -> Result<PathLine, Error> {
             let with = DefectFrequency::new(q, defects, &supports)?;
             let ts = q.rail.transfer(if n_local > 1 {

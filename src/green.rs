@@ -184,6 +184,19 @@ impl Partition {
     }
 }
 
+/// dt [Σ_{j=0}^{lags} e^{iνj dt} − ½]: the trapezoid sum (c_0 = ½) of e^{iν t_j} dt over
+/// lags 0..=`lags`, in closed form — the kernel of the lag-0 corrections.
+pub(crate) fn trapezoid_phasor_sum(nu: f64, dt: f64, lags: f64) -> C64 {
+    let z = C64::from_polar(1.0, nu * dt);
+    let s = if (z - 1.0).norm() < 1e-9 {
+        C64::new(lags + 1.0, 0.0)
+    } else {
+        (C64::new(1.0, 0.0) - C64::from_polar(1.0, nu * dt * (lags + 1.0)))
+            / (C64::new(1.0, 0.0) - z)
+    };
+    (s - 0.5) * dt
+}
+
 pub(crate) fn mul_row(r: [C64; 2], m: &M2) -> [C64; 2] {
     [
         r[0] * m[(0, 0)] + r[1] * m[(1, 0)],

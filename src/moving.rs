@@ -11,8 +11,8 @@
 
 use crate::error::Error;
 use crate::green::{
-    along_path, check_band, check_duration, mul_col, mul_row, Line, Partition, Spectrum, Window,
-    BAND_BOUND,
+    along_path, check_band, check_duration, mul_col, mul_row, trapezoid_phasor_sum, Line,
+    Partition, Spectrum, Window, BAND_BOUND,
 };
 use crate::params::Params;
 use crate::periodic::{split, Frequency};
@@ -518,17 +518,7 @@ pub fn history(
         Force::Samples { .. } => vec![(0.0, C64::new(1.0, 0.0))],
     };
     let lags = ((1.0 / window.df - 0.05) / part.dt).floor().max(1.0);
-    let kernel = |nu: f64| -> C64 {
-        // D(ν) = dt [Σ_{j=0}^{J} e^{iνj dt} − ½]
-        let z = C64::from_polar(1.0, nu * part.dt);
-        let s = if (z - 1.0).norm() < 1e-9 {
-            C64::new(lags + 1.0, 0.0)
-        } else {
-            (C64::new(1.0, 0.0) - C64::from_polar(1.0, nu * part.dt * (lags + 1.0)))
-                / (C64::new(1.0, 0.0) - z)
-        };
-        (s - 0.5) * part.dt
-    };
+    let kernel = |nu: f64| trapezoid_phasor_sum(nu, part.dt, lags);
     let mut missing = vec![vec![[C64::new(0.0, 0.0); 2]; comps.len()]; distinct];
     // Lines in blocks, state stored by line (structure of arrays) so the per-step update over
     // the lines of a block is a straight loop the compiler vectorises.
@@ -930,16 +920,7 @@ fn kernel_matrix(
         .map(|_| (0..cycles).map(|_| DMatrix::zeros(n, n)).collect())
         .collect();
     let mut hsum = vec![vec![0.0; n]; 2];
-    let kernel_sum = |om: f64| -> C64 {
-        let z = C64::from_polar(1.0, om * dt);
-        let s = if (z - 1.0).norm() < 1e-9 {
-            C64::new(lags as f64 + 1.0, 0.0)
-        } else {
-            (C64::new(1.0, 0.0) - C64::from_polar(1.0, om * dt * (lags as f64 + 1.0)))
-                / (C64::new(1.0, 0.0) - z)
-        };
-        (s - 0.5) * dt
-    };
+    let kernel_sum = |om: f64| trapezoid_phasor_sum(om, dt, lags as f64);
     let lines: Vec<&Line> = spectrum.lines.iter().collect();
     for block in lines.chunks(BLOCK) {
         let nb = block.len();

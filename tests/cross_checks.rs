@@ -54,19 +54,10 @@ fn finite_track_converges_to_the_periodic_one() {
 fn beam_finite_elements_agree_with_the_exact_solution() {
     let p = Params::default();
     let side = 300; // bays either side of the loaded one
+    let ks = |f: f64| ind::support_stiffness(&p, f);
     let fe = |f: f64, ne: usize, load_offset: usize, recv: &[i64]| -> Vec<C> {
-        let h = p.d / ne as f64;
-        let s = ind::section(&p, f);
-        let el = ind::linear_element(&s, h, 2.0 * PI * f);
-        let bays = 2 * side + 1;
-        let elems = vec![el; bays * ne];
-        let ks = ind::support_stiffness(&p, f);
-        let springs: Vec<(usize, [C; 3])> = (0..=bays).map(|b| (b * ne, ks)).collect();
-        let load = side * ne + load_offset;
-        let u = ind::solve_beam(&elems, &springs, load);
-        recv.iter()
-            .map(|&r| u[(load as i64 + r) as usize][0])
-            .collect()
+        let k = ks(f);
+        ind::fe_receptances(&p, f, ne, side, load_offset, recv, &|_| k)
     };
     println!("beam FE (601 bays, h = d/48, d/96, d/192, two Richardson steps) vs exact:");
     let mut worst: f64 = 0.0;
@@ -177,28 +168,8 @@ fn pinned_pinned_frequency_of_a_free_span() {
 #[test]
 fn static_deflection_matches_a_static_beam_calculation() {
     for p in [Params::mazilu2010(), Params::classic()] {
-        let s = ind::section(&p, 0.0);
-        let ks = ind::support_stiffness(&p, 0.0);
         for x in [0.0, 0.1, 0.3] {
-            let side = 200;
-            let mut elems = Vec::new();
-            let mut springs = Vec::new();
-            let mut load = 0;
-            for b in 0..(2 * side + 1) {
-                springs.push((elems.len(), ks));
-                if b == side && x > 0.0 {
-                    elems.push(ind::static_element(&s, x));
-                    load = elems.len();
-                    elems.push(ind::static_element(&s, p.d - x));
-                } else {
-                    if b == side {
-                        load = elems.len();
-                    }
-                    elems.push(ind::static_element(&s, p.d));
-                }
-            }
-            springs.push((elems.len(), ks));
-            let w = ind::solve_beam(&elems, &springs, load)[load][0];
+            let w = ind::static_deflection(&p, x, 200);
             let h = h_exact(&p, 0.0, x, x);
             println!(
                 "static deflection at x = {x}: exact {:.12e} m/N, static beam {:.12e} m/N",
@@ -322,26 +293,19 @@ fn defective_supports_agree_with_beam_finite_elements() {
     let supports: Vec<Params> = defects.iter().map(|d| d.params(&p).unwrap()).collect();
     let side = 300;
     let fe = |f: f64, ne: usize, load_offset: usize, recv: &[i64]| -> Vec<C> {
-        let h = p.d / ne as f64;
-        let s = ind::section(&p, f);
-        let el = ind::linear_element(&s, h, 2.0 * PI * f);
-        let bays = 2 * side + 1;
-        let elems = vec![el; bays * ne];
-        let ks = ind::support_stiffness(&p, f);
-        let springs: Vec<(usize, [C; 3])> = (0..=bays)
-            .map(|b| {
-                let sleeper = b as i64 - side as i64;
-                match defects.iter().position(|d| d.sleeper == sleeper) {
-                    Some(i) => (b * ne, ind::support_stiffness(&supports[i], f)),
-                    None => (b * ne, ks),
-                }
-            })
+        let normal = ind::support_stiffness(&p, f);
+        let changed: Vec<[C; 3]> = supports
+            .iter()
+            .map(|q| ind::support_stiffness(q, f))
             .collect();
-        let load = side * ne + load_offset;
-        let u = ind::solve_beam(&elems, &springs, load);
-        recv.iter()
-            .map(|&r| u[(load as i64 + r) as usize][0])
-            .collect()
+        let spring = |b: usize| {
+            let sleeper = b as i64 - side as i64;
+            defects
+                .iter()
+                .position(|d| d.sleeper == sleeper)
+                .map_or(normal, |i| changed[i])
+        };
+        ind::fe_receptances(&p, f, ne, side, load_offset, recv, &spring)
     };
     println!("defects (hanging sleeper at 0, soft pad at 2·d) vs beam FE with those supports:");
     let mut worst: f64 = 0.0;

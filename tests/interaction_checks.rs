@@ -46,6 +46,72 @@ fn fe_force(p: &Params, s: &Setup, ne: usize, sub: usize, gf_dt: f64) -> Vec<(f6
     .collect()
 }
 
+/// The Green's-matrix contact force of `gf` against the FE on three meshes (h = d/12, d/24,
+/// d/48, Δt = GF step/2, /4, /8), extrapolated with the observed order, after t = 0.15 s. All
+/// histories go through the same boxcar over the coarse element-passing time h/V (5 GF steps),
+/// which removes the linear elements' own roughness of wavelength h.
+struct FeComparison {
+    /// Largest |F − P| of the GF run, N.
+    amp: f64,
+    /// max |GF − FE extrapolated|, the FE's own error, relative to `amp`.
+    diff: f64,
+    fe_err: f64,
+    /// Error ratio per mesh halving.
+    order: f64,
+    /// Time steps without contact, GF and finest FE.
+    lost: (usize, usize),
+}
+
+fn compare_with_fe(p: &Params, s: &Setup, gf: &trackvib::interaction::Interaction) -> FeComparison {
+    let boxcar = |f: &[f64]| -> Vec<f64> {
+        (0..f.len())
+            .map(|n| {
+                if n < 5 {
+                    f[n]
+                } else {
+                    f[n - 5..n].iter().sum::<f64>() / 5.0
+                }
+            })
+            .collect()
+    };
+    let runs: Vec<Vec<(f64, f64)>> = [(12, 2), (24, 4), (48, 8)]
+        .iter()
+        .map(|&(ne, sub)| fe_force(p, s, ne, sub, gf.dt))
+        .collect();
+    let s0 = gf.t.iter().position(|&t| t >= 0.15).unwrap();
+    assert!(runs[2][s0..]
+        .iter()
+        .zip(&gf.t[s0..])
+        .all(|(c, t)| (c.0 - t).abs() < 1e-9));
+    let f: Vec<Vec<f64>> = runs
+        .iter()
+        .map(|r| boxcar(&r.iter().map(|x| x.1).collect::<Vec<_>>()))
+        .collect();
+    let fg = boxcar(&gf.force);
+    let amp = fg[s0..]
+        .iter()
+        .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()));
+    let dmax =
+        |x: &[f64], y: &[f64]| (s0..x.len()).fold(0.0f64, |m, n| m.max((x[n] - y[n]).abs())) / amp;
+    let order = dmax(&f[0], &f[1]) / dmax(&f[1], &f[2]);
+    let rich: Vec<f64> = f[1]
+        .iter()
+        .zip(&f[2])
+        .map(|(b, c)| c + (c - b) / (order - 1.0))
+        .collect();
+    let lost = (
+        gf.force[s0..].iter().filter(|x| **x == 0.0).count(),
+        runs[2][s0..].iter().filter(|x| x.1 == 0.0).count(),
+    );
+    FeComparison {
+        amp,
+        diff: dmax(&fg, &rich),
+        fe_err: dmax(&f[2], &rich),
+        order,
+        lost,
+    }
+}
+
 /// The independent check: the same wheel (rigid mass, Hertz contact) rolling at 80 m/s over a
 /// finite track of linear Timoshenko beam elements on the same supports, integrated directly
 /// in time (no Green's functions, no Floquet waves, no frequency domain), on three meshes
@@ -101,79 +167,21 @@ fn contact_force_matches_direct_time_stepping() {
             defects: vec![],
         };
         let gf = interaction(&p, &s).unwrap();
-        let a = fe_force(&p, &s, 12, 2, gf.dt);
-        let b = fe_force(&p, &s, 24, 4, gf.dt);
-        let c = fe_force(&p, &s, 48, 8, gf.dt);
-        let boxcar = |f: &[f64]| -> Vec<f64> {
-            (0..f.len())
-                .map(|n| {
-                    if n < 5 {
-                        f[n]
-                    } else {
-                        f[n - 5..n].iter().sum::<f64>() / 5.0
-                    }
-                })
-                .collect()
-        };
-        let only_f = |v: &[(f64, f64)]| boxcar(&v.iter().map(|x| x.1).collect::<Vec<_>>());
-        let (fa, fb, fc, fg) = (only_f(&a), only_f(&b), only_f(&c), boxcar(&gf.force));
-        let s0 = gf.t.iter().position(|&t| t >= 0.15).unwrap();
-        assert!(c[s0..]
-            .iter()
-            .zip(&gf.t[s0..])
-            .all(|(c, t)| (c.0 - t).abs() < 1e-9));
-        let amp = fg[s0..]
-            .iter()
-            .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()));
-        let dmax = |x: &[f64], y: &[f64]| {
-            (s0..x.len()).fold(0.0f64, |m, n| m.max((x[n] - y[n]).abs())) / amp
-        };
-        let order = dmax(&fa, &fb) / dmax(&fb, &fc);
-        let rich: Vec<f64> = fb
-            .iter()
-            .zip(&fc)
-            .map(|(b, c)| c + (c - b) / (order - 1.0))
-            .collect();
-        let fe_err = dmax(&fc, &rich);
-        let diff = dmax(&fg, &rich);
-        let band = gf.band_error * s.wheel.load / amp;
-        let lost = |f: &[f64]| f[s0..].iter().filter(|x| **x == 0.0).count();
-        let lost_fe = c[s0..].iter().filter(|x| x.1 == 0.0).count();
+        let c = compare_with_fe(&p, &s, &gf);
+        let band = gf.band_error * s.wheel.load / c.amp;
         println!(
-            "  {:?}: dynamic {amp:.0} N, F {:.0}..{:.0} N; GF − FE {diff:.2e} (FE error {fe_err:.2e}, mesh ratio {order:.2}, GF band bound {band:.2e}); lost steps GF {} FE {lost_fe}",
-            s.roughness, gf.min_force, gf.max_force, lost(&gf.force)
+            "  {:?}: dynamic {:.0} N, F {:.0}..{:.0} N; GF − FE {:.2e} (FE error {:.2e}, mesh ratio {:.2}, GF band bound {band:.2e}); lost steps GF {} FE {}",
+            s.roughness, c.amp, gf.min_force, gf.max_force, c.diff, c.fe_err, c.order, c.lost.0, c.lost.1
         );
-        assert!(order > 2.0, "FE not converging: ratio {order}");
+        assert!(c.order > 2.0, "FE not converging: ratio {}", c.order);
         assert!(
-            diff <= fe_err + band && diff < limit,
-            "{diff} vs {fe_err} + {band}"
+            c.diff <= c.fe_err + band && c.diff < limit,
+            "{} vs {} + {band}",
+            c.diff,
+            c.fe_err
         );
-        assert!(lost(&gf.force).abs_diff(lost_fe) <= 2);
+        assert!(c.lost.0.abs_diff(c.lost.1) <= 2);
     }
-}
-
-/// Static deflection of the periodic track at x (m from a sleeper) per unit load, from exact
-/// static beam elements (independent of the solver).
-fn static_w(p: &Params, x: f64) -> f64 {
-    let s = ind::section(p, 0.0);
-    let ks = ind::support_stiffness(p, 0.0);
-    let side = 150;
-    let (mut elems, mut springs, mut load) = (Vec::new(), Vec::new(), 0);
-    for b in 0..(2 * side + 1) {
-        springs.push((elems.len(), ks));
-        if b == side && x > 0.0 {
-            elems.push(ind::static_element(&s, x));
-            load = elems.len();
-            elems.push(ind::static_element(&s, p.d - x));
-        } else {
-            if b == side {
-                load = elems.len();
-            }
-            elems.push(ind::static_element(&s, p.d));
-        }
-    }
-    springs.push((elems.len(), ks));
-    ind::solve_beam(&elems, &springs, load)[load][0].re
 }
 
 /// Static limit: a constant load on a smooth rail. A standing wheel sits at the Hertz
@@ -198,7 +206,7 @@ fn static_limit_is_hertz_plus_static_deflection() {
     };
     for x0 in [0.0, 0.15, 0.3] {
         let r = interaction(&p, &standing(x0)).unwrap();
-        let expect = d0 + wheel.load * static_w(&p, x0);
+        let expect = d0 + wheel.load * ind::static_deflection(&p, x0, 150).re;
         let worst = r
             .wheel
             .iter()
@@ -220,7 +228,8 @@ fn static_limit_is_hertz_plus_static_deflection() {
         let step = (r.x.len() / 40).max(1);
         let (mut dev, mut top) = (0.0f64, 0.0f64);
         for n in (r.x.len() / 3..r.x.len()).step_by(step) {
-            let expect = d0 + wheel.load * static_w(&p, r.x[n].rem_euclid(p.d));
+            let expect =
+                d0 + wheel.load * ind::static_deflection(&p, r.x[n].rem_euclid(p.d), 150).re;
             dev = dev.max((r.wheel[n] - expect).abs());
             top = top.max(expect);
         }
@@ -367,54 +376,21 @@ fn hanging_sleeper_matches_direct_time_stepping() {
             },
         )
         .unwrap();
-        let runs: Vec<Vec<f64>> = [(12, 2), (24, 4), (48, 8)]
+        let c = compare_with_fe(&p, &s, &gf);
+        let s0 = plain.t.iter().position(|&t| t >= 0.15).unwrap();
+        let plain_amp = plain.force[s0..]
             .iter()
-            .map(|&(ne, sub)| {
-                fe_force(&p, &s, ne, sub, gf.dt)
-                    .iter()
-                    .map(|x| x.1)
-                    .collect()
-            })
-            .collect();
-        let boxcar = |f: &[f64]| -> Vec<f64> {
-            (0..f.len())
-                .map(|n| {
-                    if n < 5 {
-                        f[n]
-                    } else {
-                        f[n - 5..n].iter().sum::<f64>() / 5.0
-                    }
-                })
-                .collect()
-        };
-        let (fa, fb, fc) = (boxcar(&runs[0]), boxcar(&runs[1]), boxcar(&runs[2]));
-        let (fg, fp) = (boxcar(&gf.force), boxcar(&plain.force));
-        let s0 = gf.t.iter().position(|&t| t >= 0.15).unwrap();
-        let amp = |f: &[f64]| {
-            f[s0..]
-                .iter()
-                .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()))
-        };
-        let a = amp(&fg);
-        let dmax = |x: &[f64], y: &[f64]| {
-            (s0..x.len()).fold(0.0f64, |m, n| m.max((x[n] - y[n]).abs())) / a
-        };
-        let order = dmax(&fa, &fb) / dmax(&fb, &fc);
-        let rich: Vec<f64> = fb
-            .iter()
-            .zip(&fc)
-            .map(|(b, c)| c + (c - b) / (order - 1.0))
-            .collect();
-        let (fe_err, diff) = (dmax(&fc, &rich), dmax(&fg, &rich));
-        let band = gf.band_error * s.wheel.load / a;
+            .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()));
+        let band = gf.band_error * s.wheel.load / c.amp;
         println!(
-            "hanging sleeper, {:?}: dynamic {a:.0} N (without the defect {:.0} N); GF − FE {diff:.2e} (FE error {fe_err:.2e}, mesh ratio {order:.2}, GF band bound {band:.2e})",
-            s.roughness, amp(&fp)
+            "hanging sleeper, {:?}: dynamic {:.0} N (without the defect {plain_amp:.0} N); GF − FE {:.2e} (FE error {:.2e}, mesh ratio {:.2}, GF band bound {band:.2e})",
+            s.roughness, c.amp, c.diff, c.fe_err, c.order
         );
-        assert!(a > 1.5 * amp(&fp), "the defect must matter");
+        assert!(c.amp > 1.5 * plain_amp, "the defect must matter");
         assert!(
-            order > 2.0 && diff <= fe_err + band && diff < 2e-2,
-            "{diff}"
+            c.order > 2.0 && c.diff <= c.fe_err + band && c.diff < 2e-2,
+            "{}",
+            c.diff
         );
     }
 }

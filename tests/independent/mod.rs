@@ -306,6 +306,46 @@ fn support_elements(p: &Params) -> Vec<SupportElement> {
     ]
 }
 
+/// Linear Timoshenko rail element of length h (real, undamped): bending + one-point shear
+/// stiffness, consistent mass, on (w1, θ1, w2, θ2).
+fn rail_element(p: &Params, h: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+    let (ei, kgs) = (p.E * p.I, p.kappa * p.G * p.S);
+    let mut ke = [[0.0; 4]; 4];
+    let bs = [-1.0 / h, -0.5, 1.0 / h, -0.5];
+    for i in 0..4 {
+        for j in 0..4 {
+            ke[i][j] = kgs * h * bs[i] * bs[j];
+        }
+    }
+    ke[1][1] += ei / h;
+    ke[3][3] += ei / h;
+    ke[1][3] -= ei / h;
+    ke[3][1] -= ei / h;
+    let mut me = [[0.0; 4]; 4];
+    for (a, b, mass) in [(0usize, 2usize, p.m), (1, 3, p.rho * p.I)] {
+        let m = mass * h / 6.0;
+        me[a][a] = 2.0 * m;
+        me[b][b] = 2.0 * m;
+        me[a][b] = m;
+        me[b][a] = m;
+    }
+    (ke, me)
+}
+
+/// Absorbing zones at both free ends of `nel` elements: mass-proportional damping α(x) M per
+/// element, α rising quadratically to 3000 1/s over the outer fifth of the track.
+fn absorbing_zones(nel: usize, h: f64) -> Vec<f64> {
+    let len = nel as f64 * h;
+    let zone = 0.2 * len;
+    (0..nel)
+        .map(|e| {
+            let xm = (e as f64 + 0.5) * h;
+            let s = (zone - xm.min(len - xm)).max(0.0) / zone;
+            3000.0 * s * s
+        })
+        .collect()
+}
+
 /// Moving harmonic load e^{iωt} (smoothly ramped on over `ramp` s) on a long finite track of
 /// linear Timoshenko elements, integrated in time by Newmark's average-acceleration rule with
 /// every support's five dofs condensed exactly into the effective stiffness. `nb` bays with
@@ -331,35 +371,8 @@ pub fn fe_moving_harmonic(
     let nel = nb * ne;
     let nn = nel + 1;
     let (a0, a1) = (4.0 / (dt * dt), 2.0 / dt);
-    // Rail element matrices (real): bending + one-point shear, consistent mass.
-    let (ei, kgs) = (p.E * p.I, p.kappa * p.G * p.S);
-    let mut ke = [[0.0; 4]; 4];
-    let bs = [-1.0 / h, -0.5, 1.0 / h, -0.5];
-    for i in 0..4 {
-        for j in 0..4 {
-            ke[i][j] = kgs * h * bs[i] * bs[j];
-        }
-    }
-    ke[1][1] += ei / h;
-    ke[3][3] += ei / h;
-    ke[1][3] -= ei / h;
-    ke[3][1] -= ei / h;
-    let mut me = [[0.0; 4]; 4];
-    for (a, b, mass) in [(0usize, 2usize, p.m), (1, 3, p.rho * p.I)] {
-        let m = mass * h / 6.0;
-        me[a][a] = 2.0 * m;
-        me[b][b] = 2.0 * m;
-        me[a][b] = m;
-        me[b][a] = m;
-    }
-    // Absorbing zones: alpha(x) M, alpha rising quadratically to 3000 1/s at the ends.
-    let len = nel as f64 * h;
-    let zone = 0.2 * len;
-    let alpha = |xm: f64| {
-        let e = (zone - xm.min(len - xm)).max(0.0) / zone;
-        3000.0 * e * e
-    };
-    let el_alpha: Vec<f64> = (0..nel).map(|e| alpha((e as f64 + 0.5) * h)).collect();
+    let (ke, me) = rail_element(p, h);
+    let el_alpha = absorbing_zones(nel, h);
     // Support matrices on [w, θ, x, z, α, u, v].
     let mut ks = [[0.0; 7]; 7];
     let mut cs = [[0.0; 7]; 7];
@@ -580,35 +593,8 @@ pub fn fe_wheel_rail(
     let nel = nb * ne;
     let nn = nel + 1;
     let (a0, a1) = (4.0 / (dt * dt), 2.0 / dt);
-    let (ei, kgs) = (p.E * p.I, p.kappa * p.G * p.S);
-    let mut ke = [[0.0; 4]; 4];
-    let bs = [-1.0 / h, -0.5, 1.0 / h, -0.5];
-    for i in 0..4 {
-        for j in 0..4 {
-            ke[i][j] = kgs * h * bs[i] * bs[j];
-        }
-    }
-    ke[1][1] += ei / h;
-    ke[3][3] += ei / h;
-    ke[1][3] -= ei / h;
-    ke[3][1] -= ei / h;
-    let mut me = [[0.0; 4]; 4];
-    for (a, b, m) in [(0usize, 2usize, p.m), (1, 3, p.rho * p.I)] {
-        let m = m * h / 6.0;
-        me[a][a] = 2.0 * m;
-        me[b][b] = 2.0 * m;
-        me[a][b] = m;
-        me[b][a] = m;
-    }
-    let len = nel as f64 * h;
-    let zone = 0.2 * len;
-    let el_alpha: Vec<f64> = (0..nel)
-        .map(|e| {
-            let xm = (e as f64 + 0.5) * h;
-            let s = (zone - xm.min(len - xm)).max(0.0) / zone;
-            3000.0 * s * s
-        })
-        .collect();
+    let (ke, me) = rail_element(p, h);
+    let el_alpha = absorbing_zones(nel, h);
     // Inverse of the internal 5×5 block of a 7×7 support matrix, and its condensation.
     let condense = |k7: &[[f64; 7]; 7]| -> ([[f64; 5]; 5], [[f64; 2]; 2]) {
         let mut a = [[0.0; 10]; 5];
@@ -943,4 +929,52 @@ pub fn fe_wheel_rail(
         }
     }
     out
+}
+
+/// Static rail deflection per unit load at x (m from a sleeper, 0 ≤ x < d) of the periodic
+/// track, from exact static beam elements on `2·side + 1` bays of support springs.
+pub fn static_deflection(p: &Params, x: f64, side: usize) -> C {
+    let s = section(p, 0.0);
+    let ks = support_stiffness(p, 0.0);
+    let (mut elems, mut springs, mut load) = (Vec::new(), Vec::new(), 0);
+    for b in 0..(2 * side + 1) {
+        springs.push((elems.len(), ks));
+        if b == side && x > 0.0 {
+            elems.push(static_element(&s, x));
+            load = elems.len();
+            elems.push(static_element(&s, p.d - x));
+        } else {
+            if b == side {
+                load = elems.len();
+            }
+            elems.push(static_element(&s, p.d));
+        }
+    }
+    springs.push((elems.len(), ks));
+    solve_beam(&elems, &springs, load)[load][0]
+}
+
+/// Receptances of a long finite track of linear Timoshenko elements (2·side + 1 bays of
+/// `ne` elements, free ends) with support `spring(b)` at bay b's sleeper: rail w at the load
+/// node (bay `side`'s sleeper + `load_offset` elements) + each of `recv` (in elements).
+pub fn fe_receptances(
+    p: &Params,
+    f: f64,
+    ne: usize,
+    side: usize,
+    load_offset: usize,
+    recv: &[i64],
+    spring: &dyn Fn(usize) -> [C; 3],
+) -> Vec<C> {
+    let h = p.d / ne as f64;
+    let s = section(p, f);
+    let el = linear_element(&s, h, 2.0 * PI * f);
+    let bays = 2 * side + 1;
+    let elems = vec![el; bays * ne];
+    let springs: Vec<(usize, [C; 3])> = (0..=bays).map(|b| (b * ne, spring(b))).collect();
+    let load = side * ne + load_offset;
+    let u = solve_beam(&elems, &springs, load);
+    recv.iter()
+        .map(|&r| u[(load as i64 + r) as usize][0])
+        .collect()
 }
