@@ -437,7 +437,8 @@ test('screenshots of every view, desktop and phone, and dark mode (for the READM
   for (const [size, [width, height]] of Object.entries(sizes)) {
     for (const [v, extra] of Object.entries(views)) {
       const { page, errors } = await open(`#view=${v}${extra}`, { width, height });
-      if (size === 'phone') await page.evaluate(() => document.getElementById('results').scrollIntoView());
+      // On a phone the wheel–rail view's many inputs fill the screen: show its first plot.
+      if (size === 'phone') await page.evaluate((id) => document.getElementById(id).scrollIntoView(), v === 'wheel' ? 'plots' : 'results');
       await page.screenshot({ path: `${root}docs/screenshots/${v}-${size}.png` });
       assert.deepEqual(errors, []);
       await page.close();
