@@ -119,72 +119,99 @@ pub fn hertz(c_h: f64, delta: f64) -> f64 {
     }
 }
 
-/// The wheel's dofs (rigid mass, then modes) as deviations from static equilibrium, integrated
-/// by Newmark's average-acceleration rule (trapezoidal: unconditionally stable, no numerical
-/// damping) under the deviation f = F − P of the contact force.
+/// The wheel's dofs (rigid mass, then modes) as deviations from static equilibrium under the
+/// deviation f = F − P of the contact force: m(ẍ + 2ζωẋ + ω²x) = −f per dof (ω = 0 for the
+/// rigid mass). Integrated exactly for a force linear over each step (first-order hold):
+/// s_{n+1} = Φ s_n + Γ_0 f_n + Γ_1 f_{n+1}, s = (x, ẋ). A trapezoidal (Newmark) rule would
+/// shift a mode by (ωΔt)²/24 — 10 % of the receptance next to a lightly damped wheel mode at
+/// the default step, as the linear-limit test showed.
 #[derive(Clone, Debug)]
 pub(crate) struct WheelState {
-    dt: f64,
-    /// Per dof: (mass, ω², 2ζω); the rigid mass has ω = 0.
-    dofs: Vec<(f64, f64, f64)>,
-    u: Vec<f64>,
+    /// Per dof: Φ (2×2, row-major), Γ_0, Γ_1 (per unit f).
+    steps: Vec<([f64; 4], [f64; 2], [f64; 2])>,
+    x: Vec<f64>,
     v: Vec<f64>,
-    a: Vec<f64>,
+    /// f at the last step.
+    f: f64,
+}
+
+/// Φ, Γ_0, Γ_1 of one dof over dt, by RK4 on the exact ODE with fine substeps (once per run;
+/// relative error below 1e-12 for ωΔt up to ~10).
+fn hold_step(m: f64, w2: f64, c: f64, dt: f64) -> ([f64; 4], [f64; 2], [f64; 2]) {
+    let n = 2000;
+    let h = dt / n as f64;
+    // ẋ = v, v̇ = −w2 x − c v − u(τ)/m with u the force.
+    let run = |x0: f64, v0: f64, u: &dyn Fn(f64) -> f64| -> (f64, f64) {
+        let (mut x, mut v) = (x0, v0);
+        let acc = |x: f64, v: f64, t: f64| -w2 * x - c * v - u(t) / m;
+        for k in 0..n {
+            let t = k as f64 * h;
+            let (k1x, k1v) = (v, acc(x, v, t));
+            let (k2x, k2v) = (
+                v + 0.5 * h * k1v,
+                acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v, t + 0.5 * h),
+            );
+            let (k3x, k3v) = (
+                v + 0.5 * h * k2v,
+                acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v, t + 0.5 * h),
+            );
+            let (k4x, k4v) = (v + h * k3v, acc(x + h * k3x, v + h * k3v, t + h));
+            x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+            v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        }
+        (x, v)
+    };
+    let zero = |_: f64| 0.0;
+    let (a, b) = run(1.0, 0.0, &zero);
+    let (cc, d) = run(0.0, 1.0, &zero);
+    // Force 1 − τ/dt (the weight of f_n) and τ/dt (that of f_{n+1}).
+    let g0 = run(0.0, 0.0, &|t| 1.0 - t / dt);
+    let g1 = run(0.0, 0.0, &|t| t / dt);
+    ([a, cc, b, d], [g0.0, g0.1], [g1.0, g1.1])
 }
 
 impl WheelState {
     /// At rest relative to static equilibrium, except the rigid mass moving at `v0` m/s.
     pub(crate) fn new(w: &Wheel, dt: f64, v0: f64) -> Self {
-        let mut dofs = vec![(w.mass, 0.0, 0.0)];
+        let mut steps = vec![hold_step(w.mass, 0.0, 0.0, dt)];
         for m in &w.modes {
             let wk = 2.0 * PI * m.f;
-            dofs.push((m.mass, wk * wk, 2.0 * m.zeta * wk));
+            steps.push(hold_step(m.mass, wk * wk, 2.0 * m.zeta * wk, dt));
         }
-        let n = dofs.len();
+        let n = steps.len();
         let mut v = vec![0.0; n];
         v[0] = v0;
         WheelState {
-            dt,
-            dofs,
-            u: vec![0.0; n],
+            steps,
+            x: vec![0.0; n],
             v,
-            a: vec![0.0; n],
+            f: 0.0,
         }
     }
 
     /// Contact-point displacement at the next step as (known part, compliance): z = z* − c·f.
     pub(crate) fn predict(&self) -> (f64, f64) {
-        let dt = self.dt;
         let (mut z, mut c) = (0.0, 0.0);
-        for (k, &(m, w2, cz)) in self.dofs.iter().enumerate() {
-            let keff = w2 + 2.0 * cz / dt + 4.0 / (dt * dt);
-            let rhs = (4.0 / (dt * dt)) * (self.u[k] + dt * self.v[k] + 0.25 * dt * dt * self.a[k])
-                + cz * (2.0 / dt * self.u[k] + self.v[k]);
-            z += rhs / keff;
-            c += 1.0 / (m * keff);
+        for (k, (phi, g0, g1)) in self.steps.iter().enumerate() {
+            z += phi[0] * self.x[k] + phi[1] * self.v[k] + g0[0] * self.f;
+            c -= g1[0];
         }
         (z, c)
     }
 
     /// Advance one step with the contact-force deviation f at the new time.
     pub(crate) fn advance(&mut self, f: f64) {
-        let dt = self.dt;
-        for (k, &(m, w2, cz)) in self.dofs.iter().enumerate() {
-            let keff = w2 + 2.0 * cz / dt + 4.0 / (dt * dt);
-            let rhs = (4.0 / (dt * dt)) * (self.u[k] + dt * self.v[k] + 0.25 * dt * dt * self.a[k])
-                + cz * (2.0 / dt * self.u[k] + self.v[k])
-                - f / m;
-            let un = rhs / keff;
-            let an = 4.0 / (dt * dt) * (un - self.u[k]) - 4.0 / dt * self.v[k] - self.a[k];
-            self.v[k] += 0.5 * dt * (self.a[k] + an);
-            self.a[k] = an;
-            self.u[k] = un;
+        for (k, (phi, g0, g1)) in self.steps.iter().enumerate() {
+            let (x, v) = (self.x[k], self.v[k]);
+            self.x[k] = phi[0] * x + phi[1] * v + g0[0] * self.f + g1[0] * f;
+            self.v[k] = phi[2] * x + phi[3] * v + g0[1] * self.f + g1[1] * f;
         }
+        self.f = f;
     }
 
     /// Contact-point displacement (sum of the dofs), m.
     pub(crate) fn displacement(&self) -> f64 {
-        self.u.iter().sum()
+        self.x.iter().sum()
     }
 }
 

@@ -255,7 +255,11 @@ fn static_limit_is_hertz_plus_static_deflection() {
 /// sleeper-passing sidebands f ± n·V/d coupled by Hill's method ([`linear_harmonic`]).
 /// Components are fitted by least squares over 0.1–1 s.
 ///
-/// At 500 Hz the carrier and the first sidebands must agree within 0.5 % of the carrier. At
+/// At 500 Hz the carrier and the first sidebands must agree within 0.5 % of the carrier for a
+/// rigid wheel. With a wheel mode at 540 Hz the wheel's own receptance dominates, and the time
+/// stepping (the force linear between samples, the wheel's dofs integrated exactly for that)
+/// carries an O((ωΔt)²) error there: a convergence study, the difference must shrink as the
+/// band (so 1/Δt) grows, below 1 % at 3 kHz. At
 /// the pinned-pinned frequency (1067 Hz at 80 m/s) the time stepping converges only
 /// algebraically in its band (the sleepers kink the moving load's influence line, as for H_V
 /// itself), so there the check is a convergence study: the difference must shrink as the
@@ -268,7 +272,20 @@ fn small_roughness_gives_the_frequency_domain_force() {
     use trackvib::interaction::linear_harmonic;
     let p = Params::default();
     let v = 80.0;
-    for (wavelength, bands) in [(0.16, vec![2000.0]), (0.075, vec![1500.0, 2000.0, 3000.0])] {
+    let with_mode = Wheel {
+        modes: vec![trackvib::wheel::Mode {
+            f: 540.0,
+            mass: 80.0,
+            zeta: 0.03,
+        }],
+        ..Wheel::default()
+    };
+    let mut carriers = Vec::new();
+    for (wavelength, bands, wheel) in [
+        (0.16, vec![2000.0], Wheel::default()),
+        (0.16, vec![1500.0, 2000.0, 3000.0], with_mode),
+        (0.075, vec![1500.0, 2000.0, 3000.0], Wheel::default()),
+    ] {
         let mut carrier_err = Vec::new();
         for band in bands {
             let s = Setup {
@@ -278,7 +295,7 @@ fn small_roughness_gives_the_frequency_domain_force() {
                 band,
                 memory: 0.15,
                 settle: Some(0.1),
-                wheel: Wheel::default(),
+                wheel: wheel.clone(),
                 roughness: Roughness::Harmonic {
                     wavelength,
                     amplitude: 5e-8,
@@ -309,6 +326,7 @@ fn small_roughness_gives_the_frequency_domain_force() {
             }
             let sol = a.svd(true, true).solve(&b, 1e-12).unwrap();
             let carrier = hill.iter().map(|h| h.1.norm()).fold(0.0, f64::max);
+            carriers.push(carrier);
             let mut worst = [0.0f64; 2];
             println!(
                 "λ = {wavelength} m (f = {:.1} Hz), band {band} Hz:",
@@ -323,7 +341,7 @@ fn small_roughness_gives_the_frequency_domain_force() {
                     worst[sideband] = worst[sideband].max(err);
                 }
             }
-            if wavelength > 0.1 {
+            if wavelength > 0.1 && wheel.modes.is_empty() {
                 assert!(worst[0] < 5e-3 && worst[1] < 5e-3, "{worst:?}");
             }
             carrier_err.push(worst[0]);
@@ -334,6 +352,12 @@ fn small_roughness_gives_the_frequency_domain_force() {
             assert!(carrier_err[carrier_err.len() - 1] < 1e-2);
         }
     }
+    // The wheel mode near the excitation changes the force (else its check shows nothing).
+    println!(
+        "carrier with the 540 Hz wheel mode / rigid wheel: {:.3}",
+        carriers[1] / carriers[0]
+    );
+    assert!((carriers[1] / carriers[0] - 1.0).abs() > 0.1);
 }
 
 /// A track defect in the time domain: the wheel at 80 m/s (smooth rail, and a 10 µm
