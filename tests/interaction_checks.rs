@@ -62,6 +62,21 @@ struct FeComparison {
     lost: (usize, usize),
 }
 
+/// The FE comparisons' run: default wheel at 80 m/s from 0.17 m, 0.3 s, 2 kHz band.
+fn fe_case(roughness: Roughness, defects: Vec<trackvib::defects::Defect>) -> Setup {
+    Setup {
+        speed: 80.0,
+        x0: 0.17,
+        duration: 0.3,
+        band: 2000.0,
+        memory: 0.15,
+        settle: Some(0.15),
+        wheel: Wheel::default(),
+        roughness,
+        defects,
+    }
+}
+
 fn compare_with_fe(p: &Params, s: &Setup, gf: &trackvib::interaction::Interaction) -> FeComparison {
     let boxcar = |f: &[f64]| -> Vec<f64> {
         (0..f.len())
@@ -155,17 +170,7 @@ fn contact_force_matches_direct_time_stepping() {
             3e-2,
         ),
     ] {
-        let s = Setup {
-            speed: 80.0,
-            x0: 0.17,
-            duration: 0.3,
-            band: 2000.0,
-            memory: 0.15,
-            settle: Some(0.15),
-            wheel: Wheel::default(),
-            roughness: rough,
-            defects: vec![],
-        };
+        let s = fe_case(rough, vec![]);
         let gf = interaction(&p, &s).unwrap();
         let c = compare_with_fe(&p, &s, &gf);
         let band = gf.band_error * s.wheel.load / c.amp;
@@ -380,17 +385,10 @@ fn hanging_sleeper_matches_direct_time_stepping() {
             phase: 0.0,
         },
     ] {
-        let s = Setup {
-            speed: 80.0,
-            x0: 0.17,
-            duration: 0.3,
-            band: 2000.0,
-            memory: 0.15,
-            settle: Some(0.15),
-            wheel: Wheel::default(),
-            roughness: rough,
-            defects: vec![Defect::from_spec("25:kb*0.01,cb*0.01").unwrap()],
-        };
+        let s = fe_case(
+            rough,
+            vec![Defect::from_spec("25:kb*0.01,cb*0.01").unwrap()],
+        );
         let gf = interaction(&p, &s).unwrap();
         let plain = interaction(
             &p,
