@@ -2,6 +2,10 @@
 //! committed file must match what this native build computes for the standard cases, to
 //! 1e-12 relative, so it cannot drift. Regenerate: cargo run --release --example golden
 use serde_json::Value;
+
+#[path = "common/interaction_golden.rs"]
+mod interaction_golden;
+use interaction_golden::interaction_difference;
 use trackvib::api::{HistoryRequest, MovingRequest, ReceptanceRequest};
 
 #[test]
@@ -105,8 +109,8 @@ fn support_golden_values_match_the_native_build() {
     }
 }
 
-/// The same for the wheel–rail interaction cases: contact force relative to the static load,
-/// wheel and rail displacement relative to their largest value.
+/// The same for the wheel–rail interaction cases: force, wheel and rail displacement, each
+/// relative to its largest golden value.
 #[test]
 fn interaction_golden_values_match_the_native_build() {
     use trackvib::api::InteractionRequest;
@@ -123,24 +127,4 @@ fn interaction_golden_values_match_the_native_build() {
         let err = interaction_difference(&r.force, &r.wheel, &r.rail, g);
         assert!(err <= 1e-12, "{}: {err:e}", c["name"]);
     }
-}
-
-/// Largest difference of (force, wheel, rail) from a golden case, each relative to its
-/// largest golden value.
-pub fn interaction_difference(force: &[f64], wheel: &[f64], rail: &[f64], g: &Value) -> f64 {
-    let mut worst: f64 = 0.0;
-    for (name, v) in [("force", force), ("wheel", wheel), ("rail", rail)] {
-        let gv: Vec<f64> = g[name]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|x| x.as_f64().unwrap())
-            .collect();
-        assert_eq!(gv.len(), v.len(), "{name}");
-        let peak = gv.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        for (a, b) in v.iter().zip(&gv) {
-            worst = worst.max((a - b).abs() / peak);
-        }
-    }
-    worst
 }

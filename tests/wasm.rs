@@ -9,6 +9,10 @@ use serde_json::Value;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
+#[path = "common/interaction_golden.rs"]
+mod interaction_golden;
+use interaction_golden::interaction_difference;
+
 fn to_js(v: &Value) -> JsValue {
     v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
         .unwrap()
@@ -183,22 +187,9 @@ fn wasm_interaction_matches_native_golden_values() {
         let out = trackvib::wasm::interaction(to_js(&g["request"]))
             .unwrap_or_else(|e| panic!("{}: {:?}", g["name"], JsValue::from(e)));
         let arr = |k: &str| get(&out, k).dyn_into::<Float64Array>().unwrap().to_vec();
-        let (f, w, r) = (arr("force"), arr("wheel"), arr("rail"));
-        for (name, v) in [("force", &f), ("wheel", &w), ("rail", &r)] {
-            let gv: Vec<f64> = g[name]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_f64().unwrap())
-                .collect();
-            assert_eq!(gv.len(), v.len());
-            let peak = gv.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            for (a, b) in v.iter().zip(&gv) {
-                let err = (a - b).abs() / peak;
-                worst = worst.max(err);
-                assert!(err <= 1e-12, "{} {name}: {err:e}", g["name"]);
-            }
-        }
+        let err = interaction_difference(&arr("force"), &arr("wheel"), &arr("rail"), g);
+        worst = worst.max(err);
+        assert!(err <= 1e-12, "{}: {err:e}", g["name"]);
     }
     wasm_bindgen_test::console_log!(
         "wasm vs native wheel-rail interaction: worst relative difference {worst:.1e}"

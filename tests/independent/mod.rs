@@ -306,6 +306,73 @@ fn support_elements(p: &Params) -> Vec<SupportElement> {
     ]
 }
 
+/// Stiffness, damping and mass matrices of one support on [w, θ, x, z, α, u, v] (rail w, θ
+/// first), assembled from the elements of [`support_elements`].
+type M7 = [[f64; 7]; 7];
+fn support_matrices(p: &Params) -> (M7, M7, M7) {
+    let (mut ks, mut cs, mut ms) = ([[0.0; 7]; 7], [[0.0; 7]; 7], [[0.0; 7]; 7]);
+    for (strain, k, cd) in support_elements(p) {
+        for &(i, ci) in &strain {
+            for &(j, cj) in &strain {
+                ks[i][j] += k * ci * cj;
+                cs[i][j] += cd * ci * cj;
+            }
+        }
+    }
+    for (dof, m) in [(2usize, p.Ms), (3, p.Ms), (4, p.Js), (5, p.Mb)] {
+        ms[dof][dof] += m;
+    }
+    (ks, cs, ms)
+}
+
+/// Inverse of the internal 5×5 block of a 7×7 support matrix (Gauss–Jordan, partial
+/// pivoting) and the support condensed onto the rail (w, θ): K_rr − K_ri K_ii⁻¹ K_ir.
+fn condense(k7: &M7) -> ([[f64; 5]; 5], [[f64; 2]; 2]) {
+    let mut a = [[0.0; 10]; 5];
+    for i in 0..5 {
+        for j in 0..5 {
+            a[i][j] = k7[i + 2][j + 2];
+        }
+        a[i][5 + i] = 1.0;
+    }
+    for c in 0..5 {
+        let piv = (c..5)
+            .max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))
+            .unwrap();
+        a.swap(c, piv);
+        let d = a[c][c];
+        for j in 0..10 {
+            a[c][j] /= d;
+        }
+        for r in 0..5 {
+            if r != c {
+                let f = a[r][c];
+                for j in 0..10 {
+                    a[r][j] -= f * a[c][j];
+                }
+            }
+        }
+    }
+    let mut inv = [[0.0; 5]; 5];
+    for i in 0..5 {
+        for j in 0..5 {
+            inv[i][j] = a[i][5 + j];
+        }
+    }
+    let mut cond = [[0.0; 2]; 2];
+    for r in 0..2 {
+        for s in 0..2 {
+            cond[r][s] = k7[r][s];
+            for i in 0..5 {
+                for j in 0..5 {
+                    cond[r][s] -= k7[r][i + 2] * inv[i][j] * k7[j + 2][s];
+                }
+            }
+        }
+    }
+    (inv, cond)
+}
+
 /// Linear Timoshenko rail element of length h (real, undamped): bending + one-point shear
 /// stiffness, consistent mass, on (w1, θ1, w2, θ2).
 fn rail_element(p: &Params, h: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
@@ -373,66 +440,14 @@ pub fn fe_moving_harmonic(
     let (a0, a1) = (4.0 / (dt * dt), 2.0 / dt);
     let (ke, me) = rail_element(p, h);
     let el_alpha = absorbing_zones(nel, h);
-    // Support matrices on [w, θ, x, z, α, u, v].
-    let mut ks = [[0.0; 7]; 7];
-    let mut cs = [[0.0; 7]; 7];
-    let mut ms = [[0.0; 7]; 7];
-    for (strain, k, cd) in support_elements(p) {
-        for &(i, ci) in &strain {
-            for &(j, cj) in &strain {
-                ks[i][j] += k * ci * cj;
-                cs[i][j] += cd * ci * cj;
-            }
+    let (ks, cs, ms) = support_matrices(p);
+    let mut keff_s = [[0.0; 7]; 7];
+    for i in 0..7 {
+        for j in 0..7 {
+            keff_s[i][j] = ks[i][j] + a0 * ms[i][j] + a1 * cs[i][j];
         }
     }
-    for (dof, mass) in [(2usize, p.Ms), (3, p.Ms), (4, p.Js), (5, p.Mb)] {
-        ms[dof][dof] += mass;
-    }
-    let keff_s: Vec<Vec<f64>> = (0..7)
-        .map(|i| {
-            (0..7)
-                .map(|j| ks[i][j] + a0 * ms[i][j] + a1 * cs[i][j])
-                .collect()
-        })
-        .collect();
-    // Invert the internal 5×5 block (Gauss–Jordan).
-    let mut kii = [[0.0; 10]; 5];
-    for i in 0..5 {
-        for j in 0..5 {
-            kii[i][j] = keff_s[i + 2][j + 2];
-        }
-        kii[i][5 + i] = 1.0;
-    }
-    for c in 0..5 {
-        let piv = kii[c][c];
-        for j in 0..10 {
-            kii[c][j] /= piv;
-        }
-        for r in 0..5 {
-            if r != c {
-                let fct = kii[r][c];
-                for j in 0..10 {
-                    kii[r][j] -= fct * kii[c][j];
-                }
-            }
-        }
-    }
-    let kii_inv: Vec<Vec<f64>> = (0..5)
-        .map(|i| (5..10).map(|j| kii[i][j]).collect())
-        .collect();
-    // Condensed support on (w, θ): K_rr − K_ri K_ii⁻¹ K_ir.
-    let mut cond = [[0.0; 2]; 2];
-    for r in 0..2 {
-        for s in 0..2 {
-            let mut v = keff_s[r][s];
-            for i in 0..5 {
-                for j in 0..5 {
-                    v -= keff_s[r][i + 2] * kii_inv[i][j] * keff_s[j + 2][s];
-                }
-            }
-            cond[r][s] = v;
-        }
-    }
+    let (kii_inv, cond) = condense(&keff_s);
     // Global effective rail matrix (block tridiagonal), factorised once.
     type B = [[C; 2]; 2];
     let zb = [[c(0.0); 2]; 2];
@@ -595,52 +610,6 @@ pub fn fe_wheel_rail(
     let (a0, a1) = (4.0 / (dt * dt), 2.0 / dt);
     let (ke, me) = rail_element(p, h);
     let el_alpha = absorbing_zones(nel, h);
-    // Inverse of the internal 5×5 block of a 7×7 support matrix, and its condensation.
-    let condense = |k7: &[[f64; 7]; 7]| -> ([[f64; 5]; 5], [[f64; 2]; 2]) {
-        let mut a = [[0.0; 10]; 5];
-        for i in 0..5 {
-            for j in 0..5 {
-                a[i][j] = k7[i + 2][j + 2];
-            }
-            a[i][5 + i] = 1.0;
-        }
-        for c in 0..5 {
-            let piv = (c..5)
-                .max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))
-                .unwrap();
-            a.swap(c, piv);
-            let d = a[c][c];
-            for j in 0..10 {
-                a[c][j] /= d;
-            }
-            for r in 0..5 {
-                if r != c {
-                    let f = a[r][c];
-                    for j in 0..10 {
-                        a[r][j] -= f * a[c][j];
-                    }
-                }
-            }
-        }
-        let mut inv = [[0.0; 5]; 5];
-        for i in 0..5 {
-            for j in 0..5 {
-                inv[i][j] = a[i][5 + j];
-            }
-        }
-        let mut cond = [[0.0; 2]; 2];
-        for r in 0..2 {
-            for s in 0..2 {
-                cond[r][s] = k7[r][s];
-                for i in 0..5 {
-                    for j in 0..5 {
-                        cond[r][s] -= k7[r][i + 2] * inv[i][j] * k7[j + 2][s];
-                    }
-                }
-            }
-        }
-        (inv, cond)
-    };
     // Support matrices on [w, θ, x, z, α, u, v], per support (one may be a defect).
     struct Sup {
         ks: [[f64; 7]; 7],
@@ -653,18 +622,7 @@ pub fn fe_wheel_rail(
         cond_static: [[f64; 2]; 2],
     }
     let make = |q: &Params| -> Sup {
-        let (mut ks, mut cs, mut ms) = ([[0.0; 7]; 7], [[0.0; 7]; 7], [[0.0; 7]; 7]);
-        for (strain, k, cd) in support_elements(q) {
-            for &(i, ci) in &strain {
-                for &(j, cj) in &strain {
-                    ks[i][j] += k * ci * cj;
-                    cs[i][j] += cd * ci * cj;
-                }
-            }
-        }
-        for (dof, m) in [(2usize, q.Ms), (3, q.Ms), (4, q.Js), (5, q.Mb)] {
-            ms[dof][dof] += m;
-        }
+        let (ks, cs, ms) = support_matrices(q);
         let mut keff = [[0.0; 7]; 7];
         for i in 0..7 {
             for j in 0..7 {
