@@ -565,9 +565,13 @@ impl DecayRequest {
 }
 
 pub fn decay_csv(r: &[crate::dispersion::BandDecay]) -> String {
-    let mut out = String::from("band_hz,tdr_en15461_db_per_m,tdr_floquet_db_per_m\n");
+    let mut out =
+        String::from("band_hz,tdr_en15461_db_per_m,tdr_floquet_db_per_m,exact_centre_hz\n");
     for b in r {
-        out.push_str(&format!("{},{},{}\n", b.fc, b.tdr, b.tdr_wave));
+        out.push_str(&format!(
+            "{},{},{},{}\n",
+            b.nominal, b.tdr, b.tdr_wave, b.fc
+        ));
     }
     out
 }
@@ -865,8 +869,8 @@ pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
     );
     match r.first_loss {
         Some(t) => s.push_str(&format!(
-            "contact LOST for {:.4} s in all, first at {t:.4} s; ",
-            r.loss_time
+            "contact LOST for {:.5} s after {:.3} s ({:.5} s in the whole run, first at {t:.5} s); ",
+            r.loss_time_window, r.settle, r.loss_time
         )),
         None => s.push_str("contact never lost; "),
     }

@@ -408,6 +408,14 @@ fn load_model(args: &ModelArgs) -> Result<Params, Error> {
     Ok(p)
 }
 
+/// For a time-domain command on a model with loss factors: what their causal form is and how
+/// close its receptance is to the hysteretic one, up to `f_hi` Hz.
+fn note_loss(p: &Params, f_hi: f64) {
+    if let Some(n) = crate::loss::time_domain_note(p, f_hi) {
+        eprintln!("trackvib: note: {n}");
+    }
+}
+
 fn run(cli: Cli) -> Result<String, Error> {
     let mut out = String::new();
     match cli.command {
@@ -442,6 +450,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             at,
         } => {
             let p = load_model(&model)?;
+            note_loss(&p, 2000.0);
             let (fmin, fmax, df) = grid::parse_range(&freqs)?;
             let req = api::MovingRequest {
                 model: Some(p.to_json()),
@@ -468,6 +477,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             static_force,
         } => {
             let p = load_model(&model)?;
+            note_loss(&p, 2000.0);
             let req = api::HistoryRequest {
                 model: Some(p.to_json()),
                 speed,
@@ -491,6 +501,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             band,
         } => {
             let p = load_model(&model)?;
+            note_loss(&p, band);
             let req = api::GreenRequest {
                 model: Some(p.to_json()),
                 at,
@@ -520,6 +531,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             band,
         } => {
             let p = load_model(&model)?;
+            note_loss(&p, band);
             let req = api::GreensMatrixRequest {
                 model: Some(p.to_json()),
                 speed,
@@ -622,6 +634,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             static_force,
         } => {
             let p = load_model(&model)?;
+            note_loss(&p, 2000.0);
             let h = api::SupportHistoryRequest {
                 model: Some(p.to_json()),
                 speed,
@@ -654,6 +667,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             defect,
         } => {
             let p = load_model(&model)?;
+            note_loss(&p, band);
             let file = match &roughness_file {
                 Some(path) => Some(read_file(path, "--roughness-file", api::MAX_DATA_BYTES)?),
                 None => None,

@@ -67,6 +67,22 @@ pub const EN15461_SPANS: [f64; 29] = [
     12.0, 16.0, 20.0, 24.0, 30.0, 36.0, 42.0, 48.0, 54.0, 60.0, 66.0,
 ];
 
+/// The nominal centre of the one-third-octave band whose exact centre is `fc` (IEC 61260-1:
+/// the preferred numbers 10, 12.5, 16, 20, 25, 31.5, 40, 50, 63, 80 × 10^k): what tables and
+/// plots label a band with (125, 160, 250 Hz rather than 125.9, 158.5, 251.2 Hz).
+pub fn nominal_centre(fc: f64) -> f64 {
+    const R10: [f64; 10] = [10.0, 12.5, 16.0, 20.0, 25.0, 31.5, 40.0, 50.0, 63.0, 80.0];
+    let decade = 10f64.powf((fc / 10.0).log10().floor());
+    let m = fc / decade; // in [10, 100)
+    let nearest = R10
+        .iter()
+        .chain(&[100.0])
+        .copied()
+        .min_by(|a, b| (a.ln() - m.ln()).abs().total_cmp(&(b.ln() - m.ln()).abs()))
+        .unwrap_or(m);
+    nearest * decade
+}
+
 /// Centre frequencies of the one-third-octave bands (base 10: 1000 · 10^{k/10}) from `fmin` to
 /// `fmax` (nominal, inclusive within 1 %).
 pub fn third_octave_bands(fmin: f64, fmax: f64) -> Vec<f64> {
@@ -101,7 +117,10 @@ pub fn en15461_tdr(x: &[f64], a2: &[f64]) -> f64 {
 /// Track decay rate in one third-octave band, two ways.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BandDecay {
+    /// Exact centre 1000 · 10^{k/10}, Hz (the band's edges follow from it).
     pub fc: f64,
+    /// Nominal centre (the band's name), Hz.
+    pub nominal: f64,
     /// EN 15461 from the model's transfer receptances along the rail (band energies).
     pub tdr: f64,
     /// From the least-attenuated Floquet wave: 10 lg(e) / ⟨d / 2α⟩ over the band (a single
@@ -148,6 +167,7 @@ pub fn decay_rates(
             }
             Ok(BandDecay {
                 fc,
+                nominal: nominal_centre(fc),
                 tdr: en15461_tdr(&x, &a2),
                 tdr_wave: 0.5 * DB_PER_NEPER / (length / per_band as f64),
             })
@@ -183,6 +203,25 @@ mod tests {
             );
             assert!((from_integral / exact - 1.0).abs() < 0.02 || a < 0.1);
         }
+    }
+
+    /// The names of the bands from 100 Hz to 5 kHz, as the standard's table lists them.
+    #[test]
+    fn nominal_centres_are_the_standard_names() {
+        let names: Vec<f64> = third_octave_bands(100.0, 5000.0)
+            .into_iter()
+            .map(nominal_centre)
+            .collect();
+        let table = [
+            100.0, 125.0, 160.0, 200.0, 250.0, 315.0, 400.0, 500.0, 630.0, 800.0, 1000.0, 1250.0,
+            1600.0, 2000.0, 2500.0, 3150.0, 4000.0, 5000.0,
+        ];
+        assert_eq!(names.len(), table.len());
+        for (n, t) in names.iter().zip(table) {
+            assert!((n - t).abs() < 1e-9 * t, "{n} vs {t}");
+        }
+        assert!((nominal_centre(31.62) - 31.5).abs() < 1e-12);
+        assert!((nominal_centre(12.59) - 12.5).abs() < 1e-12);
     }
 
     #[test]

@@ -258,8 +258,15 @@ pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitt
         ));
     }
     let mut u0 = Vec::new();
-    for fr in free {
+    for (i, fr) in free.iter().enumerate() {
         let info = params::info(&fr.name)?;
+        // The same parameter twice makes the Jacobian singular (NaN standard errors).
+        if free[..i].iter().any(|other| other.name == fr.name) {
+            return Err(Error::param(
+                "--fit",
+                format!("{} is listed twice", fr.name),
+            ));
+        }
         if !(fr.lo.is_finite() && fr.hi.is_finite() && fr.lo < fr.hi) {
             return Err(Error::param(
                 info.name,
@@ -339,4 +346,34 @@ pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitt
         termination: termination_text(&report.termination),
         level_db: levels(&p, &data.f, x)?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A parameter fitted twice is refused naming --fit: its two Jacobian columns are equal,
+    /// so the normal equations are singular and the standard errors came out NaN.
+    #[test]
+    fn a_parameter_listed_twice_is_refused() {
+        let data = Measured {
+            f: (1..=20).map(|i| 50.0 * i as f64).collect(),
+            mag: vec![1e-9; 20],
+            phase: None,
+        };
+        let kr = |lo: f64, hi: f64| Free {
+            name: "kr".into(),
+            lo,
+            hi,
+        };
+        let e = fit(
+            &Params::default(),
+            &data,
+            0.0,
+            &[kr(1e7, 1e9), kr(2e7, 5e8)],
+        )
+        .unwrap_err();
+        assert_eq!(e.param, "--fit");
+        assert!(e.message.contains("kr is listed twice"), "{e}");
+    }
 }

@@ -242,10 +242,12 @@ pub(crate) fn along_path(
     let ds = v * part.dt;
     let mut g: Vec<DMatrix<f64>> = wins.iter().map(|_| DMatrix::zeros(rows, cycles)).collect();
     let lines: Vec<&Line> = s.lines.iter().collect();
+    // A is the large factor (rows × 6·BLOCK): allocated once and overwritten per block.
+    let mut a_all = DMatrix::<f64>::zeros(rows, 6 * BLOCK.min(lines.len().max(1)));
     for block in lines.chunks(BLOCK) {
         let n = block.len();
         // Real layout: A = [Re a | Im a] (rows × 2·3n), B = [Re b; −Im b], so Re(a b) = A B.
-        let mut am = DMatrix::<f64>::zeros(rows, 6 * n);
+        let mut am = a_all.columns_mut(0, 6 * n);
         let mut bm = DMatrix::<f64>::zeros(6 * n, cycles);
         for (kk, line) in block.iter().enumerate() {
             let (om, q) = (line.om, &line.q);
@@ -307,8 +309,9 @@ pub(crate) fn along_path(
                 ph *= cyc;
             }
         }
-        // Window weights scale the columns of A. The first window is applied in full; each
-        // further one as its difference from the first, only where they differ.
+        // Window weights scale the rows of B (the small factor). The first window is applied
+        // in full; each further one as its difference from the first, only where they differ.
+        let am = a_all.columns(0, 6 * n);
         for (wi, win) in wins.iter().enumerate() {
             let weights: Vec<f64> = block
                 .iter()
@@ -323,13 +326,13 @@ pub(crate) fn along_path(
             if weights.iter().all(|w| *w == 0.0) {
                 continue;
             }
-            let mut aw = am.clone();
+            let mut bw = bm.clone();
             for (kk, w) in weights.iter().enumerate() {
-                for c in (0..3).flat_map(|c| [3 * kk + c, 3 * n + 3 * kk + c]) {
-                    aw.column_mut(c).scale_mut(*w);
+                for r in (0..3).flat_map(|c| [3 * kk + c, 3 * n + 3 * kk + c]) {
+                    bw.row_mut(r).scale_mut(*w);
                 }
             }
-            g[wi] += aw * &bm;
+            g[wi] += am * bw;
         }
     }
     for wi in 1..g.len() {
@@ -357,6 +360,8 @@ pub struct Green {
 
 /// g(x, ξ, t) on t = 0, dt, … up to `duration`, band-limited to `f_band` Hz (+ margin).
 pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<Green, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     check_duration(duration)?;
     check_band(f_band)?;
@@ -422,6 +427,8 @@ pub fn green_at(
     times: &[f64],
     window: Window,
 ) -> Result<Vec<f64>, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     crate::api::check_positions(&[x, xi], "--at")?;
     let spectrum = Spectrum::new(p, window)?;

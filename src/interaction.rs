@@ -33,7 +33,7 @@ pub struct Setup {
     pub x0: f64,
     /// Rolling time, s.
     pub duration: f64,
-    /// Frequency band resolved, Hz (at least [`MIN_BAND`] is used).
+    /// Frequency band resolved, Hz (at least [`MIN_BAND`]).
     #[serde(default = "default_band")]
     pub band: f64,
     /// Memory of the kernel (lags over which the track's Green's function has decayed), s.
@@ -78,6 +78,16 @@ impl Setup {
             return Err(Error::param(
                 "--duration",
                 format!("T = {} s must be in (0, {MAX_ROLLING}] s", self.duration),
+            ));
+        }
+        // A narrower band was silently raised to this one; say so instead.
+        if !(self.band.is_finite() && self.band >= MIN_BAND) {
+            return Err(Error::param(
+                "--band",
+                format!(
+                    "{} Hz is below {MIN_BAND} Hz, the lowest band that resolves the wheel bouncing on the contact spring",
+                    self.band
+                ),
             ));
         }
         if let Some(s) = self.settle {
@@ -141,11 +151,13 @@ pub struct Interaction {
     /// Linearised contact stiffness 1.5 C_H^{2/3} P^{1/3}, N/m.
     pub contact_stiffness: f64,
     pub settle: f64,
-    /// Over t ≥ settle.
+    /// Over t ≥ settle, of the band-limited force (between the samples, not only at them).
     pub max_force: f64,
     pub min_force: f64,
-    /// Time without contact (F = 0), s, and when it first happened.
+    /// Time without contact (compression δ < 0, its zero crossings interpolated between steps),
+    /// s: over the whole run and over t ≥ settle; and when contact was first lost.
     pub loss_time: f64,
+    pub loss_time_window: f64,
     pub first_loss: Option<f64>,
     /// Sleeper-passing harmonics of the contact force (V > 0).
     pub harmonics: Vec<Harmonic>,
@@ -255,9 +267,11 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 /// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.
 pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     setup.validate()?;
     let v = setup.speed;
-    let k = moving_kernel(p, v, setup.x0, setup.memory, setup.band.max(MIN_BAND))?;
+    let k = moving_kernel(p, v, setup.x0, setup.memory, setup.band)?;
     let dt = k.dt;
     let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
@@ -306,10 +320,13 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();
     let settle = setup.settle_time();
     let s0 = t.iter().position(|&x| x >= settle).unwrap_or(steps - 1);
-    let win = &full.force[s0..];
-    let max_force = win.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let min_force = win.iter().cloned().fold(f64::INFINITY, f64::min);
-    let lost: Vec<usize> = (0..steps).filter(|&n| full.force[n] == 0.0).collect();
+    let (max_force, min_force) = band_limited_extremes(&full.force, s0);
+    // Contact loss from the compression δ = wheel − rail + roughness, resolved between steps.
+    let delta: Vec<f64> = (0..steps)
+        .map(|n| full.wheel[n] - full.rail[n] + r[n])
+        .collect();
+    let (loss_time, first_loss) = time_below_zero(&delta, dt, 0);
+    let (loss_time_window, _) = time_below_zero(&delta, dt, s0);
     let band_error = 4.0
         * full.force[s0..]
             .iter()
@@ -335,13 +352,84 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         settle,
         max_force,
         min_force,
-        loss_time: lost.len() as f64 * dt,
-        first_loss: lost.first().map(|&n| n as f64 * dt),
+        loss_time,
+        loss_time_window,
+        first_loss,
         harmonics,
         spectra,
         band_error,
         tail: k.tail,
     })
+}
+
+/// Largest and smallest value of the band-limited signal behind the samples x[from..]: around
+/// each sampled extreme, the Whittaker–Shannon reconstruction (Lanczos window, 16 samples a
+/// side) on 64 points per step (the sampled maximum of the smooth-rail force was 255 N below
+/// its band-limited peak). Where the signal is clipped (F = 0 without contact) the clipped
+/// value is the extreme.
+fn band_limited_extremes(x: &[f64], from: usize) -> (f64, f64) {
+    const A: usize = 16;
+    const SUB: usize = 64;
+    let n = x.len();
+    if from >= n {
+        return (f64::NAN, f64::NAN);
+    }
+    let at = |t: f64| -> f64 {
+        let k0 = t.floor() as i64;
+        let mut sum = 0.0;
+        for k in (k0 - A as i64 + 1)..=(k0 + A as i64) {
+            let kk = k.clamp(0, n as i64 - 1) as usize;
+            let u = t - k as f64;
+            let w = if u.abs() < 1e-12 {
+                1.0
+            } else if u.abs() >= A as f64 {
+                0.0
+            } else {
+                let pu = PI * u;
+                (pu.sin() / pu) * ((pu / A as f64).sin() / (pu / A as f64))
+            };
+            sum += x[kk] * w;
+        }
+        sum
+    };
+    let refine = |i: usize, sign: f64| -> f64 {
+        let mut best = sign * x[i];
+        // Only away from the ends (the reconstruction needs samples on both sides) and where
+        // no sample it uses is clipped at 0 (a clipped signal is not band-limited: the
+        // reconstruction would ring, e.g. below 0 next to a loss of contact).
+        if i >= from.max(A) && i + A < n && x[i + 1 - A..=i + A].iter().all(|v| *v != 0.0) {
+            for j in 0..=2 * SUB {
+                let t = i as f64 - 1.0 + j as f64 / SUB as f64;
+                best = best.max(sign * at(t));
+            }
+        }
+        sign * best
+    };
+    let win = &x[from..];
+    let imax = from + (0..win.len()).fold(0, |b, j| if win[j] > win[b] { j } else { b });
+    let imin = from + (0..win.len()).fold(0, |b, j| if win[j] < win[b] { j } else { b });
+    (refine(imax, 1.0), refine(imin, -1.0))
+}
+
+/// Time with d < 0 from sample `from` on (d linear between samples, so each sign change is
+/// placed at its interpolated zero crossing), and when d first went below 0.
+fn time_below_zero(d: &[f64], dt: f64, from: usize) -> (f64, Option<f64>) {
+    let (mut total, mut first) = (0.0, None);
+    for n in from..d.len().saturating_sub(1) {
+        let (a, b) = (d[n], d[n + 1]);
+        let frac = match (a < 0.0, b < 0.0) {
+            (true, true) => 1.0,
+            (false, false) => 0.0,
+            (true, false) => a / (a - b),
+            (false, true) => b / (b - a),
+        };
+        if frac > 0.0 && first.is_none() {
+            let start = if a < 0.0 { 0.0 } else { a / (a - b) };
+            first = Some((n as f64 + start) * dt);
+        }
+        total += frac * dt;
+    }
+    (total, first)
 }
 
 /// Components of F at n·V/d over the last whole number of bay crossings after `s0` (the
@@ -362,7 +450,9 @@ fn sleeper_harmonics(
     }
     let len = cycles * per_bay;
     let start = force.len() - len;
-    let nmax = ((band / fp).floor() as usize).min(per_bay / 2).min(20);
+    // A line exactly at the band edge is in the band: 2000 / (80 / 0.6) = 14.999… in floating
+    // point dropped the 2000 Hz line at 80 m/s.
+    let nmax = harmonics_in_band(band, fp).min(per_bay / 2).min(20);
     (0..=nmax)
         .map(|n| {
             let om = 2.0 * PI * n as f64 * fp;
@@ -379,6 +469,11 @@ fn sleeper_harmonics(
             }
         })
         .collect()
+}
+
+/// Highest n with n·fp within the band (a relative tolerance of 1e-9 for the edge).
+fn harmonics_in_band(band: f64, fp: f64) -> usize {
+    (band / fp * (1.0 + 1e-9)).floor() as usize
 }
 
 impl Spectra {
@@ -442,6 +537,8 @@ pub fn linear_harmonic(
     sidebands: usize,
     positions: usize,
 ) -> Result<Vec<(f64, C64)>, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     setup.validate()?;
     let (lambda, a, phase) = match setup.roughness {
         Roughness::Harmonic {
@@ -495,4 +592,70 @@ pub fn linear_harmonic(
         .solve(&rhs)
         .ok_or_else(|| Error::param("--roughness", "the linear system is singular"))?;
     Ok(freqs.into_iter().zip(sol.iter().cloned()).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The extremes between the samples of a band-limited signal (three tones up to 40 % of
+    /// the sampling rate, sampled off their peaks) against the analytic signal evaluated on a
+    /// fine grid: the sampled maximum misses by 2 %, the reconstruction by 2e-5.
+    #[test]
+    fn extremes_are_those_of_the_band_limited_signal() {
+        let f = |t: f64| {
+            1.0 + 0.5 * (2.0 * PI * 0.05 * t + 0.3).cos()
+                + 0.3 * (2.0 * PI * 0.23 * t + 1.1).cos()
+                + 0.2 * (2.0 * PI * 0.4 * t + 2.0).cos()
+        };
+        let x: Vec<f64> = (0..400).map(|n| f(n as f64)).collect();
+        let (hi, lo) = band_limited_extremes(&x, 50);
+        let fine: Vec<f64> = (50 * 1000..380 * 1000)
+            .map(|j| f(j as f64 / 1000.0))
+            .collect();
+        let (top, bottom) = fine
+            .iter()
+            .fold((f64::MIN, f64::MAX), |(a, b), v| (a.max(*v), b.min(*v)));
+        let sampled = x[50..].iter().cloned().fold(f64::MIN, f64::max);
+        println!("max: analytic {top:.7}, sampled {sampled:.7}, reconstructed {hi:.7}; min: {bottom:.7} vs {lo:.7}");
+        assert!((hi - top).abs() < 2e-3 * top && (top - sampled) > 10.0 * (hi - top).abs());
+        assert!((lo - bottom).abs() < 2e-3);
+    }
+
+    /// Time below zero of a sampled offset sine against the analytic fraction of the period:
+    /// sin(ωt) < −0.5 for a third of each period; the first crossing at 7/12 of the period.
+    #[test]
+    fn time_without_contact_is_resolved_between_steps() {
+        let (period, dt) = (1.0, 0.013);
+        let d: Vec<f64> = (0..=(10.0 / dt) as usize)
+            .map(|n| (2.0 * PI * n as f64 * dt / period).sin() + 0.5)
+            .collect();
+        let span = (d.len() - 1) as f64 * dt;
+        let (total, first) = time_below_zero(&d, dt, 0);
+        // Below zero on (k + 7/12, k + 11/12) periods.
+        let exact: f64 = (0..12)
+            .map(|k| {
+                let (a, b) = (
+                    (k as f64 + 7.0 / 12.0) * period,
+                    (k as f64 + 11.0 / 12.0) * period,
+                );
+                (b.min(span) - a.min(span)).max(0.0)
+            })
+            .sum();
+        println!("below zero {total:.5} s of {span:.3} s (analytic {exact:.5}); first {first:?}");
+        assert!((total - exact).abs() < 2e-3, "{total} vs {exact}");
+        assert!((first.unwrap() - 7.0 / 12.0).abs() < 1e-3);
+    }
+
+    /// The sleeper-passing lines up to the band edge, the edge included: at 80 m/s over 0.6 m
+    /// bays (133.3 Hz) a 2 kHz band holds n = 0…15 (15 · 133.3 = 2000 Hz), not 0…14.
+    #[test]
+    fn the_line_at_the_band_edge_is_kept() {
+        let fp = 80.0 / 0.6;
+        assert_eq!(harmonics_in_band(2000.0, fp), 15);
+        assert_eq!(harmonics_in_band(1999.0, fp), 14);
+        let force: Vec<f64> = (0..4000).map(|j| (j as f64).sin()).collect();
+        let h = sleeper_harmonics(&force, 0.6 / 80.0 / 60.0, 0, 60, fp, 2000.0);
+        assert_eq!(h.last().map(|h| h.n), Some(15));
+    }
 }

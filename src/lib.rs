@@ -23,6 +23,7 @@ pub mod fit;
 pub mod green;
 pub mod grid;
 pub mod interaction;
+pub mod loss;
 pub mod models;
 pub mod moving;
 pub mod params;

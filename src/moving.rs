@@ -74,6 +74,8 @@ pub fn moving_receptance_with(
     duration: f64,
     dt_max: Option<f64>,
 ) -> Result<MovingReceptance, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     check_speed(v)?;
     let exact: Vec<Frequency> = freqs
@@ -458,6 +460,8 @@ pub fn history(
     duration: f64,
     dt: Option<f64>,
 ) -> Result<History, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     check_speed(v)?;
     force.check()?;
@@ -740,6 +744,8 @@ pub fn greens_matrix(
     duration: f64,
     f_band: f64,
 ) -> Result<GreensMatrix, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     check_speed(v)?;
     if v == 0.0 {
@@ -823,6 +829,8 @@ pub fn moving_kernel(
     memory: f64,
     f_band: f64,
 ) -> Result<Kernel, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     check_speed(v)?;
     check_band(f_band)?;

@@ -19,15 +19,24 @@ pub enum Range {
     NonNegativeOrRigid,
     /// 0 < value ≤ max
     PositiveAtMost(u32),
+    /// 0 ≤ value ≤ max
+    NonNegativeAtMost(u32),
 }
+
+/// Largest magnitude of any finite parameter (SI). Far beyond any track (E = 1e20 Pa, kr =
+/// 1e20 N/m already give the rigid limits to 7 digits), and well inside the range where the
+/// solver's matrices stay representable: kr = 1e100 gave a wrong receptance, kr = 1e200 a
+/// "singular support matrix" that named no parameter.
+pub const MAX_VALUE: f64 = 1e20;
 
 impl Range {
     fn check(self, name: &str, v: f64) -> Result<(), Error> {
         let ok = match self {
-            Range::Positive => v.is_finite() && v > 0.0,
-            Range::NonNegative => v.is_finite() && v >= 0.0,
-            Range::NonNegativeOrRigid => v == f64::INFINITY || (v.is_finite() && v >= 0.0),
-            Range::PositiveAtMost(max) => v.is_finite() && v > 0.0 && v <= f64::from(max),
+            Range::Positive => v > 0.0 && v <= MAX_VALUE,
+            Range::NonNegative => (0.0..=MAX_VALUE).contains(&v),
+            Range::NonNegativeOrRigid => v == f64::INFINITY || (0.0..=MAX_VALUE).contains(&v),
+            Range::PositiveAtMost(max) => v > 0.0 && v <= f64::from(max),
+            Range::NonNegativeAtMost(max) => (0.0..=f64::from(max)).contains(&v),
         };
         if ok {
             Ok(())
@@ -41,10 +50,11 @@ impl Range {
 
     pub fn describe(self) -> String {
         match self {
-            Range::Positive => "must be a finite number > 0".into(),
-            Range::NonNegative => "must be a finite number ≥ 0".into(),
-            Range::NonNegativeOrRigid => "must be a finite number ≥ 0 or \"rigid\"".into(),
-            Range::PositiveAtMost(m) => format!("must be a finite number in (0, {m}]"),
+            Range::Positive => "must be a number in (0, 1e20]".into(),
+            Range::NonNegative => "must be a number in [0, 1e20]".into(),
+            Range::NonNegativeOrRigid => "must be a number in [0, 1e20] or \"rigid\"".into(),
+            Range::PositiveAtMost(m) => format!("must be a number in (0, {m}]"),
+            Range::NonNegativeAtMost(m) => format!("must be a number in [0, {m}]"),
         }
     }
 }
@@ -119,7 +129,7 @@ params! {
     E: "Pa", "GPa", 9, "E", "rail", Positive, "rail Young's modulus";
     G: "Pa", "GPa", 9, "μ", "rail", Positive, "rail shear modulus (paper μ)";
     kappa: "–", "–", 0, "κ", "rail", PositiveAtMost(1), "shear coefficient κ";
-    h: "m", "mm", -3, "h", "rail", NonNegative, "neutral fibre to rail foot (paper h, h0)";
+    h: "m", "mm", -3, "h", "rail", NonNegativeAtMost(1), "neutral fibre to rail foot (paper h, h0)";
     d: "m", "m", 0, "d", "rail", PositiveAtMost(2), "sleeper bay (support spacing)";
     kr: "N/m", "MN/m", 6, "k_z", "pad", NonNegative, "pad vertical stiffness (paper kz)";
     cr: "N s/m", "kN s/m", 3, "c_z", "pad", NonNegative, "pad vertical damping (paper cz)";
@@ -129,7 +139,7 @@ params! {
     ca: "N m s/rad", "N m s/rad", 0, "c_α", "pad", NonNegative, "pad rotational damping (paper cα)";
     Ms: "kg", "kg", 0, "M_s", "sleeper", NonNegative, "semi-sleeper mass";
     Js: "kg m²", "kg m²", 0, "J_s", "sleeper", NonNegative, "semi-sleeper mass moment of inertia";
-    h1: "m", "mm", -3, "h₁", "sleeper", NonNegative, "pad above the sleeper centroid";
+    h1: "m", "mm", -3, "h₁", "sleeper", NonNegativeAtMost(1), "pad above the sleeper centroid";
     Mb: "kg", "kg", 0, "M_b", "ballast", NonNegative, "vibrating ballast mass";
     kb: "N/m", "MN/m", 6, "k_b", "ballast", NonNegative, "ballast vertical stiffness";
     cb: "N s/m", "kN s/m", 3, "c_b", "ballast", NonNegative, "ballast vertical damping";
@@ -150,6 +160,7 @@ params! {
     eta_kbeta: "–", "–", 0, "η_kbeta", "loss factors", NonNegative, "loss factor of kbeta";
     eta_ks: "–", "–", 0, "η_ks", "loss factors", NonNegative, "loss factor of ks";
     eta_ks1: "–", "–", 0, "η_ks1", "loss factors", NonNegative, "loss factor of ks1";
+    f_eta: "Hz", "Hz", 0, "f_η", "loss factors", NonNegativeAtMost(10000), "0: loss factors hysteretic, k(1 + iη), not causal; > 0: causal constant-loss form, exactly k(1 + iη) at this frequency (the time domain uses 300 Hz if 0)";
 }
 
 /// Named parameter sets.
@@ -216,6 +227,7 @@ impl Params {
             eta_kbeta: 0.0,
             eta_ks: 0.0,
             eta_ks1: 0.0,
+            f_eta: 0.0,
         }
     }
 

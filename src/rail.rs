@@ -41,7 +41,7 @@ impl Rail {
     /// The rail on a continuous foundation of (complex) stiffness per length `k` = [k_w (N/m²),
     /// k_θ (N m/rad/m)]: mω² becomes mω² − k_w and ρIω² becomes ρIω² − k_θ in A.
     pub fn on_foundation(p: &Params, omega: C64, sgn: f64, k: [C64; 2]) -> Self {
-        let loss = C64::new(1.0, p.eta_rail * sgn);
+        let loss = crate::loss::factor(p, p.eta_rail, omega, sgn);
         let ei = loss * p.E * p.I;
         let kgs = loss * p.kappa * p.G * p.S;
         let w2 = omega * omega;
@@ -90,8 +90,15 @@ impl Rail {
 }
 
 /// row · t for a 1×4 row: carries a first transfer row along, row(T(a + b)) = row(T(a)) · T(b).
+/// Written out on the column-major storage (the innermost loop of every time-domain path).
+#[inline]
 pub fn row_times(row: [C64; 4], t: &M4) -> [C64; 4] {
-    [0, 1, 2, 3].map(|c| (0..4).map(|k| row[k] * t[(k, c)]).sum())
+    let m = t.as_slice();
+    let col = |c: usize| {
+        let m = &m[4 * c..4 * c + 4];
+        (row[0] * m[0] + row[1] * m[1]) + (row[2] * m[2] + row[3] * m[3])
+    };
+    [col(0), col(1), col(2), col(3)]
 }
 
 /// Coefficients of exp(A L) in the basis I, A, A², A³: with c(Γ) = cosh(√Γ L) and

@@ -23,7 +23,9 @@ fn rows(p: &Params, q: &Frequency, rail: [C64; 2]) -> [C64; 8] {
     let s = q.support.responses * nalgebra::Vector2::new(rail[0], rail[1]);
     let om = 2.0 * std::f64::consts::PI * q.f;
     let sgn = if q.f > 0.0 { 1.0 } else { 0.0 };
-    let kv = |k: f64, eta: f64, c: f64| C64::new(k, k * eta * sgn + om * c);
+    let w = C64::new(om, 0.0);
+    let kv =
+        |k: f64, eta: f64, c: f64| k * crate::loss::factor(p, eta, w, sgn) + C64::new(0.0, om * c);
     let (z, u) = (s[1], s[3]);
     let f_pad = kv(p.kr, p.eta_kr, p.cr) * (rail[0] - z);
     let f_sub = kv(p.kb, p.eta_kb, p.cb) * (z - u) + p.Mb * om * om * u;
@@ -97,6 +99,8 @@ pub fn moving_history(
     force: &Force,
     duration: f64,
 ) -> Result<SupportHistory, Error> {
+    // Loss factors in causal form (the hysteretic one has no impulse response).
+    let p = &p.for_time_domain();
     p.validate()?;
     crate::moving::check_speed(v)?;
     force.check()?;

@@ -39,9 +39,10 @@ pub fn values(name: &str, from: f64, to: f64, n: usize, log: bool) -> Result<Vec
             }
         })
         .collect();
-    // Every value must be a valid model (reported before any work is done).
+    // Every value must be a valid model (reported before any work is done): the typed ends
+    // first, so that an error shows what was typed rather than an interior value.
     let mut p = Params::default();
-    for x in &v {
+    for x in [from, to].iter().chain(&v) {
         p.set(name, *x)?;
     }
     Ok(v)

@@ -214,7 +214,8 @@ pub fn dispersion(request: JsValue) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
-/// `decayRates({model, fmin?, fmax?, spans?, per_band?})` → `{fc, tdr, tdrWave}` (dB/m).
+/// `decayRates({model, fmin?, fmax?, spans?, per_band?})` → `{fc, nominal, tdr, tdrWave}`
+/// (exact and nominal band centres in Hz, decay rates in dB/m).
 #[wasm_bindgen(js_name = decayRates)]
 pub fn decay_rates(request: JsValue) -> Result<JsValue, JsError> {
     let req: crate::api::DecayRequest = from_js(request, "request")?;
@@ -224,6 +225,11 @@ pub fn decay_rates(request: JsValue) -> Result<JsValue, JsError> {
         &obj,
         "fc",
         &Float64Array::from(r.iter().map(|b| b.fc).collect::<Vec<_>>().as_slice()).into(),
+    )?;
+    set(
+        &obj,
+        "nominal",
+        &Float64Array::from(r.iter().map(|b| b.nominal).collect::<Vec<_>>().as_slice()).into(),
     )?;
     set(
         &obj,
@@ -298,6 +304,7 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsError> {
         ("minForce", r.min_force),
         ("maxForce", r.max_force),
         ("lossTime", r.loss_time),
+        ("lossTimeWindow", r.loss_time_window),
         ("staticCompression", r.static_compression),
         ("contactStiffness", r.contact_stiffness),
         ("settle", r.settle),
@@ -516,6 +523,15 @@ pub fn check_model(model: JsValue) -> Result<JsValue, JsError> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::api::model(Some(&v)).map_err(js_err)?;
     to_js(&p.to_json())
+}
+
+/// `timeDomainNote(model, band)` → the note the CLI's time-domain commands print for a model
+/// with loss factors (their causal form and how close it is, up to `band` Hz), or undefined.
+#[wasm_bindgen(js_name = timeDomainNote)]
+pub fn time_domain_note(model: JsValue, band: f64) -> Result<Option<String>, JsError> {
+    let v: serde_json::Value = from_js(model, "model")?;
+    let p = crate::api::model(Some(&v)).map_err(js_err)?;
+    Ok(crate::loss::time_domain_note(&p, band))
 }
 
 /// `inputLimits()` → `{modelBytes, dataBytes}`: the largest model JSON and measured-data or

@@ -78,6 +78,14 @@ impl Wheel {
         }
         for m in &self.modes {
             pos(m.f, "--wheel-mode", "the mode frequency (Hz)")?;
+            // Far above any wheel mode; at 1e9 Hz the exact step of the mode (ω Δt ≈ 1e6 rad)
+            // lost its precision and the run "diverged" without naming the mode.
+            if m.f > 1e5 {
+                return Err(Error::param(
+                    "--wheel-mode",
+                    format!("the mode frequency {} Hz must be at most 100 kHz", m.f),
+                ));
+            }
             pos(m.mass, "--wheel-mode", "the modal mass (kg)")?;
             if !(m.zeta.is_finite() && (0.0..10.0).contains(&m.zeta)) {
                 return Err(Error::param(

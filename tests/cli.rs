@@ -255,3 +255,117 @@ fn a_wrong_output_kind_is_refused_before_the_run() {
         5,
     );
 }
+
+/// Values the solver cannot represent are refused by the check that knows the name, not by
+/// a solver failure naming nothing ("support matrix C is singular" for kr = 1e308, "the
+/// interaction diverged" for a 1e9 Hz wheel mode); a sweep names the typed end, not an
+/// interior value; a parameter fitted twice and a band below the contact's are refused.
+#[test]
+fn extreme_values_are_refused_naming_what_was_typed() {
+    let freqs = ["--freqs", "1:10:1", "--at", "0"];
+    for (args, needles) in [
+        (
+            vec!["receptance", "--set", "kr=1e308"],
+            vec!["kr = 1e308", "out of range"],
+        ),
+        (
+            vec!["receptance", "--set", "E=1e308"],
+            vec!["E = 1e308", "out of range"],
+        ),
+        (
+            vec!["receptance", "--set", "h=5"],
+            vec!["h = 5", "out of range"],
+        ),
+        (
+            vec!["sweep", "--param", "kr", "--range", "1e6:1e300", "--n", "5"],
+            vec!["kr = 1e300", "out of range"],
+        ),
+    ] {
+        let all: Vec<&str> = args.iter().chain(&freqs).copied().collect();
+        assert_refused(&all, &needles, 10);
+    }
+    let roll = ["interaction", "--speed", "80", "--duration", "0.1"];
+    for (extra, needles) in [
+        (
+            ["--wheel-mode", "1e9:150:0.02"],
+            ["--wheel-mode", "100 kHz"],
+        ),
+        (["--band", "100"], ["--band", "below 500 Hz"]),
+    ] {
+        let all: Vec<&str> = roll.iter().chain(&extra).copied().collect();
+        assert_refused(&all, &needles, 10);
+    }
+}
+
+/// The classic preset's hysteretic loss factors in the time domain: the wheel–rail interaction
+/// runs (it failed with "not bounded and decaying (an undamped resonance?)" on the most heavily
+/// damped preset) and the note says which causal form it used and how close it is.
+#[test]
+fn hysteretic_loss_factors_run_in_the_time_domain_in_causal_form() {
+    for args in [
+        vec![
+            "interaction",
+            "--preset",
+            "classic",
+            "--speed",
+            "40",
+            "--duration",
+            "0.3",
+        ],
+        vec![
+            "history",
+            "--preset",
+            "classic",
+            "--speed",
+            "40",
+            "--freq",
+            "500",
+            "--duration",
+            "0.1",
+        ],
+        vec![
+            "support-history",
+            "--preset",
+            "classic",
+            "--speed",
+            "40",
+            "--freq",
+            "0",
+            "--duration",
+            "0.1",
+        ],
+        vec![
+            "green",
+            "--preset",
+            "classic",
+            "--at",
+            "0",
+            "--source",
+            "0",
+            "--duration",
+            "0.05",
+        ],
+        vec![
+            "moving",
+            "--preset",
+            "classic",
+            "--speed",
+            "40",
+            "--freqs",
+            "100:1200:100",
+            "--at",
+            "0",
+        ],
+    ] {
+        let (code, out, err) = trackvib(&args, None);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        assert!(out.lines().count() > 5, "{args:?}");
+        for needle in [
+            "eta_kb = 1",
+            "causal form, exact at f_eta = 300 Hz",
+            "dB (RMS",
+        ] {
+            assert!(err.contains(needle), "{args:?} must say {needle}: {err}");
+        }
+    }
+}

@@ -202,7 +202,7 @@ fn static_limit_is_hertz_plus_static_deflection() {
         speed: 0.0,
         x0,
         duration: 0.05,
-        band: 200.0,
+        band: 500.0, // the lowest band (200 Hz was silently raised to it)
         memory: 0.15,
         settle: None,
         wheel: wheel.clone(),

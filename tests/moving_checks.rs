@@ -359,3 +359,67 @@ fn greens_matrix_rows_are_the_greens_function_along_the_load_path() {
     println!("Green's matrix vs point-by-point Green's function: {worst:.1e} of the row peak");
     assert!(worst < 1e-9, "{worst}");
 }
+
+/// Loss factors (the classic preset: η = 0.02 on the rail, 0.25 on the pad, 1 on the ballast)
+/// in the time domain: their causal form gives a causal Green's function — nothing before the
+/// shear wave can arrive — whose time integral is the static deflection of the same track with
+/// each stiffness k replaced by its causal static value k·φ(0), by the independent static
+/// beam elements. (The hysteretic form has no such function: the wheel–rail kernel refused it.)
+#[test]
+fn loss_factors_in_causal_form_give_a_causal_green_function() {
+    let p = Params::preset("classic").unwrap();
+    let (x, xi) = (1.5, 0.3);
+    // 2 s: below f1 the causal ballast loses its loss, so g decays slower than with the
+    // default track's dampers (the integral to 0.6 s is 1.7e-3 short, to 1.2 s 3.9e-4).
+    let g = trackvib::green::green(&p, x, xi, 2.0, 2000.0).unwrap();
+    let dt = g.t[1];
+    let integral: f64 =
+        g.w.iter()
+            .enumerate()
+            .map(|(i, v)| if i == 0 { 0.5 * v } else { *v })
+            .sum::<f64>()
+            * dt;
+    let q = p.for_time_domain();
+    let phi0 = |eta: f64| trackvib::loss::factor(&q, eta, C::new(0.0, 0.0), 0.0).re;
+    let mut s = p.clone();
+    (s.E, s.G, s.kr, s.kb) = (
+        p.E * phi0(p.eta_rail),
+        p.G * phi0(p.eta_rail),
+        p.kr * phi0(p.eta_kr),
+        p.kb * phi0(p.eta_kb),
+    );
+    assert!(p.kx == 0.0 && p.ka == 0.0 && p.ks.is_infinite() && p.kl == 0.0);
+    (s.eta_rail, s.eta_kr, s.eta_kb) = (0.0, 0.0, 0.0);
+    let sec = ind::section(&s, 0.0);
+    let ks = ind::support_stiffness(&s, 0.0);
+    let (mut elems, mut springs) = (Vec::new(), Vec::new());
+    for _ in 0..401 {
+        springs.push((elems.len(), ks));
+        elems.push(ind::static_element(&sec, 0.3));
+        elems.push(ind::static_element(&sec, p.d - 0.3));
+    }
+    springs.push((elems.len(), ks));
+    let load = 2 * 200 + 1;
+    let stat = ind::solve_beam(&elems, &springs, load)[load + 4][0].re;
+    let rel = (integral - stat).abs() / stat;
+    let far = trackvib::green::green(&p, 6.3, xi, 0.05, 2000.0).unwrap();
+    let arrival = 6.0 / (p.kappa * p.G / p.rho).sqrt();
+    let peak = far.w.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    let early = far
+        .w
+        .iter()
+        .zip(&far.t)
+        .filter(|(_, t)| **t < 0.5 * arrival)
+        .fold(0.0f64, |a, (v, _)| a.max(v.abs()));
+    println!(
+        "classic, causal loss (f_eta = {} Hz; static φ: rail {:.3}, pad {:.3}, ballast {:.3}): ∫g = {integral:.6e} m/N vs static beam {stat:.6e} m/N (rel {rel:.1e}); before half the shear wave {:.1e} of the peak; {}",
+        q.f_eta,
+        phi0(p.eta_rail),
+        phi0(p.eta_kr),
+        phi0(p.eta_kb),
+        early / peak,
+        trackvib::loss::time_domain_note(&p, 2000.0).unwrap()
+    );
+    assert!(rel < 1e-3, "{rel}");
+    assert!(early < 1e-2 * peak);
+}

@@ -258,3 +258,41 @@ proptest! {
         }
     }
 }
+
+/// Every parameter at the top of its range still gives a finite receptance (the model table's
+/// limits lie where the solver's matrices stay representable), and beyond it the error names
+/// that parameter: kr = 1e308 gave "support matrix C is singular", E = 1e308 "Floquet wave
+/// basis is singular", naming neither.
+#[test]
+fn extreme_parameters_solve_or_name_themselves() {
+    for info in PARAMS {
+        let top = match info.range {
+            trackvib::params::Range::PositiveAtMost(m)
+            | trackvib::params::Range::NonNegativeAtMost(m) => f64::from(m),
+            _ => trackvib::params::MAX_VALUE,
+        };
+        for (value, solvable) in [(top, true), (1e308, false), (top * 1.5, false)] {
+            let req = ReceptanceRequest {
+                model: Some(json!({ info.name: value })),
+                fmin: 0.0,
+                fmax: 2000.0,
+                df: 250.0,
+                at: vec![0.0, 0.3],
+                method: None,
+                bays: None,
+                source: None,
+                defects: vec![],
+            };
+            match req.run() {
+                Ok(r) => {
+                    assert!(solvable, "{} = {value:e} accepted", info.name);
+                    assert!(r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite()));
+                }
+                Err(e) => {
+                    assert!(!solvable, "{} = {value:e}: {e}", info.name);
+                    assert_eq!(e.param, info.name, "{e}");
+                }
+            }
+        }
+    }
+}

@@ -30,8 +30,8 @@ function cli(...args) {
 }
 
 /// Opens the page; collects page errors, console errors and every request it makes.
-async function open(hash = '', { width = 1280, height = 900, url = base, context = null, wait = true } = {}) {
-  const page = await (context || browser).newPage({ viewport: { width, height }, acceptDownloads: true });
+async function open(hash = '', { width = 1280, height = 900, url = base, context = null, wait = true, colorScheme = null } = {}) {
+  const page = await (context || browser).newPage({ viewport: { width, height }, acceptDownloads: true, ...(colorScheme ? { colorScheme } : {}) });
   const errors = [];
   const requests = [];
   page.on('pageerror', (e) => errors.push(String(e)));
@@ -105,7 +105,7 @@ test('a parameter typed in engineering units changes the plot, and the numbers e
   const { page, errors } = await open();
   const before_ = await page.evaluate(() => Array.from(window.trackvib.plots[0].u.data[1].slice(0, 600)));
   assert.equal(await page.inputValue('#p-kr'), '280');
-  assert.match(await page.textContent('label[for=p-kr]'), /k_z/);
+  assert.equal(await page.innerHTML('label[for=p-kr] .sym'), 'k<sub>z</sub>');
   assert.equal(await page.textContent('#p-kr + .unit'), 'MN/m');
   await after_(page, () => page.fill('#p-kr', '140'));
   const afterData = await page.evaluate(() => Array.from(window.trackvib.plots[0].u.data[1].slice(0, 600)));
@@ -126,7 +126,7 @@ test('bad input is reported at the field by name, the text is kept, and the othe
   assert.match(msg, /error: kr/);
   assert.equal(await page.inputValue('#p-kr'), '-5');
   assert.equal(await page.getAttribute('#p-kr', 'aria-invalid'), 'true');
-  assert.match(await page.textContent('#p-kr-msg'), /≥ 0/);
+  assert.match(await page.textContent('#p-kr-msg'), /\[0, 1e20\]/);
   await after_(page, () => page.fill('#p-kr', '280'));
   assert.match(await after_(page, () => page.fill('#fmax', 'abc')), /error: --freqs/);
   assert.ok(await page.locator('#fmax.bad').count());
@@ -269,6 +269,24 @@ test('exports: the data CSV is the CLI\'s, the model JSON is what trackvib --mod
   const png = await readFile((await download(page, '#plot-receptance .png')).path);
   assert.equal(png.subarray(1, 4).toString(), 'PNG');
   assert.ok(png.length > 5000);
+  // The print export is three times as wide (the same plot drawn larger, not scaled pixels)
+  // and both carry the command line under the plot (taller than the plot and legend alone).
+  const size = (b) => [b.readUInt32BE(16), b.readUInt32BE(20)];
+  const big = await readFile((await download(page, '#plot-receptance .print')).path);
+  const [w1, h1] = size(png);
+  const [w3, h3] = size(big);
+  console.log(`  PNG ${w1}×${h1}, print PNG ${w3}×${h3}`);
+  assert.ok(Math.abs(w3 / w1 - 3) < 0.05 && Math.abs(h3 / h1 - 3) < 0.1, `${w1}×${h1} vs ${w3}×${h3}`);
+  // Zooming the magnitude zooms the phase (the same frequency axis).
+  const zoomed = await page.evaluate(async () => {
+    const [mag, phase] = window.trackvib.plots;
+    mag.u.setScale('x', { min: 900, max: 1200 });
+    await new Promise((r) => setTimeout(r, 50)); // uPlot applies scales in a microtask
+    return [phase.spec.xLabel === mag.spec.xLabel, phase.u.scales.x.min, phase.u.scales.x.max];
+  });
+  assert.deepEqual(zoomed, [true, 900, 1200]);
+  const plotHeight = await page.evaluate(() => window.trackvib.plots[0].u.ctx.canvas.height);
+  assert.ok(h1 > plotHeight + 18 * 3 + 2 * 15, 'title, two legend rows and two footer lines');
   assert.deepEqual([...errors, ...fresh.errors], []);
 });
 
@@ -330,6 +348,24 @@ test('time history and support views equal the CLI; the compare view\'s ratio eq
   const wr = Math.max(...a.rows.map((r, i) => Math.abs(ratio[i] / (Math.hypot(b.rows[i][1], b.rows[i][2]) / Math.hypot(r[1], r[2])) - 1)));
   console.log(`  compare ratio |H(kr = 140)| / |H(kr = 280)| vs CLI (softpad / mazilu2010): worst ${wr.toExponential(1)}`);
   assert.ok(wr <= 1e-12);
+  // Two models: no single CLI CSV, and the disabled button says why.
+  assert.ok(await page.isDisabled('#datacsv'));
+  assert.match(await page.getAttribute('#datacsv', 'title'), /two runs of the command line/);
+  assert.match(await page.locator('#cmp option[value="Ms"]').innerText(), /^Mₛ — /);
+  assert.deepEqual(errors, []);
+});
+
+test('time-domain views on a preset with loss factors (classic) compute in causal form and say so, as the CLI does', async () => {
+  const { page, errors } = await open('#view=history&preset=classic&hv=40&hf=500&T=0.1');
+  const msg = await page.textContent('#status');
+  assert.match(msg, /history: .*Note: the loss factors \(eta_rail = 0\.02, eta_kr = 0\.25, eta_kb = 1\) are hysteretic.*causal form, exact at f_eta = 300 Hz/);
+  const [h] = await lastResults(page);
+  const c = cli('history', '--preset', 'classic', '--speed', '40', '--freq', '500', '--duration', '0.1', '--x0', '0');
+  const peak = Math.max(...c.rows.map((r) => Math.abs(r[2])));
+  assert.equal(c.rows.length, h.w.length);
+  const worst = Math.max(...c.rows.map((r, i) => Math.abs(h.w[i] - r[2]))) / peak;
+  console.log(`  classic history (causal loss) page vs CLI: worst ${worst.toExponential(1)} of the peak`);
+  assert.ok(worst <= 1e-9);
   assert.deepEqual(errors, []);
 });
 
@@ -371,6 +407,30 @@ test('embed mode shows one view with minimal chrome; the single-file build plots
   assert.deepEqual(await lastResults(s.page), await lastResults(e.page), 'single file = served page');
   assert.ok(s.requests.every((u) => /^(file|data|blob):/.test(u)), `no network: ${s.requests.filter((u) => !/^(file|data|blob):/.test(u))}`);
   assert.deepEqual([...e.errors, ...s.errors], []);
+});
+
+test('embeds fit the README\'s 720×520 frame in every view, show one chosen plot, and keep the theme the link fixes', async () => {
+  const views = ['receptance', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
+  const fits = [];
+  for (const v of views) {
+    const e = await open(`#view=${v}&embed=1`, { width: 720, height: 520 });
+    await e.page.evaluate(() => window.trackvib.embedFit);
+    const [h, visible] = await e.page.evaluate(() => [document.documentElement.scrollHeight, [...document.querySelectorAll('.plot-card')].filter((f) => !f.hidden).length]);
+    fits.push(`${v} ${h} px (${visible} plots)`);
+    assert.ok(h <= 520, `${v}: ${h} px tall in a 520 px frame`);
+    for (const sel of ['#status', '.view-inputs']) assert.equal(await e.page.locator(`${sel}:visible`).count(), 0, `${v}: ${sel} shown`);
+    if (v !== 'fit') assert.ok(visible >= 1, `${v}: no plot`); // fit needs a measured file first
+    assert.deepEqual(e.errors, [], v);
+    await e.page.close();
+  }
+  console.log(`  embeds at 720×520: ${fits.join(', ')}`);
+  // One chosen plot, a light theme for a reader in dark mode; both survive Copy link.
+  const one = await open('#view=moving&embed=1&plot=moving-phase&theme=light', { width: 720, height: 520, colorScheme: 'dark' });
+  await one.page.evaluate(() => window.trackvib.embedFit);
+  const shown = await one.page.evaluate(() => [...document.querySelectorAll('.plot-card')].filter((f) => !f.hidden).map((f) => f.id));
+  assert.deepEqual(shown, ['plot-moving-phase']);
+  assert.equal(await one.page.evaluate(() => getComputedStyle(document.documentElement).getPropertyValue('--bg').trim()), '#fbfcfd');
+  assert.deepEqual(one.errors, []);
 });
 
 test('after one visit the page works offline (service worker)', async () => {
@@ -440,6 +500,15 @@ test('dispersion, decay-rate and model-comparison views equal the CLI', async ()
   console.log(`  decay rates page vs CLI: ${cd.rows.length} bands, worst ${wd.toExponential(1)}`);
   assert.equal(cd.rows.length, 18);
   assert.ok(wd <= 1e-10);
+  // Bands are named by their nominal centres (IEC 61260), in the plot and in the CSV.
+  const names = await page.evaluate(() => Array.from(window.trackvib.last.results[0].nominal));
+  assert.deepEqual(names, [100, 125, 160, 200, 250, 315, 400, 500, 630, 800, 1000, 1250, 1600, 2000, 2500, 3150, 4000, 5000]);
+  assert.deepEqual(cd.rows.map((r) => r[0]), names);
+  assert.match(await page.locator('#plot-decay .features').innerText(), /^100 Hz: .* 3150 Hz: .* 5000 Hz:/);
+  // Log axes read 100, 1000 (not 1e+2); symbols have real subscripts in the form.
+  const ticks = await page.evaluate(() => window.trackvib.plots[0].u.axes[0]._values);
+  assert.ok(ticks.includes('100') && ticks.includes('1000') && !ticks.some((t) => /e\+/.test(t)), ticks.join(' '));
+  assert.equal(await page.locator('label[for="p-kr"] .sym').innerHTML(), 'k<sub>z</sub>');
 
   await after_(page, () => page.click('#tab-models'));
   const [m] = await lastResults(page);

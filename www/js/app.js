@@ -5,7 +5,7 @@ import * as solver from './solver.js';
 import { tv } from './solver.js';
 import { toSI, fromSI, VIEWS, KEYS, isNum, MAX_LINK, parseHash, formatHash } from './state.js';
 import { VIEW_DEFS, inputsFor, numList } from './views.js';
-import { palette } from './plots.js';
+import { palette, symbolHtml, symbolText } from './plots.js';
 
 const $ = (id) => document.getElementById(id);
 let table = [];
@@ -52,7 +52,7 @@ function buildForm() {
     label.htmlFor = `p-${p.name}`;
     const sym = document.createElement('span');
     sym.className = 'sym';
-    sym.textContent = p.symbol;
+    sym.innerHTML = symbolHtml(p.symbol); // the model table's own text, escaped
     const name = document.createElement('span');
     name.className = 'name';
     name.textContent = p.name === p.symbol ? '' : p.name;
@@ -81,7 +81,7 @@ function buildForm() {
     for (const p of table) {
       const o = document.createElement('option');
       o.value = p.name;
-      o.textContent = `${p.symbol} — ${p.description}`;
+      o.textContent = `${symbolText(p.symbol)} — ${p.description}`;
       sel.append(o);
     }
   }
@@ -165,9 +165,14 @@ function hashOf(s) {
     e.cmpv = String(toSI(s.cmpv, p.power));
   }
   if (document.body.classList.contains('embed')) e.embed = '1';
+  if (embedTheme) e.theme = embedTheme;
+  if (embedPlot) e.plot = embedPlot;
   if (document.body.classList.contains('big')) e.big = '1';
   return formatHash(e);
 }
+
+let embedTheme = '';
+let embedPlot = '';
 
 function applyHash(hash) {
   const names = table.map((p) => p.name);
@@ -194,6 +199,11 @@ function applyHash(hash) {
   syncSweepUnit(values.sparam !== undefined && values.sfrom === undefined);
   $('at2').value = $('at').value;
   document.body.classList.toggle('embed', values.embed === '1');
+  // A theme fixed by the link (an embed in a light course page stays light for a reader in
+  // dark mode), and the one plot an embed shows.
+  embedTheme = values.theme || '';
+  document.documentElement.dataset.theme = embedTheme;
+  embedPlot = values.plot || '';
   setBig(values.big === '1');
   notice = problems.length ? `Link: ${problems.join('; ')}. ` : '';
 }
@@ -342,8 +352,8 @@ async function computeView(gen) {
     ctx.cmpSI = toSI(ctx.s.cmpv, p.power);
     ctx.modelB = { ...ctx.model, [p.name]: ctx.cmpSI };
     try { tv.checkModel(ctx.modelB); } catch (e) { showError(`value B: ${e.message}`, ['cmpv']); return; }
-    ctx.cmpLabelA = `${p.symbol} = ${fromSI(checked[p.name], p.power)} ${p.display_unit}`;
-    ctx.cmpLabelB = `${p.symbol} = ${ctx.s.cmpv} ${p.display_unit}`;
+    ctx.cmpLabelA = `${symbolText(p.symbol)} = ${fromSI(checked[p.name], p.power)} ${p.display_unit}`;
+    ctx.cmpLabelB = `${symbolText(p.symbol)} = ${ctx.s.cmpv} ${p.display_unit}`;
   }
   if (view === 'sweep') {
     const p = info(ctx.s.sparam);
@@ -405,7 +415,9 @@ async function computeView(gen) {
   const n = def.lists ? calls.flat().length : calls.length;
   const extra = def.lists ? ` in ${calls.length} parallel workers` : '';
   const reused = results.reused ? ` (${results.reused} from earlier results)` : '';
-  status(`${notice}${view}: ${n} solver call${n > 1 ? 's' : ''}${extra} in ${ms.toFixed(0)} ms${reused}`, 'ok');
+  // Time-domain views on a model with loss factors: say which causal form they computed.
+  const causal = ['moving', 'history', 'support', 'wheel'].includes(view) ? tv.timeDomainNote(ctx.model, view === 'wheel' ? Number(ctx.s.wband) || 2000 : 2000) : undefined;
+  status(`${notice}${view}: ${n} solver call${n > 1 ? 's' : ''}${extra} in ${ms.toFixed(0)} ms${reused}${causal ? `. Note: ${causal}` : ''}`, 'ok');
   if (view === 'fit') showFit(ctx);
   notice = '';
   history.replaceState(null, '', hashOf(ctx.s));
@@ -425,7 +437,7 @@ function showFit(ctx) {
   if (!r) { $('fitout').textContent = measured ? `${measured.f.length} measured points loaded; press Fit.` : ''; return; }
   const lines = r.names.map((name, k) => {
     const p = info(name);
-    return `${p.symbol.padEnd(5)} ${fromSI(r.start[k], p.power)} → ${fromSI(Number(r.values[k].toPrecision(6)), p.power)} ${p.display_unit}`
+    return `${symbolText(p.symbol).padEnd(5)} ${fromSI(r.start[k], p.power)} → ${fromSI(Number(r.values[k].toPrecision(6)), p.power)} ${p.display_unit}`
       + `  ± ${(100 * r.rel_std_error[k]).toFixed(2)} %, sensitivity ${r.sensitivity_db[k].toFixed(2)} dB per unit ln ${name}`;
   });
   lines.push(`RMS residual ${r.rms_start_db.toFixed(3)} dB → ${r.rms_db.toFixed(3)} dB; ${r.evaluations} evaluations (${r.termination})`);
@@ -453,12 +465,37 @@ function draw() {
   plots = VIEW_DEFS[last.view].render(last.ctx, last.results);
   for (const p of plots) {
     p.csvBtn.addEventListener('click', () => download(`trackvib-${p.spec.id}.csv`, new Blob([p.toCsv()], { type: 'text/csv' })));
-    p.pngBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}.png`, await p.toPng()));
+    // Every export says what made it: the version and the command line of this result.
+    const footer = () => [`trackvib ${tv.version()} · ${new Date().toISOString().slice(0, 10)} · ${location.href.split('#')[0]}`, VIEW_DEFS[last.view].cli(last.ctx)];
+    p.pngBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}.png`, await p.toPng(footer(), 1)));
+    p.printBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}-print.png`, await p.toPng(footer(), 3)));
   }
   window.trackvib.plots = plots;
+  if (document.body.classList.contains('embed')) window.trackvib.embedFit = fitEmbed();
   const dc = VIEW_DEFS[last.view].dataCsv?.(last.ctx);
   $('datacsv').disabled = !dc || !!dc.why;
   $('datacsv').title = dc?.why || 'Complex values as the command line prints them';
+}
+
+/// Embeds fit their frame: only the chosen plot (if the link names one that exists); as many of
+/// the view's plots as fit at 200 px or more (the footer says how many more the full page
+/// has), sharing the frame's height between them.
+async function fitEmbed() {
+  const shown = embedPlot && plots.some((p) => p.spec.id === embedPlot) ? plots.filter((p) => p.spec.id === embedPlot) : plots;
+  for (const p of plots) p.fig.hidden = !shown.includes(p);
+  const tall = () => Math.ceil(document.body.getBoundingClientRect().height); // content, not the viewport
+  const settle = () => new Promise((r) => setTimeout(r, 0)); // uPlot resizes in a microtask
+  const resize = async (list, h) => { for (const p of list) p.u.setSize({ width: p.u.width, height: h(p) }); await settle(); };
+  await resize(shown.filter((p) => p.u), () => 200);
+  const visible = shown.slice();
+  while (visible.length > 1 && tall() > innerHeight) visible.pop().fig.hidden = true;
+  const hidden = shown.length - visible.length;
+  $('open-full').textContent = hidden ? `${hidden} more plot${hidden > 1 ? 's' : ''}: open in trackvib ↗` : 'open in trackvib ↗';
+  const withPlot = visible.filter((p) => p.u);
+  if (!withPlot.length) return;
+  const share = Math.floor((innerHeight - tall()) / withPlot.length);
+  await resize(withPlot, (p) => Math.max(140, Math.min(400, p.u.height + share)));
+  if (tall() > innerHeight) await resize(withPlot, (p) => Math.max(140, p.u.height - Math.ceil((tall() - innerHeight) / withPlot.length)));
 }
 
 let timer = null;

@@ -87,6 +87,8 @@ export const KEYS = {
   wseed: [(s) => /^\d{1,9}$/.test(s), 'a whole number'],
   wdef: [(s) => /^[A-Za-z0-9_ .,:;*=eE+-]*$/.test(s) && s.length < 300, 'SLEEPER:NAME*FACTOR, …; …'],
   embed: [(s) => s === '1', '1'],
+  theme: [(s) => s === 'light' || s === 'dark', 'light or dark (default: the reader\'s system setting)'],
+  plot: [(s) => /^[a-z][a-z-]{0,40}$/.test(s), 'the id of one plot of the view (for example moving-phase)'],
   big: [(s) => s === '1', '1'],
 };
 

@@ -1,6 +1,6 @@
 // The five views: what each asks the solver (a list of worker calls) and how it draws the
 // answer. No physics here: every number comes from the wasm module.
-import { card, heatmap } from './plots.js';
+import { card, heatmap, symbolText } from './plots.js';
 import { fromSI } from './state.js';
 
 const num = (s) => (String(s).trim() === '' ? NaN : Number(s));
@@ -112,7 +112,8 @@ export const VIEW_DEFS = {
         }),
       ];
     },
-    dataCsv: null,
+    // Two models: the command line prints one per run (the CLI line below gives both).
+    dataCsv: () => ({ why: 'The comparison is two runs of the command line: use the CSV button of each plot, or the two commands below' }),
     cli: (ctx) => `trackvib receptance ${cliModel(ctx)} ${cliFreqs(ctx.s)} --at ${ctx.s.at.replaceAll(' ', '')}  ·  B: add --set ${ctx.s.cmp}=${ctx.cmpSI}`,
   },
 
@@ -262,7 +263,7 @@ export const VIEW_DEFS = {
     quick: true, // tens of ms: may run on the main thread while the worker starts
     calls: (ctx) => [{ fn: 'decayRates', arg: { model: ctx.model, fmin: num(ctx.s.bmin), fmax: num(ctx.s.bmax) } }],
     render(ctx, [r]) {
-      const fc = Array.from(r.fc);
+      const fc = Array.from(r.nominal); // the bands' names (125, 160, 250 Hz …)
       return [card(ctx.root, {
         id: 'decay', title: 'Track decay rate per one-third-octave band', xLabel: 'band centre (Hz)', yLabel: 'TDR (dB/m)', x: fc, logX: true, log: true,
         series: [
@@ -270,7 +271,7 @@ export const VIEW_DEFS = {
           { label: 'least attenuated Floquet wave', y: Array.from(r.tdrWave), color: ctx.colors[1], dash: [6, 4] },
         ],
         csvHeader: ['band_hz', 'tdr_en15461_db_per_m', 'tdr_floquet_db_per_m'],
-        note: fc.map((f, i) => `${f.toPrecision(3)} Hz: ${r.tdr[i].toFixed(2)} / ${r.tdrWave[i].toFixed(2)}`).join(' · '),
+        note: fc.map((f, i) => `${f} Hz: ${r.tdr[i].toFixed(2)} / ${r.tdrWave[i].toFixed(2)}`).join(' · '),
       })];
     },
     dataCsv: (ctx) => ({ fn: 'decayCsv', arg: { model: ctx.model, fmin: num(ctx.s.bmin), fmax: num(ctx.s.bmax) }, name: 'trackvib-decay.csv' }),
@@ -302,8 +303,8 @@ export const VIEW_DEFS = {
       const p = ctx.sweepInfo;
       const shown = y.map((v) => Number(fromSI(v, p.power)));
       return [heatmap(ctx.root, {
-        id: 'sweep', title: `Receptance level at x = ${ctx.s.sxx} m over frequency and ${p.symbol}`, x: f, y: shown, z,
-        xLabel: 'frequency (Hz)', yLabel: `${p.symbol} (${p.display_unit})`, zLabel: 'dB re 1 m/N',
+        id: 'sweep', title: `Receptance level at x = ${ctx.s.sxx} m over frequency and ${symbolText(p.symbol)}`, x: f, y: shown, z,
+        xLabel: 'frequency (Hz)', yLabel: `${symbolText(p.symbol)} (${p.display_unit})`, zLabel: 'dB re 1 m/N',
       })];
     },
     dataCsv: (ctx) => ({ fn: 'sweepCsv', arg: { model: ctx.model, param: ctx.s.sparam, values: ctx.sweepValues, ...freqs(ctx.s), x: num(ctx.s.sxx) }, name: `trackvib-sweep-${ctx.s.sparam}.csv` }),
@@ -367,7 +368,7 @@ VIEW_DEFS.wheel = {
     const marks = r.harmonics.slice(1, 7).map((h) => ({ x: h.f, label: `${h.n}·V/d`, color: ctx.colors[4] }));
     const spec = r.spectra;
     ctx.root.ownerDocument.getElementById('wsummary').textContent = r.summary;
-    const lost = r.firstLoss === null ? 'contact never lost' : `contact lost for ${(1e3 * r.lossTime).toFixed(2)} ms (first at ${r.firstLoss.toFixed(4)} s)`;
+    const lost = r.firstLoss === null ? 'contact never lost' : `contact lost for ${(1e3 * r.lossTimeWindow).toFixed(2)} ms ${settle} (${(1e3 * r.lossTime).toFixed(2)} ms in the whole run, first at ${r.firstLoss.toFixed(4)} s)`;
     const standing = !(ctx.setup.speed > 0); // V = 0: nothing moves, no spectrum to show
     const histories = [
       card(ctx.root, {
