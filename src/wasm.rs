@@ -8,8 +8,7 @@
 //! `parseMeasured`, `fit`, `fitCsv`), fetched when the Wheel–rail or Measured & fit view opens.
 
 use crate::api::{
-    GreenRequest, GreensMatrixRequest, HistoryRequest, MovingRequest, ReceptanceRequest,
-    ReceptanceResult, SupportReceptanceRequest, SupportRequest,
+    HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult, SupportReceptanceRequest,
 };
 use crate::error::Error;
 use crate::params::{Params, PARAMS, PRESETS};
@@ -18,23 +17,30 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-fn js_err(e: Error) -> JsError {
-    JsError::new(&e.to_string())
+/// Errors reach JS as an `Error` whose `message` is the whole text and whose `param` names the
+/// parameter, flag or field it is about (`detail` is the message without it), so the page
+/// marks the field from `param` instead of re-reading the first word of the text.
+fn js_err(e: Error) -> JsValue {
+    let err = js_sys::Error::new(&e.to_string());
+    // Setting a property on a fresh Error object cannot fail.
+    let _ = Reflect::set(&err, &"param".into(), &e.param.as_str().into());
+    let _ = Reflect::set(&err, &"detail".into(), &e.message.as_str().into());
+    err.into()
 }
 
-fn from_js<T: serde::de::DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsError> {
-    serde_wasm_bindgen::from_value(v).map_err(|e| JsError::new(&format!("{what} {e}")))
+fn from_js<T: serde::de::DeserializeOwned>(v: JsValue, what: &str) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(v).map_err(|e| js_err(Error::param(what, e.to_string())))
 }
 
-fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsError> {
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
     v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .map_err(|e| JsError::new(&e.to_string()))
+        .map_err(|e| js_err(Error::param("internal", e.to_string())))
 }
 
-fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsError> {
+fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsValue> {
     Reflect::set(obj, &JsValue::from_str(key), value)
         .map(|_| ())
-        .map_err(|_| JsError::new("internal: cannot build the result object"))
+        .map_err(|_| js_err(Error::param("internal", "cannot build the result object")))
 }
 
 fn arrays(rows: &[Vec<f64>]) -> Array {
@@ -43,7 +49,7 @@ fn arrays(rows: &[Vec<f64>]) -> Array {
         .collect()
 }
 
-fn receptance_object(r: &ReceptanceResult) -> Result<JsValue, JsError> {
+fn receptance_object(r: &ReceptanceResult) -> Result<JsValue, JsValue> {
     let obj = Object::new();
     set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
     set(&obj, "at", &Float64Array::from(r.at.as_slice()).into())?;
@@ -55,7 +61,7 @@ fn receptance_object(r: &ReceptanceResult) -> Result<JsValue, JsError> {
 /// `receptance({model, fmin, fmax, df, at: [...], method?, bays?})` →
 /// `{f, at, re: [Float64Array per position], im: [...]}` (m/N).
 #[wasm_bindgen]
-pub fn receptance(request: JsValue) -> Result<JsValue, JsError> {
+pub fn receptance(request: JsValue) -> Result<JsValue, JsValue> {
     let req: ReceptanceRequest = from_js(request, "request")?;
     receptance_object(&req.run().map_err(js_err)?)
 }
@@ -63,7 +69,7 @@ pub fn receptance(request: JsValue) -> Result<JsValue, JsError> {
 /// `movingReceptance({model, speed, fmin, fmax, df, at})` → as `receptance`, plus
 /// `bandError`, `tail` (error estimates) and `fStop`, `dfGrid` (the Green's-function grid).
 #[wasm_bindgen(js_name = movingReceptance)]
-pub fn moving_receptance(request: JsValue) -> Result<JsValue, JsError> {
+pub fn moving_receptance(request: JsValue) -> Result<JsValue, JsValue> {
     let req: MovingRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = receptance_object(&r.table)?;
@@ -78,7 +84,7 @@ pub fn moving_receptance(request: JsValue) -> Result<JsValue, JsError> {
 /// `history({model, speed, force: {kind: "harmonic", freq, amplitude?, static?, phase?} |
 /// {kind: "samples", dt, values}, duration, x0?, dt?})` → `{t, x, w, bandError, fStop}`.
 #[wasm_bindgen]
-pub fn history(request: JsValue) -> Result<JsValue, JsError> {
+pub fn history(request: JsValue) -> Result<JsValue, JsValue> {
     let req: HistoryRequest = from_js(request, "request")?;
     let h = req.run().map_err(js_err)?;
     let obj = Object::new();
@@ -90,60 +96,11 @@ pub fn history(request: JsValue) -> Result<JsValue, JsError> {
     Ok(obj.into())
 }
 
-/// `green({model, at, source, duration, band})` → `{t, w, support: [x, z, alpha, u, v]
-/// (Float64Arrays), bandError, fStop}`: the track's response to a unit impulse at `source`.
-#[wasm_bindgen]
-pub fn green(request: JsValue) -> Result<JsValue, JsError> {
-    let req: GreenRequest = from_js(request, "request")?;
-    let g = req.run().map_err(js_err)?;
-    let obj = Object::new();
-    set(&obj, "t", &Float64Array::from(g.t.as_slice()).into())?;
-    set(&obj, "w", &Float64Array::from(g.w.as_slice()).into())?;
-    set(&obj, "support", &arrays(&g.support).into())?;
-    set(&obj, "bandError", &g.band_error.into())?;
-    set(&obj, "fStop", &g.window.f_stop.into())?;
-    Ok(obj.into())
-}
-
-/// `greensMatrix({model, speed, x0?, duration, band})` → `{dt, x: Float64Array (receivers of
-/// one bay), g: [Float64Array per receiver, lags 0, dt, …]}` (paper §2).
-#[wasm_bindgen(js_name = greensMatrix)]
-pub fn greens_matrix(request: JsValue) -> Result<JsValue, JsError> {
-    let req: GreensMatrixRequest = from_js(request, "request")?;
-    let m = req.run().map_err(js_err)?;
-    let obj = Object::new();
-    set(&obj, "dt", &m.dt.into())?;
-    set(&obj, "x", &Float64Array::from(m.x.as_slice()).into())?;
-    set(&obj, "g", &arrays(&m.g).into())?;
-    set(&obj, "fStop", &m.window.f_stop.into())?;
-    Ok(obj.into())
-}
-
-/// `supportResponses({model, fmin, fmax, df})` → `{f, kRe: [K_ww, K_θθ], kIm, perWRe:
-/// [x, z, alpha, u, v], perWIm, perThetaRe, perThetaIm}` (Float64Arrays).
-#[wasm_bindgen(js_name = supportResponses)]
-pub fn support_responses(request: JsValue) -> Result<JsValue, JsError> {
-    let req: SupportRequest = from_js(request, "request")?;
-    let r = req.run().map_err(js_err)?;
-    let obj = Object::new();
-    set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
-    for (name, rows) in [
-        ("k", &r.k[..]),
-        ("perW", &r.per_w[..]),
-        ("perTheta", &r.per_theta[..]),
-    ] {
-        let (re, im) = crate::api::split_complex(rows);
-        set(&obj, &format!("{name}Re"), &arrays(&re).into())?;
-        set(&obj, &format!("{name}Im"), &arrays(&im).into())?;
-    }
-    Ok(obj.into())
-}
-
 /// `supportReceptance({model, fmin, fmax, df, source?})` → `{f, source, re, im}` with rows
 /// rail w at the sleeper x = 0, then its support dofs x, z, α, u, v, per unit force at
 /// `source` (m/N, rad/N).
 #[wasm_bindgen(js_name = supportReceptance)]
-pub fn support_receptance(request: JsValue) -> Result<JsValue, JsError> {
+pub fn support_receptance(request: JsValue) -> Result<JsValue, JsValue> {
     let req: SupportReceptanceRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let (re, im) = crate::api::split_complex(&r.rows);
@@ -156,7 +113,7 @@ pub fn support_receptance(request: JsValue) -> Result<JsValue, JsError> {
 }
 
 #[wasm_bindgen(js_name = supportReceptanceCsv)]
-pub fn support_receptance_csv(request: JsValue) -> Result<String, JsError> {
+pub fn support_receptance_csv(request: JsValue) -> Result<String, JsValue> {
     let req: SupportReceptanceRequest = from_js(request, "request")?;
     Ok(crate::api::support_receptance_csv(
         &req.run().map_err(js_err)?,
@@ -171,13 +128,13 @@ pub fn notable(
     mag: &[f64],
     f_pp: f64,
     min_prominence_db: f64,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, JsValue> {
     to_js(&crate::features::notable(f, mag, f_pp, min_prominence_db))
 }
 
 /// The rail's lower pinned-pinned frequency (Hz) for a model object.
 #[wasm_bindgen(js_name = pinnedPinned)]
-pub fn pinned_pinned(model: JsValue) -> Result<f64, JsError> {
+pub fn pinned_pinned(model: JsValue) -> Result<f64, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::api::model(Some(&v)).map_err(js_err)?;
     Ok(crate::rail::pinned_pinned_hz(&p))
@@ -186,7 +143,7 @@ pub fn pinned_pinned(model: JsValue) -> Result<f64, JsError> {
 /// `dispersion({model, fmin, fmax, df})` → `{f, alpha: [wave 1, wave 2], beta: [...],
 /// decay: [...] (dB/m)}`: Floquet propagation constants per bay, least attenuated first.
 #[wasm_bindgen]
-pub fn dispersion(request: JsValue) -> Result<JsValue, JsError> {
+pub fn dispersion(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::DispersionRequest = from_js(request, "request")?;
     let (p, waves) = req.run().map_err(js_err)?;
     let col = |g: &dyn Fn(&crate::dispersion::Waves) -> [f64; 2], i: usize| -> Vec<f64> {
@@ -217,7 +174,7 @@ pub fn dispersion(request: JsValue) -> Result<JsValue, JsError> {
 /// `decayRates({model, fmin?, fmax?, spans?, per_band?})` → `{fc, nominal, tdr, tdrWave}`
 /// (exact and nominal band centres in Hz, decay rates in dB/m).
 #[wasm_bindgen(js_name = decayRates)]
-pub fn decay_rates(request: JsValue) -> Result<JsValue, JsError> {
+pub fn decay_rates(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::DecayRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = Object::new();
@@ -247,7 +204,7 @@ pub fn decay_rates(request: JsValue) -> Result<JsValue, JsError> {
 /// `supportHistory({model, speed, force, duration, x0?})` → `{t, x, rows: [w_rail, x, z, alpha,
 /// u, v, f_pad, f_subgrade], bandError, fStop}`.
 #[wasm_bindgen(js_name = supportHistory)]
-pub fn support_history(request: JsValue) -> Result<JsValue, JsError> {
+pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::SupportHistoryRequest = from_js(request, "request")?;
     let h = req.run().map_err(js_err)?;
     let obj = Object::new();
@@ -265,7 +222,7 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsError> {
 /// contactStiffness, settle, bandError, tail, summary}`.
 #[cfg(feature = "full")]
 #[wasm_bindgen]
-pub fn interaction(request: JsValue) -> Result<JsValue, JsError> {
+pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::InteractionRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = Object::new();
@@ -325,7 +282,7 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsError> {
 /// `interactionCsv({model, setup})`: the CLI's default CSV (the histories).
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = interactionCsv)]
-pub fn interaction_csv(request: JsValue) -> Result<String, JsError> {
+pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::InteractionRequest = from_js(request, "request")?;
     Ok(crate::api::interaction_csv(&req.run().map_err(js_err)?))
 }
@@ -334,7 +291,7 @@ pub fn interaction_csv(request: JsValue) -> Result<String, JsError> {
 /// semicolons → the JSON array `interaction` takes in `setup.defects` (checked against
 /// `model`).
 #[wasm_bindgen(js_name = parseDefects)]
-pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsError> {
+pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::api::model(Some(&v)).map_err(js_err)?;
     let defects = text
@@ -351,13 +308,13 @@ pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsError> {
 /// text for samples and bands) → the JSON object `interaction` takes in `setup.roughness`.
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = parseRoughness)]
-pub fn parse_roughness(spec: String, text: Option<String>) -> Result<JsValue, JsError> {
+pub fn parse_roughness(spec: String, text: Option<String>) -> Result<JsValue, JsValue> {
     to_js(&crate::roughness::Roughness::from_spec(&spec, text.as_deref()).map_err(js_err)?)
 }
 
 /// `sweepValues({param, from, to, n, log})` → Float64Array of the values (checked).
 #[wasm_bindgen(js_name = sweepValues)]
-pub fn sweep_values(request: JsValue) -> Result<Float64Array, JsError> {
+pub fn sweep_values(request: JsValue) -> Result<Float64Array, JsValue> {
     #[derive(serde::Deserialize)]
     struct R {
         param: String,
@@ -374,7 +331,7 @@ pub fn sweep_values(request: JsValue) -> Result<Float64Array, JsError> {
 
 /// `sweep({model, param, values | from, to, n, log, fmin, fmax, df, x})` → `{values, f, re, im}`.
 #[wasm_bindgen]
-pub fn sweep(request: JsValue) -> Result<JsValue, JsError> {
+pub fn sweep(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::SweepRequest = from_js(request, "request")?;
     let r = req.run(1).map_err(js_err)?;
     let obj = Object::new();
@@ -392,7 +349,7 @@ pub fn sweep(request: JsValue) -> Result<JsValue, JsError> {
 /// `models({model, fmin, fmax, df, x, models?})` → `{names, f, re, im}`; `modelList()` the
 /// names and descriptions.
 #[wasm_bindgen]
-pub fn models(request: JsValue) -> Result<JsValue, JsError> {
+pub fn models(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::ModelsRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = Object::new();
@@ -404,18 +361,19 @@ pub fn models(request: JsValue) -> Result<JsValue, JsError> {
 }
 
 #[wasm_bindgen(js_name = modelList)]
-pub fn model_list() -> Result<JsValue, JsError> {
+pub fn model_list() -> Result<JsValue, JsValue> {
     to_js(&crate::models::MODELS)
 }
 
 /// `parseMeasured(text, quantity, db)` → `{f, mag, phase?}` as receptance (m/N, degrees).
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = parseMeasured)]
-pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, JsError> {
+pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, JsValue> {
     let q: crate::fit::Quantity =
         serde_json::from_value(serde_json::Value::String(quantity.into())).map_err(|_| {
-            JsError::new(&format!(
-                "quantity '{quantity}' is not receptance, mobility or accelerance"
+            js_err(Error::param(
+                "quantity",
+                format!("'{quantity}' is not receptance, mobility or accelerance"),
             ))
         })?;
     let m = crate::fit::parse_measured(text, q, db).map_err(js_err)?;
@@ -433,7 +391,7 @@ pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, J
 /// termination, level_db}`.
 #[cfg(feature = "full")]
 #[wasm_bindgen]
-pub fn fit(request: JsValue) -> Result<JsValue, JsError> {
+pub fn fit(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::api::FitRequest = from_js(request, "request")?;
     let (_, r) = req.run().map_err(js_err)?;
     to_js(&r)
@@ -441,39 +399,39 @@ pub fn fit(request: JsValue) -> Result<JsValue, JsError> {
 
 /// CSVs the CLI prints for the same requests.
 #[wasm_bindgen(js_name = dispersionCsv)]
-pub fn dispersion_csv(request: JsValue) -> Result<String, JsError> {
+pub fn dispersion_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::DispersionRequest = from_js(request, "request")?;
     let (p, w) = req.run().map_err(js_err)?;
     Ok(crate::api::dispersion_csv(&p, &w))
 }
 
 #[wasm_bindgen(js_name = decayCsv)]
-pub fn decay_csv(request: JsValue) -> Result<String, JsError> {
+pub fn decay_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::DecayRequest = from_js(request, "request")?;
     Ok(crate::api::decay_csv(&req.run().map_err(js_err)?))
 }
 
 #[wasm_bindgen(js_name = supportHistoryCsv)]
-pub fn support_history_csv(request: JsValue) -> Result<String, JsError> {
+pub fn support_history_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::SupportHistoryRequest = from_js(request, "request")?;
     Ok(crate::api::support_history_csv(&req.run().map_err(js_err)?))
 }
 
 #[wasm_bindgen(js_name = sweepCsv)]
-pub fn sweep_csv(request: JsValue) -> Result<String, JsError> {
+pub fn sweep_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::SweepRequest = from_js(request, "request")?;
     Ok(crate::api::sweep_csv(&req.run(1).map_err(js_err)?))
 }
 
 #[wasm_bindgen(js_name = modelsCsv)]
-pub fn models_csv(request: JsValue) -> Result<String, JsError> {
+pub fn models_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::ModelsRequest = from_js(request, "request")?;
     Ok(crate::api::models_csv(&req.run().map_err(js_err)?))
 }
 
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = fitCsv)]
-pub fn fit_csv(request: JsValue) -> Result<String, JsError> {
+pub fn fit_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::FitRequest = from_js(request, "request")?;
     Ok(crate::api::fit_csv(&req.run().map_err(js_err)?.1))
 }
@@ -481,45 +439,45 @@ pub fn fit_csv(request: JsValue) -> Result<String, JsError> {
 /// The CSV the CLI prints for `receptance` / `moving` / `history` with the same request (one
 /// formatter for both; numbers agree with native to round-off).
 #[wasm_bindgen(js_name = receptanceCsv)]
-pub fn receptance_csv(request: JsValue) -> Result<String, JsError> {
+pub fn receptance_csv(request: JsValue) -> Result<String, JsValue> {
     let req: ReceptanceRequest = from_js(request, "request")?;
     Ok(req.run().map_err(js_err)?.to_csv())
 }
 
 #[wasm_bindgen(js_name = movingCsv)]
-pub fn moving_csv(request: JsValue) -> Result<String, JsError> {
+pub fn moving_csv(request: JsValue) -> Result<String, JsValue> {
     let req: MovingRequest = from_js(request, "request")?;
     Ok(req.run().map_err(js_err)?.table.to_csv())
 }
 
 #[wasm_bindgen(js_name = historyCsv)]
-pub fn history_csv(request: JsValue) -> Result<String, JsError> {
+pub fn history_csv(request: JsValue) -> Result<String, JsValue> {
     let req: HistoryRequest = from_js(request, "request")?;
     Ok(crate::api::history_csv(&req.run().map_err(js_err)?))
 }
 
 /// The parameter table: `[{name, unit, group, description, range}]`.
 #[wasm_bindgen(js_name = paramTable)]
-pub fn param_table() -> Result<JsValue, JsError> {
+pub fn param_table() -> Result<JsValue, JsValue> {
     to_js(&PARAMS)
 }
 
 /// Preset names and descriptions: `[[name, description], ...]`.
 #[wasm_bindgen]
-pub fn presets() -> Result<JsValue, JsError> {
+pub fn presets() -> Result<JsValue, JsValue> {
     to_js(&PRESETS)
 }
 
 /// A preset as a model object `{name: value}` ("rigid" for rigid elements).
 #[wasm_bindgen]
-pub fn preset(name: &str) -> Result<JsValue, JsError> {
+pub fn preset(name: &str) -> Result<JsValue, JsValue> {
     to_js(&Params::preset(name).map_err(js_err)?.to_json())
 }
 
 /// Checks a model object; returns it completed with every parameter, or throws naming the
 /// first bad parameter.
 #[wasm_bindgen(js_name = checkModel)]
-pub fn check_model(model: JsValue) -> Result<JsValue, JsError> {
+pub fn check_model(model: JsValue) -> Result<JsValue, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::api::model(Some(&v)).map_err(js_err)?;
     to_js(&p.to_json())
@@ -528,7 +486,7 @@ pub fn check_model(model: JsValue) -> Result<JsValue, JsError> {
 /// `timeDomainNote(model, band)` → the note the CLI's time-domain commands print for a model
 /// with loss factors (their causal form and how close it is, up to `band` Hz), or undefined.
 #[wasm_bindgen(js_name = timeDomainNote)]
-pub fn time_domain_note(model: JsValue, band: f64) -> Result<Option<String>, JsError> {
+pub fn time_domain_note(model: JsValue, band: f64) -> Result<Option<String>, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::api::model(Some(&v)).map_err(js_err)?;
     Ok(crate::loss::time_domain_note(&p, band))
@@ -537,7 +495,7 @@ pub fn time_domain_note(model: JsValue, band: f64) -> Result<Option<String>, JsE
 /// `inputLimits()` → `{modelBytes, dataBytes}`: the largest model JSON and measured-data or
 /// roughness file the page reads (the CLI's limits), checked before a file is read.
 #[wasm_bindgen(js_name = inputLimits)]
-pub fn input_limits() -> Result<JsValue, JsError> {
+pub fn input_limits() -> Result<JsValue, JsValue> {
     let obj = Object::new();
     set(
         &obj,

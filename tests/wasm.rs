@@ -84,8 +84,16 @@ fn errors_are_exceptions_naming_the_parameter() {
     ];
     for (req, name) in cases {
         let err = trackvib::wasm::receptance(to_js(&req)).expect_err("must fail");
-        let msg = get(&JsValue::from(err), "message").as_string().unwrap();
+        let msg = get(&err, "message").as_string().unwrap();
         assert!(msg.contains(name), "{req}: {msg}");
+        // The parameter comes as a field of its own (the page marks that field from it).
+        assert_eq!(
+            get(&err, "param").as_string().as_deref(),
+            Some(name),
+            "{req}: {msg}"
+        );
+        let detail = get(&err, "detail").as_string().unwrap();
+        assert_eq!(msg, format!("{name} {detail}"));
     }
 }
 

@@ -369,6 +369,26 @@ test('time-domain views on a preset with loss factors (classic) compute in causa
   assert.deepEqual(errors, []);
 });
 
+test('each view shows only the shared inputs it reads; an error in a hidden one does not stop it', async () => {
+  const { page, errors } = await open('#view=history');
+  const shown = async (id) => page.isVisible(`#${id}`);
+  assert.deepEqual([await shown('fmax'), await shown('method'), await shown('bays'), await shown('scale')], [false, false, false, false]);
+  // A bad value left in the (now hidden) grid from another view.
+  const setHidden = (v) => page.evaluate((x) => { const e = document.getElementById('fmax'); e.value = x; e.dispatchEvent(new Event('input')); }, v);
+  await after_(page, () => setHidden('abc'));
+  assert.match(await page.textContent('#status'), /^history: /, 'the history ignores the frequency grid');
+  await after_(page, () => setHidden('1600'));
+  await after_(page, () => page.click('#tab-moving'));
+  assert.deepEqual([await shown('fmax'), await shown('method'), await shown('scale')], [true, false, true]);
+  await after_(page, () => page.click('#tab-receptance'));
+  assert.deepEqual([await shown('fmax'), await shown('method')], [true, true]);
+  await after_(page, () => page.click('#tab-wheel'));
+  assert.deepEqual([await shown('wl'), await shown('wcls')], [true, false]);
+  await after_(page, () => page.selectOption('#wr', 'fra'));
+  assert.deepEqual([await shown('wl'), await shown('wcls'), await shown('wseed')], [false, true, true]);
+  assert.deepEqual(errors, []);
+});
+
 test('a long computation shows progress, can be cancelled, and the page stays responsive', async () => {
   const { page, errors } = await open('#view=history&hv=5,7,9&hf=300,600&T=4', { wait: false });
   await page.waitForSelector('#cancel:not([hidden])');

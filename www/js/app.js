@@ -259,9 +259,10 @@ function fieldError(id, text) {
   if (m) m.textContent = text;
 }
 
-/// Shows an error from the module: it starts with the parameter or flag it is about.
-function showError(message, ids) {
-  const first = message.split(' ')[0];
+/// Shows an error at the fields it is about: `ids` given, or those of the parameter or flag the
+/// module's error names (`param`).
+function showError(message, ids, param = message.split(' ')[0]) {
+  const first = param;
   const targets = ids || (info(first) ? [`p-${first}`] : inputsFor(first, view)) || [];
   // A decimal comma in a one-number field (or a parameter) is what went wrong: say so, with
   // what was typed (lists take commas between their numbers).
@@ -325,7 +326,7 @@ async function computeView(gen) {
   try {
     checked = tv.checkModel(ctx.model);
   } catch (e) {
-    showError(String(e.message || e));
+    showError(String(e.message || e), undefined, e.param);
     return;
   }
   ctx.d = checked.d;
@@ -404,7 +405,7 @@ async function computeView(gen) {
     if (gen !== generation) return;
     endBusy();
     if (e instanceof solver.Cancelled) { status('cancelled; change an input or press a view to compute again'); return; }
-    showError(String(e.message || e));
+    showError(String(e.message || e), undefined, e.param);
     return;
   }
   if (gen !== generation) return;
@@ -527,6 +528,26 @@ function showView(name, focus = false) {
   for (const v of VIEWS) $(`view-${v}`).hidden = v !== name;
   document.body.dataset.view = name;
   $('at2').value = $('at').value;
+  showInputsFor(name);
+}
+
+// Which shared inputs a view reads: the others are hidden there (a frequency grid on the time
+// history, or "finite" on the moving load, changed nothing and confused).
+const USES = {
+  freqs: ['receptance', 'compare', 'moving', 'support', 'dispersion', 'sweep', 'models'],
+  scale: ['receptance', 'compare', 'moving', 'support', 'models', 'fit'],
+  method: ['receptance', 'compare'],
+};
+const ROUGHNESS_FIELDS = { harmonic: ['wl', 'wa'], smooth: [], fra: ['wcls', 'wseed'], bands: ['wseed', 'wfile'], samples: ['wfile'] };
+
+function showInputsFor(name) {
+  const field = (id) => $(id).closest('.field');
+  for (const id of ['fmin', 'fmax', 'df']) field(id).hidden = !USES.freqs.includes(name);
+  field('scale').hidden = !USES.scale.includes(name);
+  for (const id of ['method', 'bays']) field(id).hidden = !USES.method.includes(name);
+  $('freq-inputs').hidden = !USES.freqs.includes(name) && !USES.scale.includes(name);
+  const kind = $('wr').value;
+  for (const id of ['wl', 'wa', 'wcls', 'wseed', 'wfile']) field(id).hidden = !(ROUGHNESS_FIELDS[kind] || []).includes(id);
 }
 
 function setBig(on) {
@@ -563,6 +584,7 @@ async function main() {
   sel.addEventListener('change', () => { loadPreset(sel.value); compute(); });
   $('reset').addEventListener('click', () => { loadPreset(sel.value); compute(); });
   for (const k of INPUTS) $(k).addEventListener(SELECTS.includes(k) ? 'change' : 'input', schedule);
+  $('wr').addEventListener('change', () => showInputsFor(view));
   $('sparam').addEventListener('change', () => syncSweepUnit(true));
   const readMeasured = async () => {
     const file = $('mfile').files[0];
@@ -626,7 +648,7 @@ async function main() {
     try {
       const m = tv.checkModel({ preset: $('preset').value, ...overrides() });
       download('trackvib-model.json', new Blob([`${JSON.stringify(m, null, 2)}\n`], { type: 'application/json' }));
-    } catch (e) { showError(String(e.message || e)); }
+    } catch (e) { showError(String(e.message || e), undefined, e.param); }
   });
   $('import').addEventListener('change', async (ev) => {
     const file = ev.target.files[0];

@@ -56,7 +56,7 @@ function spawn() {
       if (!current || data.id !== current.id) return;
       if (data.type === 'progress') current.onProgress?.(data.done, data.total);
       else if (data.type === 'done') { const c = current; current = null; c.resolve(data.results); }
-      else if (data.type === 'error') { const c = current; current = null; c.reject(new Error(data.message)); }
+      else if (data.type === 'error') { const c = current; current = null; c.reject(solverError(data)); }
     };
     worker.onerror = (e) => {
       const msg = `the solver's worker failed: ${e.message || 'unknown error'}`;
@@ -95,6 +95,11 @@ export function loadFull() {
     fullLoading.catch(() => { fullLoading = null; });
   }
   return fullLoading;
+}
+
+/// An error from a worker as the module threw it: the text and the parameter it names.
+function solverError({ message, param }) {
+  return Object.assign(new Error(message), param ? { param } : {});
 }
 
 export class Cancelled extends Error {
@@ -192,7 +197,7 @@ export async function runParallel(lists, onProgress) {
       w.onmessage = ({ data }) => {
         if (!poolJob) return;
         if (data.type === 'progress') { done++; onProgress?.(done, total); }
-        else if (data.type === 'error') { poolJob = null; endPool(); reject(new Error(data.message)); }
+        else if (data.type === 'error') { poolJob = null; endPool(); reject(solverError(data)); }
         else if (data.type === 'done') {
           results[i] = data.results;
           if (++finished === lists.length) {

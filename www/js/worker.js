@@ -61,6 +61,7 @@ self.onmessage = async ({ data }) => {
     }
     self.postMessage({ type: 'done', id, results });
   } catch (e) {
-    self.postMessage({ type: 'error', id, message: String(e && e.message ? e.message : e) });
+    // The module's errors carry the parameter they are about (`param`): pass it on.
+    self.postMessage({ type: 'error', id, message: String(e && e.message ? e.message : e), param: e?.param });
   }
 };
