@@ -119,6 +119,36 @@ pub fn parse_positions(text: &str, flag: &str) -> Result<Vec<f64>, Error> {
     Ok(xs)
 }
 
+/// Most positions in one request.
+pub const MAX_POSITIONS: usize = 1000;
+/// Largest |position| accepted, m.
+pub const MAX_ABS_POSITION: f64 = 1e5;
+/// Most bays of a finite track.
+pub const MAX_BAYS: usize = 100_000;
+/// Largest model JSON the CLI reads and the page imports (a model is about 2 kB).
+pub const MAX_MODEL_BYTES: usize = 1 << 20;
+/// Largest measured-data or roughness file the CLI reads and the page loads (16 MiB, about
+/// half a million rows).
+pub const MAX_DATA_BYTES: usize = 16 << 20;
+
+/// Positions of a request: finite, at most [`MAX_POSITIONS`], within ±[`MAX_ABS_POSITION`].
+pub fn check_positions(at: &[f64], flag: &str) -> Result<(), Error> {
+    positions(at, flag)?;
+    if at.len() > MAX_POSITIONS {
+        return Err(Error::param(
+            flag,
+            format!("has {} positions, more than {MAX_POSITIONS}", at.len()),
+        ));
+    }
+    if let Some(x) = at.iter().find(|x| x.abs() > MAX_ABS_POSITION) {
+        return Err(Error::param(
+            flag,
+            format!("position {x} m is beyond ±{MAX_ABS_POSITION} m"),
+        ));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

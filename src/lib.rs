@@ -1,43 +1,44 @@
-//! trackvib: vertical vibration of a ballasted railway track (Mazilu, "On vertical analysis of
-//! railway track vibrations"): an infinite Timoshenko rail on periodic discrete supports,
-//! solved exactly in the frequency domain.
+//! trackvib: vertical vibration of a ballasted railway track (T. Mazilu, "On vertical analysis
+//! of railway track vibrations", Proceedings of the Romanian Academy, Series A, 2010): an
+//! infinite Timoshenko rail on periodic discrete supports, solved exactly in the frequency
+//! domain, and in the time domain by its Green's functions.
 //!
-//! Modules follow the physics: [`rail`] (Timoshenko beam transfer matrix), [`support`]
-//! (5-dof support, eq. 2.3–2.4), [`periodic`] (exact infinite periodic track, Floquet waves),
-//! [`finite`] (the paper's truncated N-bay track), [`green`] (time-domain Green's functions),
-//! [`moving`] (moving loads: H_V, histories, the Green's matrix), [`receptance`] (tables over frequency and
-//! position). The CLI ([`cli`]) and the wasm API (`wasm`) are thin layers on top.
+//! The tree shows the layers; each uses only those listed before it:
+//!
+//! 1. bottom: [`error`], [`params`] (the model table), [`grid`] (frequency grids, positions,
+//!    the limits of a request), [`table`] (numeric text tables);
+//! 2. [`track`]: the track in the frequency domain (eq. 2.1–2.5) — [`rail`], [`support`],
+//!    [`loss`], [`periodic`], [`finite`], [`defects`], [`receptance`], [`dispersion`];
+//! 3. [`time`]: time-domain Green's functions and moving loads (eq. 2.6–2.8) — [`green`],
+//!    [`moving`], [`support_forces`];
+//! 4. [`wheel_rail`]: the rolling wheel — [`wheel`], [`roughness`], [`interaction`];
+//! 5. [`analysis`]: [`features`], [`models`], [`sweep`], [`fit`];
+//! 6. [`request`]: [`api`], the requests both front ends send;
+//! 7. the front ends: the CLI (`cli`) and the wasm API (`wasm`), thin layers on top.
+//!
+//! Every module is also reachable at the top (`trackvib::moving`, …), as before the layers.
 //!
 //! Conventions (design.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
 //! SI units throughout.
 
-pub mod api;
+pub mod analysis;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
-pub mod defects;
-pub mod dispersion;
 pub mod error;
-pub mod features;
-pub mod finite;
-pub mod fit;
-pub mod green;
 pub mod grid;
-pub mod interaction;
-pub mod loss;
-pub mod models;
-pub mod moving;
 pub mod params;
-pub mod periodic;
-pub mod rail;
-pub mod receptance;
-pub mod roughness;
-pub mod support;
-pub mod support_forces;
-pub mod sweep;
+pub mod request;
 pub mod table;
+pub mod time;
+pub mod track;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
-pub mod wheel;
+pub mod wheel_rail;
 
+pub use analysis::{features, fit, models, sweep};
 pub use error::Error;
 pub use params::Params;
+pub use request::api;
+pub use time::{green, moving, support_forces};
+pub use track::{defects, dispersion, finite, loss, periodic, rail, receptance, support};
+pub use wheel_rail::{interaction, roughness, wheel};

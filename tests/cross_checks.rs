@@ -276,7 +276,7 @@ fn support_forces_balance_the_load_statically() {
     assert!((subgrade - 1.0).abs() < 1e-9, "{subgrade}");
 }
 
-/// (e) Track defects: the Woodbury correction of the periodic solution (src/defects.rs) for a
+/// (e) Track defects: the Woodbury correction of the periodic solution (src/track/defects.rs) for a
 /// hanging sleeper (ballast stiffness and damping × 0.01) and a soft pad two bays away,
 /// against the same beam finite elements as (b) with those two supports' springs changed
 /// (601 bays, h = d/48, d/96, d/192, Richardson twice): driving point over the hanging

@@ -365,7 +365,7 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
     p.validate()?;
     check_duration(duration)?;
     check_band(f_band)?;
-    crate::api::check_positions(&[x, xi], "--at")?;
+    crate::grid::check_positions(&[x, xi], "--at")?;
     let window = Window::for_load(f_band, 0.0, p.d, duration);
     let narrow = window.narrowed(0.8);
     let spectrum = Spectrum::new(p, window)?;
@@ -430,7 +430,7 @@ pub fn green_at(
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     p.validate()?;
-    crate::api::check_positions(&[x, xi], "--at")?;
+    crate::grid::check_positions(&[x, xi], "--at")?;
     let spectrum = Spectrum::new(p, window)?;
     let mut out = vec![0.0; times.len()];
     for line in &spectrum.lines {

@@ -105,7 +105,7 @@ pub fn moving_history(
     crate::moving::check_speed(v)?;
     force.check()?;
     check_duration(duration)?;
-    if !x0.is_finite() || x0.abs() > crate::api::MAX_ABS_POSITION {
+    if !x0.is_finite() || x0.abs() > crate::grid::MAX_ABS_POSITION {
         return Err(Error::param(
             "--x0",
             format!("x0 = {x0} m must be finite and within ±1e5 m"),

@@ -8,17 +8,10 @@ use crate::receptance::{self, Method};
 use serde::Deserialize;
 use serde_json::Value;
 
-/// Most positions in one request.
-pub const MAX_POSITIONS: usize = 1000;
-/// Largest |position| accepted, m.
-pub const MAX_ABS_POSITION: f64 = 1e5;
-/// Most bays of a finite track.
-pub const MAX_BAYS: usize = 100_000;
-/// Largest model JSON the CLI reads and the page imports (a model is about 2 kB).
-pub const MAX_MODEL_BYTES: usize = 1 << 20;
-/// Largest measured-data or roughness file the CLI reads and the page loads (16 MiB, about
-/// half a million rows).
-pub const MAX_DATA_BYTES: usize = 16 << 20;
+// The request limits live with the grids at the bottom (physics modules check them too).
+pub use crate::grid::{
+    check_positions, MAX_ABS_POSITION, MAX_BAYS, MAX_DATA_BYTES, MAX_MODEL_BYTES, MAX_POSITIONS,
+};
 
 /// A receptance request, as the web page sends it (JSON / plain JS object).
 #[derive(Clone, Debug, Deserialize)]
@@ -116,23 +109,6 @@ pub fn method(name: Option<&str>, bays: Option<usize>) -> Result<Method, Error> 
             format!("'{other}' is unknown; use periodic or finite"),
         )),
     }
-}
-
-pub fn check_positions(at: &[f64], flag: &str) -> Result<(), Error> {
-    grid::positions(at, flag)?;
-    if at.len() > MAX_POSITIONS {
-        return Err(Error::param(
-            flag,
-            format!("has {} positions, more than {MAX_POSITIONS}", at.len()),
-        ));
-    }
-    if let Some(x) = at.iter().find(|x| x.abs() > MAX_ABS_POSITION) {
-        return Err(Error::param(
-            flag,
-            format!("position {x} m is beyond ±{MAX_ABS_POSITION} m"),
-        ));
-    }
-    Ok(())
 }
 
 impl ReceptanceRequest {

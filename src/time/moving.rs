@@ -466,12 +466,12 @@ pub fn history(
     check_speed(v)?;
     force.check()?;
     check_duration(duration)?;
-    if !x0.is_finite() || x0.abs() > crate::api::MAX_ABS_POSITION {
+    if !x0.is_finite() || x0.abs() > crate::grid::MAX_ABS_POSITION {
         return Err(Error::param(
             "--x0",
             format!(
                 "x0 = {x0} m must be finite and within ±{} m",
-                crate::api::MAX_ABS_POSITION
+                crate::grid::MAX_ABS_POSITION
             ),
         ));
     }
@@ -753,7 +753,7 @@ pub fn greens_matrix(
     }
     check_duration(duration)?;
     check_band(f_band)?;
-    crate::api::check_positions(&[x0], "--x0")?;
+    crate::grid::check_positions(&[x0], "--x0")?;
     let window = Window::for_load(f_band, v, p.d, duration);
     let spectrum = Spectrum::new(p, window)?;
     let dt_max = 1.0 / (2.0 * window.f_stop);
@@ -840,7 +840,7 @@ pub fn moving_kernel(
             format!("{memory} s must be in [0.01, 2] s (the time over which the track's Green's function decays)"),
         ));
     }
-    crate::api::check_positions(&[x0], "--x0")?;
+    crate::grid::check_positions(&[x0], "--x0")?;
     let base = Window::for_load(f_band, v, p.d, memory);
     // Period of the sampled g: 1.5 × the memory (aliasing from g(t + period), decayed).
     let window = Window {

@@ -1,0 +1,15 @@
+//! Time-domain Green's functions and moving loads (paper §2, eq. 2.6–2.8): inverse Fourier
+//! transforms of the exact receptances of [`crate::track`], band-limited and sampled.
+//!
+//! - [`green`]: the Green's functions g(x, ξ, t), the sampled spectrum, the window and the time
+//!   partition, and g along a moving load's path.
+//! - [`moving`]: the moving-load receptance H_V (eq. 2.8), loading-point histories, the Green's
+//!   matrix and the moving-contact kernel of the wheel–rail interaction.
+//! - [`support_forces`]: what a support passes on (rail, sleeper, ballast, pad and subgrade
+//!   forces), stationary and under a moving load.
+//!
+//! Uses [`crate::track`] and the bottom layer; the loss factors enter in causal form
+//! ([`crate::loss`]).
+pub mod green;
+pub mod moving;
+pub mod support_forces;

@@ -1,0 +1,13 @@
+//! The wheel–rail interaction: a wheel rolling over the track's Green's matrix
+//! ([`crate::moving::moving_kernel`]) with non-linear Hertz contact and loss of contact.
+//!
+//! - [`wheel`]: the unsprung mass, wheel modes, Hertz contact, the exact step of the wheel's dofs.
+//! - [`roughness`]: the excitation — smooth rail, harmonic, random (FRA classes, third-octave
+//!   levels) or measured profiles.
+//! - [`interaction`]: the time stepping, its outputs (force, wheel and rail, spectra,
+//!   sleeper-passing lines, extremes, contact loss) and the linear limit.
+//!
+//! Uses [`crate::time`], [`crate::track`] and the bottom layer.
+pub mod interaction;
+pub mod roughness;
+pub mod wheel;
