@@ -423,3 +423,32 @@ fn loss_factors_in_causal_form_give_a_causal_green_function() {
     assert!(rel < 1e-3, "{rel}");
     assert!(early < 1e-2 * peak);
 }
+
+/// The time-window figure of H_V says whether the time integral has converged: on the classic
+/// track with an undamped rail the waves near pinned-pinned hardly decay, and H_V there
+/// changes by more than itself when the window doubles (0.3 → 0.6 s) — the figure must say so
+/// (the old one, the size of D's last samples, reported 9e-2). With the classic rail's loss
+/// factor (0.02) H_V barely changes, and the figure stays small.
+#[test]
+fn the_time_window_figure_flags_an_unconverged_moving_receptance() {
+    use trackvib::green::Window;
+    let freqs: Vec<f64> = (1000..=1150).map(f64::from).collect();
+    for (eta_rail, converged) in [(0.0, false), (0.02, true)] {
+        let mut p = Params::preset("classic").unwrap();
+        p.eta_rail = eta_rail;
+        let run = |dur: f64| {
+            let w = Window::for_load(1600.0, 80.0, p.d, dur);
+            moving::moving_receptance_with(&p, 80.0, &freqs, &[0.3], w, dur, None).unwrap()
+        };
+        let (a, b) = (run(0.3), run(0.6));
+        let change = (0..freqs.len())
+            .map(|i| (b.h[0][i] - a.h[0][i]).norm() / b.h[0][i].norm())
+            .fold(0.0f64, f64::max);
+        println!("classic, eta_rail = {eta_rail}: H_V changes by {change:.2e} from T = 0.3 to 0.6 s; reported time-window figure {:.2e}", a.tail);
+        if converged {
+            assert!(change < 1e-2 && a.tail < 1e-2, "{change} {}", a.tail);
+        } else {
+            assert!(change > 1.0 && a.tail > 0.3, "{change} {}", a.tail);
+        }
+    }
+}

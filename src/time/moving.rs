@@ -42,8 +42,8 @@ pub struct MovingReceptance {
     /// Estimated error of H_V from the band limit and the time step, relative to |H_V|
     /// (largest over the table).
     pub band_error: f64,
-    /// Largest |g(x, x − Vt, t) − g(x, x, t)| over the last 10 % of the window, relative to its
-    /// maximum (truncation of the time integral).
+    /// Truncation of the time integral: the largest change of H_V, relative to |H_V|, when the
+    /// integral of g(x, x − Vt, t) − g(x, x, t) stops at 0.8 T instead of T (an estimate).
     pub tail: f64,
     pub window: Window,
     pub dt: f64,
@@ -110,13 +110,17 @@ pub fn moving_receptance_with(
         let d_low = along_path(&spectrum, &[window], v, x, part, steps, true)?
             .pop()
             .unwrap_or_default();
-        let peak = d_low.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        let last = d_low[steps * 9 / 10..]
+        // Truncation of the time integral at T: the same transform stopped at 0.8 T. (The size
+        // of D's last samples, used before, ignored that an undamped rail's slowly decaying
+        // but oscillating D integrates to little: it reported 9e-2 where a rail loss factor of
+        // 1e-4 changed H_V by a few per cent.)
+        let cut = steps * 4 / 5;
+        let d_short: Vec<f64> = d_low
             .iter()
-            .fold(0.0f64, |a, b| a.max(b.abs()));
-        if peak > 0.0 {
-            tail = tail.max(last / peak);
-        }
+            .enumerate()
+            .map(|(n, v)| if n < cut { *v } else { 0.0 })
+            .collect();
+        let short = Transform::new(&d_short, part.dt, freqs);
         let d_high = match &high {
             Some(hb) => {
                 let mut both = along_path(
@@ -140,6 +144,7 @@ pub fn moving_receptance_with(
             let [a, a2] = low.at(i, &d_low, part.dt, f);
             // Trapezoid errors fall ~4–5× when dt halves: a quarter of the change bounds them.
             let dt_err = (a - a2).norm() / 4.0;
+            let [a_short, _] = short.at(i, &d_short, part.dt, f);
             let (hi, err) = match &d_high {
                 Some((full, narrow, dt)) => {
                     let [c, e] = fourier2(full, narrow, *dt, f);
@@ -149,6 +154,7 @@ pub fn moving_receptance_with(
             };
             let hv = h0[i] + a + hi;
             band_error = band_error.max((BAND_BOUND * err + dt_err) / hv.norm());
+            tail = tail.max((a - a_short).norm() / hv.norm());
             row.push(hv);
         }
         let fmax = freqs.iter().cloned().fold(0.0, f64::max);
