@@ -36,7 +36,7 @@ fn wasm_matches_native_golden_values() {
     let mut worst: f64 = 0.0;
     for g in &golden {
         let out = trackvib::wasm::receptance(to_js(&g["request"])).unwrap_or_else(|e| {
-            panic!("{}: {:?}", g["name"], JsValue::from(e));
+            panic!("{}: {:?}", g["name"], e);
         });
         let f = get(&out, "f").dyn_into::<Float64Array>().unwrap().to_vec();
         let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
@@ -106,8 +106,8 @@ fn wasm_moving_loads_match_native_golden_values() {
     let mut worst: f64 = 0.0;
     for g in &golden {
         if let Some(m) = g.get("moving") {
-            let out = trackvib::wasm::moving_receptance(to_js(m))
-                .unwrap_or_else(|e| panic!("{:?}", JsValue::from(e)));
+            let out =
+                trackvib::wasm::moving_receptance(to_js(m)).unwrap_or_else(|e| panic!("{:?}", e));
             let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
             for j in 0..re.len() {
                 for i in 0..re[j].len() {
@@ -118,8 +118,8 @@ fn wasm_moving_loads_match_native_golden_values() {
                 }
             }
         } else {
-            let out = trackvib::wasm::history(to_js(&g["history"]))
-                .unwrap_or_else(|e| panic!("{:?}", JsValue::from(e)));
+            let out =
+                trackvib::wasm::history(to_js(&g["history"])).unwrap_or_else(|e| panic!("{:?}", e));
             let w = get(&out, "w").dyn_into::<Float64Array>().unwrap().to_vec();
             let gw: Vec<f64> = g["w"].as_array().unwrap().iter().map(num).collect();
             assert_eq!(w.len(), gw.len());
@@ -143,7 +143,7 @@ fn wasm_support_and_features_match_native_golden_values() {
     let g: Value = serde_json::from_str(include_str!("golden/support.json")).unwrap();
     let num = |v: &Value| v.as_f64().unwrap();
     let out = trackvib::wasm::support_receptance(to_js(&g["request"]))
-        .unwrap_or_else(|e| panic!("{:?}", JsValue::from(e)));
+        .unwrap_or_else(|e| panic!("{:?}", e));
     let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
     let mut worst: f64 = 0.0;
     for c in 0..re.len() {
@@ -193,7 +193,7 @@ fn wasm_interaction_matches_native_golden_values() {
     let mut worst: f64 = 0.0;
     for g in &golden {
         let out = trackvib::wasm::interaction(to_js(&g["request"]))
-            .unwrap_or_else(|e| panic!("{}: {:?}", g["name"], JsValue::from(e)));
+            .unwrap_or_else(|e| panic!("{}: {:?}", g["name"], e));
         let arr = |k: &str| get(&out, k).dyn_into::<Float64Array>().unwrap().to_vec();
         let err = interaction_difference(&arr("force"), &arr("wheel"), &arr("rail"), g);
         worst = worst.max(err);

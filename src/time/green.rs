@@ -217,6 +217,20 @@ pub(crate) fn mul_col(m: &M2, c: [C64; 2]) -> [C64; 2] {
 /// of the full band is at most |Δ|/(1/0.8 − 1) = 4|Δ|, which is what is reported.
 pub(crate) const BAND_BOUND: f64 = 4.0;
 
+/// The band-limit error figure of every time-domain result (one rule): [`BAND_BOUND`] × the
+/// largest change between the full-band and the narrowed-band samples, relative to `scale`
+/// (the result's peak or, for the wheel–rail force, the static load).
+pub(crate) fn band_error(full: &[f64], narrow: &[f64], scale: f64) -> f64 {
+    if scale.is_nan() || scale <= 0.0 {
+        return 0.0;
+    }
+    let diff = full
+        .iter()
+        .zip(narrow)
+        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    BAND_BOUND * diff / scale
+}
+
 /// g(x, x − V t_j, t_j), j < steps — minus g(x, x, t_j) if `subtract` (the difference D of
 /// the moving receptance) — for the weights of `wins` (one output per window, all on the
 /// spectrum's grid).
@@ -397,10 +411,7 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
         }
     }
     let peak = out[0].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-    let diff = out[0]
-        .iter()
-        .zip(&out2)
-        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    let band_error = band_error(&out[0], &out2, peak);
     let w = out.remove(0);
     let support = [
         out.remove(0),
@@ -413,7 +424,7 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
         t: (0..steps).map(|n| n as f64 * dt).collect(),
         w,
         support,
-        band_error: if peak > 0.0 { diff / peak } else { 0.0 },
+        band_error,
         window,
     })
 }

@@ -700,10 +700,9 @@ pub fn history(
     // which no band limit resolves; the first 20 ms are left out of the estimate).
     let settled = t.iter().position(|&t| t >= 0.02).unwrap_or(steps);
     let peak = wv[settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-    let diff = out[settled..]
-        .iter()
-        .zip(&out_narrow[settled..])
-        .fold(0.0f64, |a, (x, y)| a.max((x - y).abs() * part.dt));
+    // `out` is w / dt: the peak on the same scale.
+    let band_error =
+        crate::green::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
     if !wv.iter().all(|w| w.is_finite()) {
         return Err(Error::param(
             "model",
@@ -714,11 +713,7 @@ pub fn history(
         x: t.iter().map(|t| x0 + v * t).collect(),
         t,
         w: wv,
-        band_error: if peak > 0.0 {
-            BAND_BOUND * diff / peak
-        } else {
-            0.0
-        },
+        band_error,
         window,
     })
 }

@@ -282,17 +282,12 @@ pub fn moving_history(
             }
         }
     }
-    let mut band_error: f64 = 0.0;
-    for c in 0..8 {
-        let peak = out[c].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-        if peak > 0.0 {
-            let diff = out[c]
-                .iter()
-                .zip(&out2[c])
-                .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
-            band_error = band_error.max(diff / peak);
-        }
-    }
+    let band_error = (0..8)
+        .map(|c| {
+            let peak = out[c].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            crate::green::band_error(&out[c], &out2[c], peak)
+        })
+        .fold(0.0f64, f64::max);
     Ok(SupportHistory {
         t,
         x,

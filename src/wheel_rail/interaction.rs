@@ -327,12 +327,8 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         .collect();
     let (loss_time, first_loss) = time_below_zero(&delta, dt, 0);
     let (loss_time_window, _) = time_below_zero(&delta, dt, s0);
-    let band_error = 4.0
-        * full.force[s0..]
-            .iter()
-            .zip(&narrow.force[s0..])
-            .fold(0.0f64, |a, (x, y)| a.max((x - y).abs()))
-        / setup.wheel.load;
+    let band_error =
+        crate::green::band_error(&full.force[s0..], &narrow.force[s0..], setup.wheel.load);
     let harmonics = if v > 0.0 {
         sleeper_harmonics(&full.force, dt, s0, k.x.len(), v / p.d, setup.band)
     } else {
