@@ -283,26 +283,23 @@ fn speed_matters_at_pinned_pinned_not_at_480_hz() {
     assert!(ratios[1] < 0.8);
 }
 
-/// Time-domain Green's function g(x, ξ, t) of the infinite track: causal (nothing arrives
-/// before the fastest wave, the shear wave at √(κG/ρ)) and its time integral is the static
-/// deflection, checked against the exact static beam-element calculation of an independent
-/// long track (receiver two bays from the impulse).
-#[test]
-fn green_function_is_causal_and_integrates_to_the_static_deflection() {
-    let p = Params::default();
-    let (x, xi) = (1.5, 0.3);
-    let g = trackvib::green::green(&p, x, xi, 0.6, 2000.0).unwrap();
+/// ∫ g(x, ξ, t) dt over `duration` (trapezoid on g's own samples), 2 kHz band.
+fn green_integral(p: &Params, x: f64, xi: f64, duration: f64) -> f64 {
+    let g = trackvib::green::green(p, x, xi, duration, 2000.0).unwrap();
     let dt = g.t[1];
-    let integral: f64 =
-        g.w.iter()
-            .enumerate()
-            .map(|(i, v)| if i == 0 { 0.5 * v } else { *v })
-            .sum::<f64>()
-            * dt;
-    // Independent static calculation: exact static Timoshenko elements, nodes at 0 and 0.3 m
-    // of every bay, 401 supports with springs from the support's element energies.
-    let s = ind::section(&p, 0.0);
-    let ks = ind::support_stiffness(&p, 0.0);
+    g.w.iter()
+        .enumerate()
+        .map(|(i, v)| if i == 0 { 0.5 * v } else { *v })
+        .sum::<f64>()
+        * dt
+}
+
+/// Independent static calculation of the same transfer (1.5 m from a load at 0.3 m): exact
+/// static Timoshenko elements, nodes at 0 and 0.3 m of every bay, 401 supports with springs
+/// from the support's element energies.
+fn static_beam_transfer(p: &Params) -> f64 {
+    let s = ind::section(p, 0.0);
+    let ks = ind::support_stiffness(p, 0.0);
     let (mut elems, mut springs) = (Vec::new(), Vec::new());
     for _ in 0..401 {
         springs.push((elems.len(), ks));
@@ -311,13 +308,14 @@ fn green_function_is_causal_and_integrates_to_the_static_deflection() {
     }
     springs.push((elems.len(), ks));
     let load = 2 * 200 + 1;
-    let w = ind::solve_beam(&elems, &springs, load);
-    let stat = w[load + 4][0].re;
-    let rel = (integral - stat).abs() / stat;
-    // Causality, 10 bays away (the band limit smears a front over ~1/f_stop).
-    let far = trackvib::green::green(&p, 6.3, xi, 0.05, 2000.0).unwrap();
-    let c_s = (p.kappa * p.G / p.rho).sqrt();
-    let arrival = 6.0 / c_s;
+    ind::solve_beam(&elems, &springs, load)[load + 4][0].re
+}
+
+/// Causality 10 bays away (the band limit smears a front over ~1/f_stop): (largest |g| before
+/// half the shear wave's arrival, the peak |g|, the arrival time).
+fn before_the_shear_wave(p: &Params, xi: f64) -> (f64, f64, f64) {
+    let far = trackvib::green::green(p, 6.3, xi, 0.05, 2000.0).unwrap();
+    let arrival = 6.0 / (p.kappa * p.G / p.rho).sqrt();
     let peak = far.w.iter().fold(0.0f64, |a, b| a.max(b.abs()));
     let early = far
         .w
@@ -325,6 +323,21 @@ fn green_function_is_causal_and_integrates_to_the_static_deflection() {
         .zip(&far.t)
         .filter(|(_, t)| **t < 0.5 * arrival)
         .fold(0.0f64, |a, (v, _)| a.max(v.abs()));
+    (early, peak, arrival)
+}
+
+/// Time-domain Green's function g(x, ξ, t) of the infinite track: causal (nothing arrives
+/// before the fastest wave, the shear wave at √(κG/ρ)) and its time integral is the static
+/// deflection, checked against the exact static beam-element calculation of an independent
+/// long track (receiver two bays from the impulse).
+#[test]
+fn green_function_is_causal_and_integrates_to_the_static_deflection() {
+    let p = Params::default();
+    let (x, xi) = (1.5, 0.3);
+    let integral = green_integral(&p, x, xi, 0.6);
+    let stat = static_beam_transfer(&p);
+    let rel = (integral - stat).abs() / stat;
+    let (early, peak, arrival) = before_the_shear_wave(&p, xi);
     println!(
         "g(1.5, 0.3, t): integral {integral:.6e} m/N vs static beam {stat:.6e} m/N (rel {rel:.1e})"
     );
@@ -371,14 +384,7 @@ fn loss_factors_in_causal_form_give_a_causal_green_function() {
     let (x, xi) = (1.5, 0.3);
     // 2 s: below f1 the causal ballast loses its loss, so g decays slower than with the
     // default track's dampers (the integral to 0.6 s is 1.7e-3 short, to 1.2 s 3.9e-4).
-    let g = trackvib::green::green(&p, x, xi, 2.0, 2000.0).unwrap();
-    let dt = g.t[1];
-    let integral: f64 =
-        g.w.iter()
-            .enumerate()
-            .map(|(i, v)| if i == 0 { 0.5 * v } else { *v })
-            .sum::<f64>()
-            * dt;
+    let integral = green_integral(&p, x, xi, 2.0);
     let q = p.for_time_domain();
     let phi0 = |eta: f64| trackvib::loss::factor(&q, eta, C::new(0.0, 0.0), 0.0).re;
     let mut s = p.clone();
@@ -390,27 +396,9 @@ fn loss_factors_in_causal_form_give_a_causal_green_function() {
     );
     assert!(p.kx == 0.0 && p.ka == 0.0 && p.ks.is_infinite() && p.kl == 0.0);
     (s.eta_rail, s.eta_kr, s.eta_kb) = (0.0, 0.0, 0.0);
-    let sec = ind::section(&s, 0.0);
-    let ks = ind::support_stiffness(&s, 0.0);
-    let (mut elems, mut springs) = (Vec::new(), Vec::new());
-    for _ in 0..401 {
-        springs.push((elems.len(), ks));
-        elems.push(ind::static_element(&sec, 0.3));
-        elems.push(ind::static_element(&sec, p.d - 0.3));
-    }
-    springs.push((elems.len(), ks));
-    let load = 2 * 200 + 1;
-    let stat = ind::solve_beam(&elems, &springs, load)[load + 4][0].re;
+    let stat = static_beam_transfer(&s);
     let rel = (integral - stat).abs() / stat;
-    let far = trackvib::green::green(&p, 6.3, xi, 0.05, 2000.0).unwrap();
-    let arrival = 6.0 / (p.kappa * p.G / p.rho).sqrt();
-    let peak = far.w.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-    let early = far
-        .w
-        .iter()
-        .zip(&far.t)
-        .filter(|(_, t)| **t < 0.5 * arrival)
-        .fold(0.0f64, |a, (v, _)| a.max(v.abs()));
+    let (early, peak, _) = before_the_shear_wave(&p, xi);
     println!(
         "classic, causal loss (f_eta = {} Hz; static φ: rail {:.3}, pad {:.3}, ballast {:.3}): ∫g = {integral:.6e} m/N vs static beam {stat:.6e} m/N (rel {rel:.1e}); before half the shear wave {:.1e} of the peak; {}",
         q.f_eta,
