@@ -36,8 +36,11 @@ pub const F2: f64 = 20_000.0;
 /// Lowest lower relaxation frequency, Hz.
 pub const F1_MIN: f64 = 0.1;
 
+/// (c, Re L(ω_r), ω1, ω2) of a causal form.
+type Causal = (f64, f64, f64, f64);
+
 /// The causal form of loss factor η with reference frequency f_r: (c, Re L(ω_r), ω1, ω2).
-fn causal(eta: f64, f_r: f64) -> (f64, f64, f64, f64) {
+fn causal(eta: f64, f_r: f64) -> Causal {
     let w2 = 2.0 * PI * F2;
     let wr = 2.0 * PI * f_r;
     let l = |w1: f64| C64::new(1.0, wr / w1).ln() - C64::new(1.0, wr / w2).ln();
@@ -65,6 +68,28 @@ fn causal(eta: f64, f_r: f64) -> (f64, f64, f64, f64) {
     (eta / lr.im, lr.re, w1, w2)
 }
 
+/// [`causal`] remembered per (η, f_eta): it runs a bisection, and φ is needed for every element
+/// at every frequency line (it was 12 % of a classic-preset interaction).
+fn causal_cached(eta: f64, f_r: f64) -> Causal {
+    thread_local! {
+        static SEEN: std::cell::RefCell<Vec<((u64, u64), Causal)>> =
+            const { std::cell::RefCell::new(Vec::new()) };
+    }
+    let key = (eta.to_bits(), f_r.to_bits());
+    SEEN.with(|seen| {
+        let mut seen = seen.borrow_mut();
+        if let Some((_, v)) = seen.iter().find(|(k, _)| *k == key) {
+            return *v;
+        }
+        let v = causal(eta, f_r);
+        if seen.len() >= 64 {
+            seen.clear();
+        }
+        seen.push((key, v));
+        v
+    })
+}
+
 /// φ(ω) for loss factor `eta` in the model's form (`sgn` = sign of the frequency, used by the
 /// hysteretic form; `omega` may carry the tiny imaginary part of an undamped track's wave pick).
 pub fn factor(p: &Params, eta: f64, omega: C64, sgn: f64) -> C64 {
@@ -74,7 +99,7 @@ pub fn factor(p: &Params, eta: f64, omega: C64, sgn: f64) -> C64 {
     if p.f_eta == 0.0 {
         return C64::new(1.0, eta * sgn);
     }
-    let (c, lr, w1, w2) = causal(eta, p.f_eta);
+    let (c, lr, w1, w2) = causal_cached(eta, p.f_eta);
     let i = C64::new(0.0, 1.0);
     let l = (1.0 + i * omega / w1).ln() - (1.0 + i * omega / w2).ln();
     1.0 + c * (l - lr)
