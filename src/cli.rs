@@ -1,4 +1,4 @@
-//! The `trackvib` command line (contract in design.md). A thin layer: parse, call the library,
+//! The `trackvib` command line (reference in docs/usage.md). A thin layer: parse, call the library,
 //! print CSV. Errors go to stderr with exit code 2 and name the offending flag or parameter.
 //! clap parses the flags (a well-kept parser instead of a hand-written one).
 
@@ -364,13 +364,13 @@ fn defects(specs: &[String]) -> Result<Vec<crate::defects::Defect>, Error> {
 fn parse_pair(text: &str, flag: &str, form: &str) -> Result<(f64, f64), Error> {
     text.split_once(':')
         .and_then(|(a, b)| Some((a.trim().parse().ok()?, b.trim().parse().ok()?)))
-        .ok_or_else(|| Error::param(flag, format!("'{text}' is not {form}")))
+        .ok_or_else(|| Error::input(flag, format!("'{text}' is not {form}")))
 }
 
 /// A text file named by `flag`, at most `limit` bytes (a larger one, or a device such as
 /// /dev/zero, is refused after reading `limit` + 1 bytes).
 fn read_file(path: &str, flag: &str, limit: usize) -> Result<String, Error> {
-    let cannot = |e: std::io::Error| Error::param(flag, format!("cannot read '{path}': {e}"));
+    let cannot = |e: std::io::Error| Error::input(flag, format!("cannot read '{path}': {e}"));
     let mut bytes = Vec::new();
     std::fs::File::open(path)
         .map_err(cannot)?
@@ -378,12 +378,12 @@ fn read_file(path: &str, flag: &str, limit: usize) -> Result<String, Error> {
         .read_to_end(&mut bytes)
         .map_err(cannot)?;
     if bytes.len() > limit {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("'{path}' is larger than {} MiB", limit >> 20),
         ));
     }
-    String::from_utf8(bytes).map_err(|_| Error::param(flag, format!("'{path}' is not UTF-8 text")))
+    String::from_utf8(bytes).map_err(|_| Error::input(flag, format!("'{path}' is not UTF-8 text")))
 }
 
 fn load_model(args: &ModelArgs) -> Result<Params, Error> {
@@ -392,9 +392,9 @@ fn load_model(args: &ModelArgs) -> Result<Params, Error> {
         None => Params::default(),
     };
     if let Some(path) = &args.model {
-        let text = read_file(path, "--model", api::MAX_MODEL_BYTES)?;
+        let text = read_file(path, "model", api::MAX_MODEL_BYTES)?;
         let mut v: serde_json::Value = serde_json::from_str(&text)
-            .map_err(|e| Error::param("--model", format!("'{path}' is not valid JSON: {e}")))?;
+            .map_err(|e| Error::input("model", format!("'{path}' is not valid JSON: {e}")))?;
         // A file without its own "preset" builds on --preset.
         if let (Some(obj), Some(name)) = (v.as_object_mut(), &args.preset) {
             obj.entry("preset").or_insert_with(|| name.clone().into());
@@ -435,7 +435,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                 fmin,
                 fmax,
                 df,
-                at: grid::parse_positions(&at, "--at")?,
+                at: grid::parse_positions(&at, "at")?,
                 method: Some(m),
                 bays,
                 source,
@@ -458,7 +458,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                 fmin,
                 fmax,
                 df,
-                at: grid::parse_positions(&at, "--at")?,
+                at: grid::parse_positions(&at, "at")?,
             };
             let r = req.run()?;
             eprintln!(
@@ -669,7 +669,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             let p = load_model(&model)?;
             note_loss(&p, band);
             let file = match &roughness_file {
-                Some(path) => Some(read_file(path, "--roughness-file", api::MAX_DATA_BYTES)?),
+                Some(path) => Some(read_file(path, "roughness-file", api::MAX_DATA_BYTES)?),
                 None => None,
             };
             let modes = wheel_mode
@@ -678,8 +678,8 @@ fn run(cli: Cli) -> Result<String, Error> {
                     let v: Vec<f64> = m.split(':').filter_map(|x| x.trim().parse().ok()).collect();
                     match v[..] {
                         [f, mass, zeta] => Ok(crate::wheel::Mode { f, mass, zeta }),
-                        _ => Err(Error::param(
-                            "--wheel-mode",
+                        _ => Err(Error::input(
+                            "wheel-mode",
                             format!("'{m}' is not F:MASS:ZETA"),
                         )),
                     }
@@ -711,8 +711,8 @@ fn run(cli: Cli) -> Result<String, Error> {
                 "spectrum" => api::interaction_spectrum_csv(&r),
                 "harmonics" => api::interaction_harmonics_csv(&r),
                 other => {
-                    return Err(Error::param(
-                        "--output",
+                    return Err(Error::input(
+                        "output",
                         format!("'{other}' is not history, spectrum or harmonics"),
                     ))
                 }
@@ -729,7 +729,7 @@ fn run(cli: Cli) -> Result<String, Error> {
         } => {
             let p = load_model(&model)?;
             let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let (from, to) = parse_pair(&range, "--range", "FROM:TO")?;
+            let (from, to) = parse_pair(&range, "range", "FROM:TO")?;
             let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
             let r = api::SweepRequest {
                 model: Some(p.to_json()),
@@ -775,13 +775,13 @@ fn run(cli: Cli) -> Result<String, Error> {
             free,
         } => {
             let p = load_model(&model)?;
-            let text = read_file(&data, "--data", api::MAX_DATA_BYTES)?;
+            let text = read_file(&data, "data", api::MAX_DATA_BYTES)?;
             let quantity: crate::fit::Quantity = serde_json::from_value(serde_json::Value::String(
                 quantity.clone(),
             ))
             .map_err(|_| {
-                Error::param(
-                    "--quantity",
+                Error::input(
+                    "quantity",
                     format!("'{quantity}' is not receptance, mobility or accelerance"),
                 )
             })?;
@@ -802,8 +802,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                         }
                         _ => None,
                     };
-                    parsed
-                        .ok_or_else(|| Error::param("--fit", format!("'{item}' is not NAME:LO:HI")))
+                    parsed.ok_or_else(|| Error::input("fit", format!("'{item}' is not NAME:LO:HI")))
                 })
                 .collect::<Result<Vec<_>, _>>()?;
             let (_, r) = api::FitRequest {
@@ -838,9 +837,9 @@ fn run(cli: Cli) -> Result<String, Error> {
             per_band,
         } => {
             let p = load_model(&model)?;
-            let (lo, hi) = parse_pair(&bands, "--bands", "FMIN:FMAX")?;
+            let (lo, hi) = parse_pair(&bands, "bands", "FMIN:FMAX")?;
             let spans = spans
-                .map(|s| grid::parse_positions(&s, "--spans"))
+                .map(|s| grid::parse_positions(&s, "spans"))
                 .transpose()?;
             let r = api::DecayRequest {
                 model: Some(p.to_json()),
@@ -892,7 +891,7 @@ pub fn main() -> ExitCode {
             }
         }
         Err(e) => {
-            eprintln!("trackvib: error: {e}");
+            eprintln!("trackvib: error: {}", crate::request::describe(&e));
             ExitCode::from(2)
         }
     }

@@ -17,7 +17,7 @@ pub const MAX_BAY_SOLVES: usize = 64_000_000;
 /// `what` says what was counted.
 pub fn check_work(work: usize, limit: usize, flag: &str, what: &str) -> Result<(), Error> {
     if work > limit {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("{what} = {work:.1e} is too much work for one request (at most {limit:.0e}); ask for less"),
         ));
@@ -27,34 +27,34 @@ pub fn check_work(work: usize, limit: usize, flag: &str, what: &str) -> Result<(
 
 /// Frequencies fmin, fmin + df, …, up to fmax inclusive (within round-off).
 pub fn frequencies(fmin: f64, fmax: f64, df: f64) -> Result<Vec<f64>, Error> {
-    let flag = "--freqs";
+    let flag = "freqs";
     if !fmin.is_finite() || fmin < 0.0 {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("FMIN = {fmin} must be a finite number ≥ 0 Hz (0 is the static case)"),
         ));
     }
     if !fmax.is_finite() || fmax < fmin {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("FMAX = {fmax} must be finite and ≥ FMIN = {fmin} Hz"),
         ));
     }
     if fmax > F_MAX {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("FMAX = {fmax} Hz exceeds the limit of {F_MAX} Hz"),
         ));
     }
     if !df.is_finite() || df <= 0.0 {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("DF = {df} must be a finite number > 0 Hz"),
         ));
     }
     let steps = ((fmax - fmin) / df + 1e-9).floor();
     if steps + 1.0 > MAX_POINTS as f64 {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("gives {} points, more than {MAX_POINTS}", steps + 1.0),
         ));
@@ -72,15 +72,15 @@ pub fn parse_frequencies(text: &str) -> Result<Vec<f64>, Error> {
 pub fn parse_range(text: &str) -> Result<(f64, f64, f64), Error> {
     let parts: Vec<&str> = text.split(':').collect();
     if parts.len() != 3 {
-        return Err(Error::param(
-            "--freqs",
+        return Err(Error::input(
+            "freqs",
             format!("'{text}' is not of the form FMIN:FMAX:DF"),
         ));
     }
     let num = |s: &str, what: &str| {
         s.trim()
             .parse::<f64>()
-            .map_err(|_| Error::param("--freqs", format!("{what} '{s}' is not a number")))
+            .map_err(|_| Error::input("freqs", format!("{what} '{s}' is not a number")))
     };
     let r = (
         num(parts[0], "FMIN")?,
@@ -94,10 +94,10 @@ pub fn parse_range(text: &str) -> Result<(f64, f64, f64), Error> {
 /// Checks a list of positions along the rail, m.
 pub fn positions(xs: &[f64], flag: &str) -> Result<(), Error> {
     if xs.is_empty() {
-        return Err(Error::param(flag, "needs at least one position"));
+        return Err(Error::input(flag, "needs at least one position"));
     }
     if let Some(x) = xs.iter().find(|x| !x.is_finite()) {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("position {x} is not a finite number"),
         ));
@@ -112,7 +112,7 @@ pub fn parse_positions(text: &str, flag: &str) -> Result<Vec<f64>, Error> {
         .map(|s| {
             s.trim()
                 .parse::<f64>()
-                .map_err(|_| Error::param(flag, format!("position '{s}' is not a number")))
+                .map_err(|_| Error::input(flag, format!("position '{s}' is not a number")))
         })
         .collect::<Result<Vec<_>, _>>()?;
     positions(&xs, flag)?;
@@ -135,13 +135,13 @@ pub const MAX_DATA_BYTES: usize = 16 << 20;
 pub fn check_positions(at: &[f64], flag: &str) -> Result<(), Error> {
     positions(at, flag)?;
     if at.len() > MAX_POSITIONS {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("has {} positions, more than {MAX_POSITIONS}", at.len()),
         ));
     }
     if let Some(x) = at.iter().find(|x| x.abs() > MAX_ABS_POSITION) {
-        return Err(Error::param(
+        return Err(Error::input(
             flag,
             format!("position {x} m is beyond ±{MAX_ABS_POSITION} m"),
         ));
@@ -162,10 +162,10 @@ mod tests {
             "10:1:1", "-1:5:1", "1:5:0", "1:5", "a:5:1", "1:5:-1", "1:nan:1", "0:1e6:1",
         ] {
             let e = parse_frequencies(bad).unwrap_err();
-            assert_eq!(e.param, "--freqs", "{bad}");
+            assert_eq!(e.param, "freqs", "{bad}");
         }
-        assert!(parse_positions("0.3, 0", "--at").is_ok());
-        assert!(parse_positions("0.3,x", "--at").is_err());
-        assert!(parse_positions("inf", "--at").is_err());
+        assert!(parse_positions("0.3, 0", "at").is_ok());
+        assert!(parse_positions("0.3,x", "at").is_err());
+        assert!(parse_positions("inf", "at").is_err());
     }
 }

@@ -18,7 +18,7 @@
 //!
 //! Every module is also reachable at the top (`trackvib::moving`, …), as before the layers.
 //!
-//! Conventions (design.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
+//! Conventions (docs/model.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
 //! SI units throughout.
 
 pub mod analysis;

@@ -1,4 +1,4 @@
-//! The track model's parameter set (paper §2–3, design.md): paper symbols, SI units.
+//! The track model's parameter set (paper §2–3, docs/model.md): paper symbols, SI units.
 //!
 //! One table (`PARAMS`) describes every parameter once — name, unit, group, what it is,
 //! the allowed range — and drives validation, `--set NAME=VALUE`, JSON in/out and the web
@@ -96,7 +96,7 @@ pub struct ParamInfo {
 macro_rules! params {
     ($( $field:ident : $unit:literal, $dunit:literal, $power:literal, $symbol:literal,
        $group:literal, $range:expr, $desc:literal; )*) => {
-        /// All model parameters, SI units, named as in the paper (design.md table).
+        /// All model parameters, SI units, named as in the paper (docs/model.md table).
         #[derive(Clone, Debug, PartialEq)]
         #[allow(non_snake_case)]
         pub struct Params { $( pub $field: f64, )* }
@@ -186,7 +186,7 @@ impl Default for Params {
 }
 
 impl Params {
-    /// The paper's §3 values with design.md's open points: kl = ku, cl = cu, kbeta = cbeta = 0.
+    /// The paper's §3 values with the open points of docs/model.md: kl = ku, cl = cu, kbeta = cbeta = 0.
     pub fn mazilu2010() -> Self {
         Params {
             m: 60.0,
@@ -305,8 +305,8 @@ impl Params {
     /// Applies `NAME=VALUE` (VALUE a number, or `rigid` where allowed).
     pub fn set_str(&mut self, assignment: &str) -> Result<(), Error> {
         let (name, value) = assignment.split_once('=').ok_or_else(|| {
-            Error::param(
-                "--set",
+            Error::input(
+                "set",
                 format!("'{assignment}' is not of the form NAME=VALUE"),
             )
         })?;
@@ -374,7 +374,7 @@ pub fn info(name: &str) -> Result<&'static ParamInfo, Error> {
     PARAMS.iter().find(|p| p.name == name).ok_or_else(|| {
         Error::param(
             name,
-            "is not a model parameter (see `trackvib params` or the README table)",
+            "is not a model parameter (see `trackvib params` or the parameter table in docs/model.md)",
         )
     })
 }

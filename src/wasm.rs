@@ -21,9 +21,9 @@ use wasm_bindgen::JsCast;
 /// parameter, flag or field it is about (`detail` is the message without it), so the page
 /// marks the field from `param` instead of re-reading the first word of the text.
 fn js_err(e: Error) -> JsValue {
-    let err = js_sys::Error::new(&e.to_string());
+    let err = js_sys::Error::new(&crate::request::describe(&e));
     // Setting a property on a fresh Error object cannot fail.
-    let _ = Reflect::set(&err, &"param".into(), &e.param.as_str().into());
+    let _ = Reflect::set(&err, &"param".into(), &crate::request::named(&e).into());
     let _ = Reflect::set(&err, &"detail".into(), &e.message.as_str().into());
     err.into()
 }
@@ -371,7 +371,7 @@ pub fn model_list() -> Result<JsValue, JsValue> {
 pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, JsValue> {
     let q: crate::fit::Quantity =
         serde_json::from_value(serde_json::Value::String(quantity.into())).map_err(|_| {
-            js_err(Error::param(
+            js_err(Error::input(
                 "quantity",
                 format!("'{quantity}' is not receptance, mobility or accelerance"),
             ))

@@ -1,7 +1,7 @@
-//! The paper's §3 observations for its own track (design.md list), found in the exact
+//! The paper's §3 observations for its own track (docs/model.md, docs/validation.md), found in the exact
 //! receptance of the default model and printed next to the paper's numbers. These are sanity
 //! checks, not tuning targets: the paper truncates its track at 50 bays and reads its numbers
-//! off plots, so a few hertz of difference are expected (see the README table).
+//! off plots, so a few hertz of difference are expected (see the table in docs/validation.md).
 
 use trackvib::receptance::{table, Method};
 use trackvib::Params;
@@ -176,7 +176,7 @@ fn softer_pad_changes_the_receptance_as_the_paper_says() {
     assert!(r_sl(anti) > 1.0);
 }
 
-/// design.md's open points (kl = ku, cl = cu, kbeta = cbeta = 0): the vertical receptance
+/// The open points of docs/model.md (kl = ku, cl = cu, kbeta = cbeta = 0): the vertical receptance
 /// hardly depends on them, which users are shown rather than told. Prints the largest change
 /// of |H| over 1–1600 Hz (mid-span and above a sleeper) for each alternative.
 #[test]

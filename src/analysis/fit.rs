@@ -249,7 +249,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
 pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitted, Error> {
     base.validate()?;
     if free.is_empty() || free.len() > 8 {
-        return Err(Error::param("--fit", "choose 1 to 8 parameters to fit"));
+        return Err(Error::input("fit", "choose 1 to 8 parameters to fit"));
     }
     if data.f.len() <= free.len() {
         return Err(Error::param(
@@ -262,10 +262,7 @@ pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitt
         let info = params::info(&fr.name)?;
         // The same parameter twice makes the Jacobian singular (NaN standard errors).
         if free[..i].iter().any(|other| other.name == fr.name) {
-            return Err(Error::param(
-                "--fit",
-                format!("{} is listed twice", fr.name),
-            ));
+            return Err(Error::input("fit", format!("{} is listed twice", fr.name)));
         }
         if !(fr.lo.is_finite() && fr.hi.is_finite() && fr.lo < fr.hi) {
             return Err(Error::param(
@@ -373,7 +370,7 @@ mod tests {
             &[kr(1e7, 1e9), kr(2e7, 5e8)],
         )
         .unwrap_err();
-        assert_eq!(e.param, "--fit");
+        assert_eq!(e.param, "fit");
         assert!(e.message.contains("kr is listed twice"), "{e}");
     }
 }

@@ -56,8 +56,8 @@ pub fn variant(p: &Params, name: &str) -> Result<(Params, bool), Error> {
             false
         }
         _ => {
-            return Err(Error::param(
-                "--models",
+            return Err(Error::input(
+                "models",
                 format!(
                     "'{name}' is unknown; known: {}",
                     MODELS.iter().map(|m| m.0).collect::<Vec<_>>().join(", ")

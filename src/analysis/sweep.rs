@@ -15,19 +15,16 @@ pub const MAX_VALUES: usize = 2000;
 pub fn values(name: &str, from: f64, to: f64, n: usize, log: bool) -> Result<Vec<f64>, Error> {
     params::info(name)?;
     if !(from.is_finite() && to.is_finite()) {
-        return Err(Error::param(
-            "--range",
-            format!("{from}:{to} must be finite"),
-        ));
+        return Err(Error::input("range", format!("{from}:{to} must be finite")));
     }
     if !(2..=MAX_VALUES).contains(&n) {
-        return Err(Error::param(
-            "--n",
+        return Err(Error::input(
+            "n",
             format!("= {n} must be in 2..={MAX_VALUES}"),
         ));
     }
     if log && !(from > 0.0 && to > 0.0) {
-        return Err(Error::param("--range", "a log sweep needs both ends > 0"));
+        return Err(Error::input("range", "a log sweep needs both ends > 0"));
     }
     let v: Vec<f64> = (0..n)
         .map(|i| {

@@ -48,7 +48,7 @@ pub struct ReceptanceResult {
 }
 
 impl ReceptanceResult {
-    /// CSV per design.md: `f_hz`, then re and im per position in m/N (shortest exact digits).
+    /// CSV per docs/usage.md: `f_hz`, then re and im per position in m/N (shortest exact digits).
     /// The CLI prints it and the page exports it.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("f_hz");
@@ -67,7 +67,7 @@ impl ReceptanceResult {
     }
 }
 
-/// A loading-point history as CSV `t_s,x_m,w_m` (design.md).
+/// A loading-point history as CSV `t_s,x_m,w_m` (docs/model.md).
 pub fn history_csv(h: &crate::moving::History) -> String {
     let mut out = String::from("t_s,x_m,w_m\n");
     for i in 0..h.t.len() {
@@ -97,15 +97,15 @@ pub fn model(v: Option<&Value>) -> Result<Params, Error> {
 pub fn method(name: Option<&str>, bays: Option<usize>) -> Result<Method, Error> {
     match (name.unwrap_or("periodic"), bays) {
         ("periodic", None) => Ok(Method::Periodic),
-        ("periodic", Some(_)) => Err(Error::param("--bays", "only applies to --method finite")),
+        ("periodic", Some(_)) => Err(Error::input("bays", "only applies to --method finite")),
         ("finite", Some(b)) if (1..=MAX_BAYS).contains(&b) => Ok(Method::Finite { bays: b }),
-        ("finite", Some(b)) => Err(Error::param(
-            "--bays",
+        ("finite", Some(b)) => Err(Error::input(
+            "bays",
             format!("= {b} must be in 1..={MAX_BAYS}"),
         )),
-        ("finite", None) => Err(Error::param("--bays", "is required with --method finite")),
-        (other, _) => Err(Error::param(
-            "--method",
+        ("finite", None) => Err(Error::input("bays", "is required with --method finite")),
+        (other, _) => Err(Error::input(
+            "method",
             format!("'{other}' is unknown; use periodic or finite"),
         )),
     }
@@ -120,13 +120,13 @@ impl ReceptanceRequest {
             grid::check_work(
                 f.len() * bays,
                 grid::MAX_BAY_SOLVES,
-                "--bays",
+                "bays",
                 &format!("{} frequencies × {bays} bays", f.len()),
             )?;
         }
-        check_positions(&self.at, "--at")?;
+        check_positions(&self.at, "at")?;
         if let Some(xi) = self.source {
-            check_positions(&[xi], "--source")?;
+            check_positions(&[xi], "source")?;
         }
         let table = receptance::table(&p, &f, &self.at, m, self.source, &self.defects)?;
         let n = self.at.len();
@@ -172,7 +172,7 @@ impl MovingRequest {
     pub fn run(&self) -> Result<MovingResult, Error> {
         let p = model(self.model.as_ref())?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
-        check_positions(&self.at, "--at")?;
+        check_positions(&self.at, "at")?;
         let r = crate::moving::moving_receptance(&p, self.speed, &f, &self.at)?;
         let re =
             r.h.iter()
@@ -387,7 +387,7 @@ impl SupportReceptanceRequest {
         let p = model(self.model.as_ref())?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
         let source = self.source.unwrap_or(0.0);
-        check_positions(&[source], "--source")?;
+        check_positions(&[source], "source")?;
         let table = crate::support_forces::receptance(&p, &f, source)?;
         let rows = (0..crate::support_forces::ROWS.len())
             .map(|c| table.iter().map(|r| r[c]).collect())
@@ -514,15 +514,15 @@ impl DecayRequest {
         let p = model(self.model.as_ref())?;
         let (lo, hi) = (self.fmin.unwrap_or(100.0), self.fmax.unwrap_or(5000.0));
         if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi >= lo && hi <= 20_000.0) {
-            return Err(Error::param(
-                "--bands",
+            return Err(Error::input(
+                "bands",
                 format!("{lo}:{hi} must be 0 < FMIN ≤ FMAX ≤ 20000 Hz"),
             ));
         }
         let bands = crate::dispersion::third_octave_bands(lo, hi);
         if bands.is_empty() {
-            return Err(Error::param(
-                "--bands",
+            return Err(Error::input(
+                "bands",
                 "contains no one-third-octave band centre",
             ));
         }
@@ -531,8 +531,8 @@ impl DecayRequest {
             .clone()
             .unwrap_or_else(|| crate::dispersion::EN15461_SPANS.to_vec());
         if spans.len() > 500 || spans.iter().any(|s| !s.is_finite() || *s > 1000.0) {
-            return Err(Error::param(
-                "--spans",
+            return Err(Error::input(
+                "spans",
                 "at most 500 finite distances ≤ 1000 spans",
             ));
         }
@@ -592,8 +592,8 @@ impl SweepRequest {
             (Some(v), None, None, None) => {
                 crate::params::info(&self.param)?;
                 if v.is_empty() || v.len() > crate::sweep::MAX_VALUES {
-                    return Err(Error::param(
-                        "--n",
+                    return Err(Error::input(
+                        "n",
                         format!("needs 1..={} values", crate::sweep::MAX_VALUES),
                     ));
                 }
@@ -606,8 +606,8 @@ impl SweepRequest {
             (None, Some(a), Some(b), Some(n)) => {
                 crate::sweep::values(&self.param, a, b, n, self.log)
             }
-            _ => Err(Error::param(
-                "--range",
+            _ => Err(Error::input(
+                "range",
                 "give either values, or from, to and n",
             )),
         }
@@ -617,11 +617,11 @@ impl SweepRequest {
         let p = model(self.model.as_ref())?;
         let values = self.values()?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
-        check_positions(&[self.x], "--at")?;
+        check_positions(&[self.x], "at")?;
         grid::check_work(
             values.len() * f.len(),
             grid::MAX_SOLVES,
-            "--n",
+            "n",
             &format!("{} values × {} frequencies", values.len(), f.len()),
         )?;
         let rows = crate::sweep::sweep(&p, &self.param, &values, &f, self.x, threads)?;
@@ -676,7 +676,7 @@ impl ModelsRequest {
     pub fn run(&self) -> Result<ModelsResult, Error> {
         let p = model(self.model.as_ref())?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
-        check_positions(&[self.x], "--at")?;
+        check_positions(&[self.x], "at")?;
         let names: Vec<String> = match &self.models {
             Some(m) if !m.is_empty() => m.clone(),
             _ => crate::models::MODELS
@@ -687,7 +687,7 @@ impl ModelsRequest {
         grid::check_work(
             f.len() * names.len(),
             grid::MAX_SOLVES,
-            "--freqs",
+            "freqs",
             &format!("{} frequencies × {} models", f.len(), names.len()),
         )?;
         let rows = names
@@ -763,7 +763,7 @@ pub struct FitRequest {
 impl FitRequest {
     pub fn run(&self) -> Result<(crate::fit::Measured, crate::fit::Fitted), Error> {
         let p = model(self.model.as_ref())?;
-        check_positions(&[self.x], "--at")?;
+        check_positions(&[self.x], "at")?;
         let data = self.data.measured()?;
         let r = crate::fit::fit(&p, &data, self.x, &self.free)?;
         Ok((data, r))

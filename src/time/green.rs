@@ -112,8 +112,8 @@ impl Spectrum {
     pub fn new(p: &Params, window: Window) -> Result<Self, Error> {
         let n = window.lines();
         if n > MAX_LINES {
-            return Err(Error::param(
-                "--freqs",
+            return Err(Error::input(
+                "freqs",
                 format!("needs {n} spectral lines for the Green's functions, more than {MAX_LINES}; lower the frequency or the duration"),
             ));
         }
@@ -134,8 +134,8 @@ impl Spectrum {
 
 pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
     if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(Error::param(
-            "--duration",
+        return Err(Error::input(
+            "duration",
             format!("T = {duration} s must be in (0, {MAX_DURATION}] s"),
         ));
     }
@@ -144,8 +144,8 @@ pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
 
 pub(crate) fn check_band(f_band: f64) -> Result<(), Error> {
     if !(f_band.is_finite() && f_band > 0.0 && f_band <= 10_000.0) {
-        return Err(Error::param(
-            "--band",
+        return Err(Error::input(
+            "band",
             format!("{f_band} Hz must be in (0, 10000] Hz"),
         ));
     }
@@ -379,7 +379,7 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
     p.validate()?;
     check_duration(duration)?;
     check_band(f_band)?;
-    crate::grid::check_positions(&[x, xi], "--at")?;
+    crate::grid::check_positions(&[x, xi], "at")?;
     let window = Window::for_load(f_band, 0.0, p.d, duration);
     let narrow = window.narrowed(0.8);
     let spectrum = Spectrum::new(p, window)?;
@@ -441,7 +441,7 @@ pub fn green_at(
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     p.validate()?;
-    crate::grid::check_positions(&[x, xi], "--at")?;
+    crate::grid::check_positions(&[x, xi], "at")?;
     let spectrum = Spectrum::new(p, window)?;
     let mut out = vec![0.0; times.len()];
     for line in &spectrum.lines {

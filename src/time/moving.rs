@@ -5,7 +5,7 @@
 //! step makes the load cross a bay in a whole number of steps, so the Green's matrix of the
 //! track g(Vt_n, Vt_j, t_n − t_j) repeats every bay.
 //!
-//! Moving receptance (design.md): H_V(x, f) = ∫₀^∞ g(x, x − Vt, t) e^{−iωt} dt, computed as
+//! Moving receptance (docs/model.md): H_V(x, f) = ∫₀^∞ g(x, x − Vt, t) e^{−iωt} dt, computed as
 //! H(x, x, f) + ∫₀^T [g(x, x − Vt, t) − g(x, x, t)] e^{−iωt} dt: the stationary part is exact and
 //! the difference vanishes at t = 0 and as V → 0, so the window barely touches it.
 
@@ -26,8 +26,8 @@ pub const V_MAX: f64 = 200.0;
 
 pub(crate) fn check_speed(v: f64) -> Result<(), Error> {
     if !(v.is_finite() && (0.0..=V_MAX).contains(&v)) {
-        return Err(Error::param(
-            "--speed",
+        return Err(Error::input(
+            "speed",
             format!("V = {v} m/s must be in [0, {V_MAX}] m/s (the subgrade model assumes loads much slower than its waves)"),
         ));
     }
@@ -50,7 +50,7 @@ pub struct MovingReceptance {
     pub duration: f64,
 }
 
-/// H_V(x, f) for a load moving at `v` ≥ 0 m/s (design.md definition); H_0 = H(x, x, f).
+/// H_V(x, f) for a load moving at `v` ≥ 0 m/s (docs/model.md definition); H_0 = H(x, x, f).
 pub fn moving_receptance(
     p: &Params,
     v: f64,
@@ -390,8 +390,8 @@ impl Force {
                     return Err(Error::param("force", format!("amplitudes must be finite and within ±{MAX_FORCE:e} N, the phase finite")));
                 }
                 if !(f.is_finite() && *f >= 0.0 && *f <= 10_000.0) {
-                    return Err(Error::param(
-                        "--freq",
+                    return Err(Error::input(
+                        "freq",
                         format!("F = {f} Hz must be in [0, 10000] Hz"),
                     ));
                 }
@@ -473,8 +473,8 @@ pub fn history(
     force.check()?;
     check_duration(duration)?;
     if !x0.is_finite() || x0.abs() > crate::grid::MAX_ABS_POSITION {
-        return Err(Error::param(
-            "--x0",
+        return Err(Error::input(
+            "x0",
             format!(
                 "x0 = {x0} m must be finite and within ±{} m",
                 crate::grid::MAX_ABS_POSITION
@@ -483,13 +483,13 @@ pub fn history(
     }
     if let Some(h) = dt {
         if !(h.is_finite() && h > 0.0) {
-            return Err(Error::param("--dt", format!("DT = {h} s must be > 0")));
+            return Err(Error::input("dt", format!("DT = {h} s must be > 0")));
         }
     }
     let window = Window::for_load(force.band(), v, p.d, duration);
     // A history has no frequency grid: its lines grow with the duration (and the force's
     // frequency), so that is the flag to name.
-    let spectrum = Spectrum::new(p, window).map_err(|e| Error::param("--duration", e.message))?;
+    let spectrum = Spectrum::new(p, window).map_err(|e| Error::input("duration", e.message))?;
     let narrow = window.narrowed(0.8);
     // Fine enough for the window's band and for 10 samples per period of the force.
     let dt_max = (1.0 / (2.0 * window.f_stop))
@@ -497,8 +497,8 @@ pub fn history(
         .min(dt.unwrap_or(f64::INFINITY));
     let est = (duration / dt_max).ceil() as usize;
     if est > 2_000_000 {
-        return Err(Error::param(
-            "--dt",
+        return Err(Error::input(
+            "dt",
             format!("{est} time steps are too many (at most 2e6)"),
         ));
     }
@@ -508,7 +508,7 @@ pub fn history(
     crate::grid::check_work(
         spectrum.lines.len() * steps,
         MAX_LINE_STEPS,
-        "--duration",
+        "duration",
         &format!(
             "{} spectral lines × {steps} time steps",
             spectrum.lines.len()
@@ -750,11 +750,11 @@ pub fn greens_matrix(
     p.validate()?;
     check_speed(v)?;
     if v == 0.0 {
-        return Err(Error::param("--speed", "the Green's matrix needs a moving load (V > 0); for a standing load use the Green's function"));
+        return Err(Error::input("speed", "the Green's matrix needs a moving load (V > 0); for a standing load use the Green's function"));
     }
     check_duration(duration)?;
     check_band(f_band)?;
-    crate::grid::check_positions(&[x0], "--x0")?;
+    crate::grid::check_positions(&[x0], "x0")?;
     let window = Window::for_load(f_band, v, p.d, duration);
     let spectrum = Spectrum::new(p, window)?;
     let dt_max = 1.0 / (2.0 * window.f_stop);
@@ -763,7 +763,7 @@ pub fn greens_matrix(
     let steps = (duration / part.dt).floor() as usize + 1;
     let receivers = part.per_bay.unwrap_or(steps).min(steps);
     if receivers * steps > MAX_MATRIX {
-        return Err(Error::param("--duration", format!("the matrix would have {} entries, more than {MAX_MATRIX}; shorten the duration or raise the speed", receivers * steps)));
+        return Err(Error::input("duration", format!("the matrix would have {} entries, more than {MAX_MATRIX}; shorten the duration or raise the speed", receivers * steps)));
     }
     let mut g = Vec::with_capacity(receivers);
     let mut x = Vec::with_capacity(receivers);
@@ -836,12 +836,12 @@ pub fn moving_kernel(
     check_speed(v)?;
     check_band(f_band)?;
     if !(memory.is_finite() && (0.01..=2.0).contains(&memory)) {
-        return Err(Error::param(
-            "--memory",
+        return Err(Error::input(
+            "memory",
             format!("{memory} s must be in [0.01, 2] s (the time over which the track's Green's function decays)"),
         ));
     }
-    crate::grid::check_positions(&[x0], "--x0")?;
+    crate::grid::check_positions(&[x0], "x0")?;
     let base = Window::for_load(f_band, v, p.d, memory);
     // Period of the sampled g: 1.5 × the memory (aliasing from g(t + period), decayed).
     let window = Window {
@@ -857,8 +857,8 @@ pub fn moving_kernel(
     let lines = (window.f_stop / window.df).ceil();
     let work = receivers as f64 * (lags + 1) as f64 * lines;
     if work > MAX_KERNEL_WORK {
-        return Err(Error::param(
-            "--speed",
+        return Err(Error::input(
+            "speed",
             format!(
                 "at V = {v} m/s the wheel crosses a bay in {receivers} steps of {:.3e} s: the kernel needs {work:.2e} operations (at most {MAX_KERNEL_WORK:.0e}); raise the speed, lower --band or --memory",
                 part.dt

@@ -4,7 +4,7 @@
 //! moving load (time domain, the paper's support Green's functions, eq. 2.6 second line).
 //!
 //! Forces are positive along the load: F_pad = (kr(1 + iη) + iω cr)(w − z) (pad vertical
-//! strain w − z, design.md), F_subgrade = (kb(1 + iη) + iω cb)(z − u) + Mb ω² u (the ballast
+//! strain w − z, docs/model.md), F_subgrade = (kb(1 + iη) + iω cb)(z − u) + Mb ω² u (the ballast
 //! block's balance, valid for rigid ground too).
 
 use crate::error::Error;
@@ -106,8 +106,8 @@ pub fn moving_history(
     force.check()?;
     check_duration(duration)?;
     if !x0.is_finite() || x0.abs() > crate::grid::MAX_ABS_POSITION {
-        return Err(Error::param(
-            "--x0",
+        return Err(Error::input(
+            "x0",
             format!("x0 = {x0} m must be finite and within ±1e5 m"),
         ));
     }
@@ -129,7 +129,7 @@ pub fn moving_history(
     // about 10 s of work (measured: 0.001 m/s for 10 s, 3.7e7 of each, took 49 s).
     let lines = spectrum.lines.len();
     let work = |count: usize, limit: usize, what: String| {
-        crate::grid::check_work(count * lines, limit, "--duration", &what)
+        crate::grid::check_work(count * lines, limit, "duration", &what)
     };
     work(
         steps,
@@ -143,8 +143,8 @@ pub fn moving_history(
         format!("{distinct} positions in a bay × {lines} spectral lines"),
     )?;
     if steps > 200_000 {
-        return Err(Error::param(
-            "--duration",
+        return Err(Error::input(
+            "duration",
             format!("{steps} time steps are too many (at most 200000)"),
         ));
     }

@@ -51,10 +51,10 @@ impl Defect {
             let info = PARAMS
                 .iter()
                 .find(|i| i.name == name)
-                .ok_or_else(|| Error::param("--defect", format!("unknown parameter '{name}'")))?;
+                .ok_or_else(|| Error::input("defect", format!("unknown parameter '{name}'")))?;
             if matches!(info.group, "rail") || name == "eta_rail" {
-                return Err(Error::param(
-                    "--defect",
+                return Err(Error::input(
+                    "defect",
                     format!("'{name}' belongs to the rail; a defect changes one support (pad, sleeper, ballast, subgrade)"),
                 ));
             }
@@ -62,15 +62,14 @@ impl Defect {
         };
         for (name, v) in &self.set {
             group_ok(name)?;
-            q.set(name, *v).map_err(|e| {
-                Error::param("--defect", format!("sleeper {}: {}", self.sleeper, e))
-            })?;
+            q.set(name, *v)
+                .map_err(|e| Error::input("defect", format!("sleeper {}: {}", self.sleeper, e)))?;
         }
         for (name, f) in &self.scale {
             group_ok(name)?;
             if !(f.is_finite() && *f >= 0.0) {
-                return Err(Error::param(
-                    "--defect",
+                return Err(Error::input(
+                    "defect",
                     format!(
                         "sleeper {}: factor {f} for {name} must be ≥ 0",
                         self.sleeper
@@ -78,9 +77,8 @@ impl Defect {
                 ));
             }
             let v = q.get(name).unwrap_or(f64::NAN) * f;
-            q.set(name, v).map_err(|e| {
-                Error::param("--defect", format!("sleeper {}: {}", self.sleeper, e))
-            })?;
+            q.set(name, v)
+                .map_err(|e| Error::input("defect", format!("sleeper {}: {}", self.sleeper, e)))?;
         }
         Ok(q)
     }
@@ -88,8 +86,8 @@ impl Defect {
     /// `N:NAME=VALUE,NAME*FACTOR,…` (the CLI's --defect).
     pub fn from_spec(spec: &str) -> Result<Self, Error> {
         let bad = || {
-            Error::param(
-                "--defect",
+            Error::input(
+                "defect",
                 format!("'{spec}' is not SLEEPER:NAME=VALUE,NAME*FACTOR,… (e.g. 0:kb*0.01)"),
             )
         };
@@ -120,21 +118,21 @@ impl Defect {
 /// Checks a defect list: at most [`MAX_DEFECTS`], distinct sleepers, valid parameters.
 pub fn check(p: &Params, defects: &[Defect]) -> Result<Vec<Params>, Error> {
     if defects.len() > MAX_DEFECTS {
-        return Err(Error::param(
-            "--defect",
+        return Err(Error::input(
+            "defect",
             format!("at most {MAX_DEFECTS} defective supports"),
         ));
     }
     for (i, a) in defects.iter().enumerate() {
         if a.sleeper.unsigned_abs() > 100_000 {
-            return Err(Error::param(
-                "--defect",
+            return Err(Error::input(
+                "defect",
                 format!("sleeper {} is too far out", a.sleeper),
             ));
         }
         if defects[..i].iter().any(|b| b.sleeper == a.sleeper) {
-            return Err(Error::param(
-                "--defect",
+            return Err(Error::input(
+                "defect",
                 format!("sleeper {} is given twice", a.sleeper),
             ));
         }
@@ -189,8 +187,8 @@ impl<'a> DefectFrequency<'a> {
             .solve(&(-dk))
             .filter(|m| m.iter().all(|v| v.is_finite()))
             .ok_or_else(|| {
-                Error::param(
-                    "--defect",
+                Error::input(
+                    "defect",
                     format!(
                         "the defective supports make the track singular at f = {} Hz (no support left?)",
                         q.f
@@ -313,8 +311,8 @@ impl DefectPath {
         let nbays = (bay_max - bay_min + 1) as usize;
         let cells = (spectrum.lines.len() + 1) * defects.len() * nbays * 4;
         if cells > MAX_TABLE {
-            return Err(Error::param(
-                "--defect",
+            return Err(Error::input(
+                "defect",
                 format!("{} defects over {nbays} bays need {cells} table entries (at most {MAX_TABLE}); shorten the run or use fewer defects", defects.len()),
             ));
         }

@@ -138,13 +138,13 @@ pub fn decay_rates(
 ) -> Result<Vec<BandDecay>, Error> {
     p.validate()?;
     if spans.len() < 2 || spans[0] != 0.0 || spans.windows(2).any(|w| w[1] <= w[0]) {
-        return Err(Error::param(
-            "--spans",
+        return Err(Error::input(
+            "spans",
             "must start at 0 and increase (distances from the excitation, in sleeper spans)",
         ));
     }
     if !(1..=200).contains(&per_band) {
-        return Err(Error::param("--per-band", "must be in 1..=200"));
+        return Err(Error::input("per-band", "must be in 1..=200"));
     }
     let x0 = 0.5 * p.d;
     let x: Vec<f64> = spans.iter().map(|s| s * p.d).collect();

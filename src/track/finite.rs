@@ -24,7 +24,7 @@ fn carry(t: &M4, z: &M2) -> Option<M2> {
 /// Driving-point receptance H(x, x) of the N-bay track at frequency f, m/N.
 pub fn driving_point(p: &Params, f: f64, x: f64, bays: usize) -> Result<C64, Error> {
     if bays == 0 {
-        return Err(Error::param("--bays", "must be at least 1"));
+        return Err(Error::input("bays", "must be at least 1"));
     }
     let omega = C64::new(2.0 * PI * f, 0.0);
     let sgn = if f > 0.0 { 1.0 } else { 0.0 };

@@ -1,7 +1,7 @@
 //! Loss factors: the complex stiffness k·φ(ω) of a spring with loss factor η.
 //!
 //! Two forms (parameter `f_eta`):
-//! - `f_eta = 0`, hysteretic (the frequency-domain default, design.md): φ = 1 + iη sgn f. Its
+//! - `f_eta = 0`, hysteretic (the frequency-domain default, docs/model.md): φ = 1 + iη sgn f. Its
 //!   loss is η at every frequency, but it has no causal impulse response: the force would
 //!   start before the motion. The time-domain routes cannot use it.
 //! - `f_eta > 0`, causal constant loss over a band (a continuous spectrum of Maxwell elements,

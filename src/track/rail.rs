@@ -33,7 +33,7 @@ pub struct Rail {
 
 impl Rail {
     /// `omega` may be complex (used only to pick outgoing waves of an undamped track);
-    /// `sgn` = sign of the frequency, for the hysteretic loss factor (design.md).
+    /// `sgn` = sign of the frequency, for the hysteretic loss factor (docs/model.md).
     pub fn new(p: &Params, omega: C64, sgn: f64) -> Self {
         Self::on_foundation(p, omega, sgn, [C64::new(0.0, 0.0); 2])
     }

@@ -29,27 +29,27 @@ pub fn table(
     p.validate()?;
     let supports = crate::defects::check(p, defects)?;
     if !defects.is_empty() && method != Method::Periodic {
-        return Err(Error::param(
-            "--defect",
+        return Err(Error::input(
+            "defect",
             "defective supports need --method periodic",
         ));
     }
-    grid::positions(at, "--at")?;
+    grid::positions(at, "at")?;
     if let Some(f) = freqs
         .iter()
         .find(|f| !f.is_finite() || **f < 0.0 || **f > grid::F_MAX)
     {
-        return Err(Error::param(
-            "--freqs",
+        return Err(Error::input(
+            "freqs",
             format!("frequency {f} Hz is outside [0, {}] Hz", grid::F_MAX),
         ));
     }
     if let Method::Finite { bays: 0 } = method {
-        return Err(Error::param("--bays", "must be at least 1"));
+        return Err(Error::input("bays", "must be at least 1"));
     }
     if let (Method::Finite { .. }, Some(_)) = (method, source) {
-        return Err(Error::param(
-            "--source",
+        return Err(Error::input(
+            "source",
             "transfer receptances need --method periodic",
         ));
     }

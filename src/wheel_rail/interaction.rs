@@ -75,15 +75,15 @@ impl Setup {
         self.wheel.validate()?;
         self.roughness.validate()?;
         if !(self.duration.is_finite() && self.duration > 0.0 && self.duration <= MAX_ROLLING) {
-            return Err(Error::param(
-                "--duration",
+            return Err(Error::input(
+                "duration",
                 format!("T = {} s must be in (0, {MAX_ROLLING}] s", self.duration),
             ));
         }
         // A narrower band was silently raised to this one; say so instead.
         if !(self.band.is_finite() && self.band >= MIN_BAND) {
-            return Err(Error::param(
-                "--band",
+            return Err(Error::input(
+                "band",
                 format!(
                     "{} Hz is below {MIN_BAND} Hz, the lowest band that resolves the wheel bouncing on the contact spring",
                     self.band
@@ -92,8 +92,8 @@ impl Setup {
         }
         if let Some(s) = self.settle {
             if !(s.is_finite() && s >= 0.0 && s < self.duration) {
-                return Err(Error::param(
-                    "--settle",
+                return Err(Error::input(
+                    "settle",
                     format!("{s} s must be in [0, duration)"),
                 ));
             }
@@ -275,8 +275,8 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let dt = k.dt;
     let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
-        return Err(Error::param(
-            "--duration",
+        return Err(Error::input(
+            "duration",
             format!("{steps} time steps are too many (at most 2e6)"),
         ));
     }
@@ -543,8 +543,8 @@ pub fn linear_harmonic(
             phase,
         } => (wavelength, amplitude, phase),
         _ => {
-            return Err(Error::param(
-                "--roughness",
+            return Err(Error::input(
+                "roughness",
                 "the linear limit needs a harmonic roughness",
             ))
         }
@@ -586,7 +586,7 @@ pub fn linear_harmonic(
     let sol = m
         .lu()
         .solve(&rhs)
-        .ok_or_else(|| Error::param("--roughness", "the linear system is singular"))?;
+        .ok_or_else(|| Error::input("roughness", "the linear system is singular"))?;
     Ok(freqs.into_iter().zip(sol.iter().cloned()).collect())
 }
 

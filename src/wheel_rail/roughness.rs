@@ -35,8 +35,8 @@ impl Spectrum {
         match self {
             Spectrum::Fra { class } => {
                 if !(1..=6).contains(class) {
-                    return Err(Error::param(
-                        "--roughness",
+                    return Err(Error::input(
+                        "roughness",
                         format!("FRA class {class} must be 1 to 6"),
                     ));
                 }
@@ -46,8 +46,8 @@ impl Spectrum {
                     || wavelength.len() != level.len()
                     || wavelength.len() > 200
                 {
-                    return Err(Error::param(
-                        "--roughness",
+                    return Err(Error::input(
+                        "roughness",
                         "give 1 to 200 bands, one level (dB re 1 µm) per wavelength (m)",
                     ));
                 }
@@ -58,8 +58,8 @@ impl Spectrum {
                         && db.is_finite()
                         && db.abs() < 200.0)
                     {
-                        return Err(Error::param(
-                            "--roughness",
+                        return Err(Error::input(
+                            "roughness",
                             format!("band λ = {l} m, L = {db} dB: wavelengths must be > 0 m, levels finite (|L| < 200 dB)"),
                         ));
                     }
@@ -276,14 +276,14 @@ impl Roughness {
                 phase,
             } => {
                 if !(wavelength.is_finite() && *wavelength > 0.0) {
-                    return Err(Error::param(
-                        "--roughness",
+                    return Err(Error::input(
+                        "roughness",
                         format!("wavelength {wavelength} m must be > 0"),
                     ));
                 }
                 if !(amplitude.is_finite() && amplitude.abs() <= 0.01 && phase.is_finite()) {
-                    return Err(Error::param(
-                        "--roughness",
+                    return Err(Error::input(
+                        "roughness",
                         format!("amplitude {amplitude} m must be finite and at most 10 mm; phase finite"),
                     ));
                 }
@@ -291,15 +291,15 @@ impl Roughness {
             }
             Roughness::Samples { x, r } => {
                 if x.len() < 2 || x.len() != r.len() {
-                    return Err(Error::param(
-                        "--roughness",
+                    return Err(Error::input(
+                        "roughness",
                         "roughness samples need at least two (x, r) rows",
                     ));
                 }
                 for (i, (a, b)) in x.iter().zip(r).enumerate() {
                     if !(a.is_finite() && b.is_finite() && b.abs() <= 0.01) {
-                        return Err(Error::param(
-                            "--roughness",
+                        return Err(Error::input(
+                            "roughness",
                             format!(
                                 "sample {}: x = {a} m, r = {b} m must be finite, |r| ≤ 10 mm",
                                 i + 1
@@ -307,8 +307,8 @@ impl Roughness {
                         ));
                     }
                     if i > 0 && *a <= x[i - 1] {
-                        return Err(Error::param(
-                            "--roughness",
+                        return Err(Error::input(
+                            "roughness",
                             format!(
                                 "sample {}: positions must increase (x = {a} m after {} m)",
                                 i + 1,
@@ -339,8 +339,8 @@ impl Roughness {
             Roughness::Samples { x, r } => {
                 let end = at(n.saturating_sub(1));
                 if x0 < x[0] || end > x[x.len() - 1] {
-                    return Err(Error::param(
-                        "--roughness",
+                    return Err(Error::input(
+                        "roughness",
                         format!(
                             "the samples cover {} to {} m but the wheel runs from {x0} to {end} m",
                             x[0],
@@ -376,8 +376,8 @@ fn random_profile(s: &Spectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>
     let m = (2 * n).max((lmax / ds).ceil() as usize).next_power_of_two();
     let m = m.min(MAX_GRID).max((2 * n).next_power_of_two());
     if m > MAX_GRID {
-        return Err(Error::param(
-            "--duration",
+        return Err(Error::input(
+            "duration",
             format!("the random profile would need {m} samples (at most {MAX_GRID})"),
         ));
     }
@@ -406,7 +406,7 @@ pub fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64>), Err
     use crate::table::Row;
     let (mut a, mut b) = (Vec::new(), Vec::new());
     for (i, line) in text.lines().enumerate() {
-        let fail = |why: &str| Error::param("--roughness", format!("{what} line {}: {why}", i + 1));
+        let fail = |why: &str| Error::input("roughness", format!("{what} line {}: {why}", i + 1));
         match crate::table::row(line) {
             Row::Blank => continue,
             Row::Text if a.is_empty() => continue, // a header
@@ -424,8 +424,8 @@ pub fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64>), Err
         }
     }
     if a.is_empty() {
-        return Err(Error::param(
-            "--roughness",
+        return Err(Error::input(
+            "roughness",
             format!("{what}: no numeric rows"),
         ));
     }
@@ -442,8 +442,8 @@ impl Roughness {
                 .get(i)
                 .and_then(|s| s.trim().parse::<f64>().ok())
                 .ok_or_else(|| {
-                    Error::param(
-                        "--roughness",
+                    Error::input(
+                        "roughness",
                         format!("'{spec}': {what} missing or not a number"),
                     )
                 })
@@ -452,8 +452,8 @@ impl Roughness {
             match parts.get(i) {
                 None => Ok(1),
                 Some(s) => s.trim().parse().map_err(|_| {
-                    Error::param(
-                        "--roughness",
+                    Error::input(
+                        "roughness",
                         format!("'{spec}': seed must be a whole number"),
                     )
                 }),
@@ -461,10 +461,7 @@ impl Roughness {
         };
         let file_text = || {
             file.ok_or_else(|| {
-                Error::param(
-                    "--roughness-file",
-                    format!("'{spec}' needs --roughness-file"),
-                )
+                Error::input("roughness-file", format!("'{spec}' needs --roughness-file"))
             })
         };
         let r = match parts[0].trim() {
@@ -496,8 +493,8 @@ impl Roughness {
                 }
             }
             other => {
-                return Err(Error::param(
-                    "--roughness",
+                return Err(Error::input(
+                    "roughness",
                     format!("'{other}' is not smooth, harmonic, fra, samples or bands"),
                 ))
             }

@@ -58,38 +58,38 @@ impl Wheel {
             if v.is_finite() && v > 0.0 && v < 1e15 {
                 Ok(())
             } else {
-                Err(Error::param(
+                Err(Error::input(
                     name,
                     format!("{what} = {v} must be > 0 and finite"),
                 ))
             }
         };
-        pos(self.mass, "--wheel-mass", "the unsprung mass (kg)")?;
-        pos(self.load, "--load", "the static wheel load (N)")?;
+        pos(self.mass, "wheel-mass", "the unsprung mass (kg)")?;
+        pos(self.load, "load", "the static wheel load (N)")?;
         if self.load > 1e7 {
-            return Err(Error::param(
-                "--load",
+            return Err(Error::input(
+                "load",
                 format!("{} N is more than 10 MN", self.load),
             ));
         }
-        pos(self.c_h, "--hertz", "the Hertz constant (N/m^1.5)")?;
+        pos(self.c_h, "hertz", "the Hertz constant (N/m^1.5)")?;
         if self.modes.len() > 50 {
-            return Err(Error::param("--wheel-mode", "at most 50 wheel modes"));
+            return Err(Error::input("wheel-mode", "at most 50 wheel modes"));
         }
         for m in &self.modes {
-            pos(m.f, "--wheel-mode", "the mode frequency (Hz)")?;
+            pos(m.f, "wheel-mode", "the mode frequency (Hz)")?;
             // Far above any wheel mode; at 1e9 Hz the exact step of the mode (ω Δt ≈ 1e6 rad)
             // lost its precision and the run "diverged" without naming the mode.
             if m.f > 1e5 {
-                return Err(Error::param(
-                    "--wheel-mode",
+                return Err(Error::input(
+                    "wheel-mode",
                     format!("the mode frequency {} Hz must be at most 100 kHz", m.f),
                 ));
             }
-            pos(m.mass, "--wheel-mode", "the modal mass (kg)")?;
+            pos(m.mass, "wheel-mode", "the modal mass (kg)")?;
             if !(m.zeta.is_finite() && (0.0..10.0).contains(&m.zeta)) {
-                return Err(Error::param(
-                    "--wheel-mode",
+                return Err(Error::input(
+                    "wheel-mode",
                     format!("damping ratio {} must be in [0, 10)", m.zeta),
                 ));
             }

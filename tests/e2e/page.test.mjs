@@ -1,7 +1,7 @@
 // End-to-end tests of the real page (the dist/ build a static host serves, and the single-file
 // build from file://) in Debian's headless Chromium driven by playwright-core. Every number the
 // page shows is checked against the native CLI for the same model. Screenshots of every view,
-// desktop and phone, go to docs/screenshots/ (the README shows them).
+// desktop and phone, go to docs/screenshots/ (docs/usage.md shows them).
 // Run: scripts/dist.sh && node --test tests/e2e/
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -644,7 +644,7 @@ test('wheel–rail view at V = 0 (a standing wheel): the static force F = P, no 
   assert.deepEqual(errors, []);
 });
 
-test('screenshots of every view, desktop and phone, and dark mode (for the README)', async () => {
+test('screenshots of every view, desktop and phone, and dark mode (for docs/usage.md)', async () => {
   await mkdir(`${root}docs/screenshots`, { recursive: true });
   const sizes = { desktop: [1280, 860], phone: [360, 780] };
   const views = { receptance: '', compare: '', moving: '&speeds=0,20,80', history: '', support: '', dispersion: '', decay: '', sweep: '', models: '', fit: '', wheel: '' };

@@ -1,0 +1,317 @@
+//! Wheel–rail FE: a wheel with Hertz contact and contact loss rolling over a long
+//! beam-element track, integrated directly in time.
+
+use trackvib::Params;
+
+use super::*;
+
+/// A wheel (rigid mass `mass`, static load `load`, Hertz constant `c_h`) rolling at `v` over a
+/// long finite track of linear Timoshenko elements on the discrete supports, integrated
+/// directly in time: Newmark's average-acceleration rule for rail, supports and wheel, the
+/// supports' five dofs condensed into the effective stiffness, the effective matrix
+/// factorised once (block LU, 2×2 blocks). Each step solves the Hertz contact by bisection on
+/// the force, with the rail's contact-point compliance from a second solve for the shape
+/// vector (linear shape functions). Free ends with absorbing zones (as
+/// [`fe_moving_harmonic`]). The system starts in static equilibrium under the load at
+/// `x_start` (m from the left end, on `nb` bays); `rough(s)` is the roughness at distance s
+/// travelled. Returns (t, x, F, wheel z, rail w under the wheel) every `out_every` steps.
+#[allow(clippy::too_many_arguments)]
+pub fn fe_wheel_rail(
+    p: &Params,
+    v: f64,
+    wheel: (f64, f64, f64),
+    rough: &dyn Fn(f64) -> f64,
+    nb: usize,
+    ne: usize,
+    dt: f64,
+    x_start: f64,
+    t_end: f64,
+    out_every: usize,
+    defect: Option<(usize, &Params)>,
+) -> Vec<(f64, f64, f64, f64, f64)> {
+    assert!(p.eta_rail == 0.0 && p.eta_kr == 0.0 && p.eta_kb == 0.0 && p.ks.is_finite());
+    let (mass, load, c_h) = wheel;
+    let h = p.d / ne as f64;
+    let nel = nb * ne;
+    let nn = nel + 1;
+    let (a0, a1) = (4.0 / (dt * dt), 2.0 / dt);
+    let (ke, me) = rail_element(p, h);
+    let el_alpha = absorbing_zones(nel, h);
+    // Support matrices on [w, θ, x, z, α, u, v], per support (one may be a defect).
+    struct Sup {
+        ks: [[f64; 7]; 7],
+        cs: [[f64; 7]; 7],
+        ms: [[f64; 7]; 7],
+        keff: [[f64; 7]; 7],
+        kii_inv: [[f64; 5]; 5],
+        cond: [[f64; 2]; 2],
+        kii_static: [[f64; 5]; 5],
+        cond_static: [[f64; 2]; 2],
+    }
+    let make = |q: &Params| -> Sup {
+        let (ks, cs, ms) = support_matrices(q);
+        let mut keff = [[0.0; 7]; 7];
+        for i in 0..7 {
+            for j in 0..7 {
+                keff[i][j] = ks[i][j] + a0 * ms[i][j] + a1 * cs[i][j];
+            }
+        }
+        let (kii_inv, cond) = condense(&keff);
+        let (kii_static, cond_static) = condense(&ks);
+        Sup {
+            ks,
+            cs,
+            ms,
+            keff,
+            kii_inv,
+            cond,
+            kii_static,
+            cond_static,
+        }
+    };
+    let normal = make(p);
+    let odd = defect.map(|(_, q)| make(q));
+    let sup_of = |si: usize| -> &Sup {
+        match (&odd, defect) {
+            (Some(o), Some((b, _))) if b == si => o,
+            _ => &normal,
+        }
+    };
+    let supports: Vec<usize> = (0..=nb).map(|b| b * ne).collect();
+    // Block LU of a symmetric block-tridiagonal matrix (2×2 blocks), factorised once.
+    type B = [[f64; 2]; 2];
+    let mul = |a: &B, b: &B| -> B {
+        let mut c = [[0.0; 2]; 2];
+        for i in 0..2 {
+            for j in 0..2 {
+                c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j];
+            }
+        }
+        c
+    };
+    let inv = |a: &B| -> B {
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        [
+            [a[1][1] / det, -a[0][1] / det],
+            [-a[1][0] / det, a[0][0] / det],
+        ]
+    };
+    let mulv = |a: &B, v: [f64; 2]| {
+        [
+            a[0][0] * v[0] + a[0][1] * v[1],
+            a[1][0] * v[0] + a[1][1] * v[1],
+        ]
+    };
+    struct Lu {
+        dinv: Vec<[[f64; 2]; 2]>,
+        up: Vec<[[f64; 2]; 2]>,
+        lo: Vec<[[f64; 2]; 2]>,
+    }
+    let factor = |mass_coef: f64, damp_coef: f64, statik: bool| -> Lu {
+        let (mut di, mut up, mut lo) = (
+            vec![[[0.0; 2]; 2]; nn],
+            vec![[[0.0; 2]; 2]; nn],
+            vec![[[0.0; 2]; 2]; nn],
+        );
+        for e in 0..nel {
+            for r in 0..2 {
+                for s in 0..2 {
+                    let kk = |a: usize, b: usize| {
+                        ke[a][b] + (mass_coef + damp_coef * el_alpha[e]) * me[a][b]
+                    };
+                    di[e][r][s] += kk(r, s);
+                    up[e][r][s] += kk(r, s + 2);
+                    lo[e + 1][r][s] += kk(r + 2, s);
+                    di[e + 1][r][s] += kk(r + 2, s + 2);
+                }
+            }
+        }
+        for (si, &n) in supports.iter().enumerate() {
+            let s7 = sup_of(si);
+            let sup = if statik { &s7.cond_static } else { &s7.cond };
+            for r in 0..2 {
+                for s in 0..2 {
+                    di[n][r][s] += sup[r][s];
+                }
+            }
+        }
+        // D'_0 = D_0, D'_i = D_i − L_i D'_{i−1}⁻¹ U_{i−1}.
+        let mut dinv = vec![[[0.0; 2]; 2]; nn];
+        dinv[0] = inv(&di[0]);
+        for i in 1..nn {
+            let t = mul(&mul(&lo[i], &dinv[i - 1]), &up[i - 1]);
+            let mut d = di[i];
+            for r in 0..2 {
+                for s in 0..2 {
+                    d[r][s] -= t[r][s];
+                }
+            }
+            dinv[i] = inv(&d);
+        }
+        Lu { dinv, up, lo }
+    };
+    let solve = |lu: &Lu, rhs: &mut Vec<[f64; 2]>| {
+        for i in 1..nn {
+            let y = mulv(&mul(&lu.lo[i], &lu.dinv[i - 1]), rhs[i - 1]);
+            rhs[i] = [rhs[i][0] - y[0], rhs[i][1] - y[1]];
+        }
+        rhs[nn - 1] = mulv(&lu.dinv[nn - 1], rhs[nn - 1]);
+        for i in (0..nn - 1).rev() {
+            let y = mulv(&lu.up[i], rhs[i + 1]);
+            rhs[i] = mulv(&lu.dinv[i], [rhs[i][0] - y[0], rhs[i][1] - y[1]]);
+        }
+    };
+    let dynamic = factor(a0, a1, false);
+    let statik = factor(0.0, 0.0, true);
+    let shape = |xl: f64| -> (usize, f64) {
+        let e = ((xl / h).floor() as usize).min(nel - 1);
+        (e, xl / h - e as f64)
+    };
+    // Static equilibrium under the load at x_start.
+    let (e0, xi0) = shape(x_start);
+    let mut u = vec![[0.0; 2]; nn];
+    u[e0][0] += load * (1.0 - xi0);
+    u[e0 + 1][0] += load * xi0;
+    solve(&statik, &mut u);
+    let internal =
+        |kinv: &[[f64; 5]; 5], k7: &[[f64; 7]; 7], rail: [f64; 2], ri: [f64; 5]| -> [f64; 5] {
+            let mut r = ri;
+            for i in 0..5 {
+                r[i] -= k7[i + 2][0] * rail[0] + k7[i + 2][1] * rail[1];
+            }
+            let mut out = [0.0; 5];
+            for i in 0..5 {
+                for j in 0..5 {
+                    out[i] += kinv[i][j] * r[j];
+                }
+            }
+            out
+        };
+    let ns = supports.len();
+    let mut us: Vec<[f64; 5]> = supports
+        .iter()
+        .enumerate()
+        .map(|(si, &n)| internal(&sup_of(si).kii_static, &sup_of(si).ks, u[n], [0.0; 5]))
+        .collect();
+    let (mut vel, mut acc) = (vec![[0.0; 2]; nn], vec![[0.0; 2]; nn]);
+    let (mut vs, mut as_) = (vec![[0.0; 5]; ns], vec![[0.0; 5]; ns]);
+    let w_at = |u: &[[f64; 2]], (e, xi): (usize, f64)| u[e][0] * (1.0 - xi) + u[e + 1][0] * xi;
+    let delta0 = (load / c_h).powf(2.0 / 3.0);
+    let mut z = delta0 + w_at(&u, (e0, xi0)) - rough(0.0);
+    let (mut zv, mut za) = (0.0, 0.0);
+    let mut out = vec![(0.0, x_start, load, z, w_at(&u, (e0, xi0)))];
+    let nsteps = (t_end / dt).round() as usize;
+    let mut rhs = vec![[0.0; 2]; nn];
+    let mut phi = vec![[0.0; 2]; nn];
+    let mut ri_all = vec![[0.0; 5]; ns];
+    for step in 1..=nsteps {
+        let t = step as f64 * dt;
+        for r in rhs.iter_mut() {
+            *r = [0.0; 2];
+        }
+        for e in 0..nel {
+            let q = [u[e][0], u[e][1], u[e + 1][0], u[e + 1][1]];
+            let qv = [vel[e][0], vel[e][1], vel[e + 1][0], vel[e + 1][1]];
+            let qa = [acc[e][0], acc[e][1], acc[e + 1][0], acc[e + 1][1]];
+            for a in 0..4 {
+                let mut sum = 0.0;
+                for b in 0..4 {
+                    sum += (q[b] * a0
+                        + qv[b] * (4.0 / dt)
+                        + qa[b]
+                        + (q[b] * a1 + qv[b]) * el_alpha[e])
+                        * me[a][b];
+                }
+                rhs[e + a / 2][a % 2] += sum;
+            }
+        }
+        for (si, &n) in supports.iter().enumerate() {
+            let sp = sup_of(si);
+            let fu = [
+                u[n][0], u[n][1], us[si][0], us[si][1], us[si][2], us[si][3], us[si][4],
+            ];
+            let fv = [
+                vel[n][0], vel[n][1], vs[si][0], vs[si][1], vs[si][2], vs[si][3], vs[si][4],
+            ];
+            let fa = [
+                acc[n][0], acc[n][1], as_[si][0], as_[si][1], as_[si][2], as_[si][3], as_[si][4],
+            ];
+            let mut r7 = [0.0; 7];
+            for i in 0..7 {
+                for j in 0..7 {
+                    r7[i] += (fu[j] * a0 + fv[j] * (4.0 / dt) + fa[j]) * sp.ms[i][j]
+                        + (fu[j] * a1 + fv[j]) * sp.cs[i][j];
+                }
+            }
+            let ri = [r7[2], r7[3], r7[4], r7[5], r7[6]];
+            for r in 0..2 {
+                rhs[n][r] += r7[r];
+                for i in 0..5 {
+                    for j in 0..5 {
+                        rhs[n][r] -= sp.keff[r][i + 2] * sp.kii_inv[i][j] * ri[j];
+                    }
+                }
+            }
+            ri_all[si] = ri;
+        }
+        let xl = x_start + v * t;
+        let sh = shape(xl);
+        solve(&dynamic, &mut rhs);
+        for r in phi.iter_mut() {
+            *r = [0.0; 2];
+        }
+        phi[sh.0][0] = 1.0 - sh.1;
+        phi[sh.0 + 1][0] = sh.1;
+        solve(&dynamic, &mut phi);
+        let (w_star, comp) = (w_at(&rhs, sh), w_at(&phi, sh));
+        // Wheel: M z̈ = P − F; Newmark gives z = z* − F/(a0 M).
+        let z_star = z + (4.0 / dt) * zv / a0 + za / a0 + load / (a0 * mass);
+        let cz = 1.0 / (a0 * mass);
+        let r = rough(v * t);
+        let delta = |f: f64| z_star - cz * f - (w_star + comp * f) + r;
+        // F = C_H δ(F)₊^{3/2}: the right side falls as F grows; bisection on [0, F_hi].
+        let gap = |f: f64| f - c_h * delta(f).max(0.0).powf(1.5);
+        let (mut lo, mut hi) = (0.0, 1e3 * load);
+        let force = if gap(0.0) >= 0.0 {
+            0.0
+        } else {
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if gap(mid) < 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            0.5 * (lo + hi)
+        };
+        let znew = z_star - cz * force;
+        let zanew = a0 * (znew - z) - (4.0 / dt) * zv - za;
+        zv += 0.5 * dt * (za + zanew);
+        za = zanew;
+        z = znew;
+        for n in 0..nn {
+            for k in 0..2 {
+                let un = rhs[n][k] + force * phi[n][k];
+                let an = (un - u[n][k]) * a0 - vel[n][k] * (4.0 / dt) - acc[n][k];
+                vel[n][k] += (acc[n][k] + an) * (dt / 2.0);
+                acc[n][k] = an;
+                u[n][k] = un;
+            }
+        }
+        for (si, &n) in supports.iter().enumerate() {
+            let sp = sup_of(si);
+            let val = internal(&sp.kii_inv, &sp.keff, u[n], ri_all[si]);
+            for i in 0..5 {
+                let an = (val[i] - us[si][i]) * a0 - vs[si][i] * (4.0 / dt) - as_[si][i];
+                vs[si][i] += (as_[si][i] + an) * (dt / 2.0);
+                as_[si][i] = an;
+                us[si][i] = val[i];
+            }
+        }
+        if step % out_every == 0 {
+            out.push((t, xl, force, z, w_at(&u, sh)));
+        }
+    }
+    out
+}
