@@ -39,6 +39,6 @@ pub use analysis::{features, fit, models, sweep};
 pub use error::Error;
 pub use params::Params;
 pub use request::api;
-pub use time::{green, moving, support_forces};
+pub use time::{defect_path, green, moving, support_forces};
 pub use track::{defects, dispersion, finite, loss, periodic, rail, receptance, support};
 pub use wheel_rail::{interaction, roughness, wheel};

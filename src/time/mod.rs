@@ -5,11 +5,13 @@
 //!   partition, and g along a moving load's path.
 //! - [`moving`]: the moving-load receptance H_V (eq. 2.8), loading-point histories, the Green's
 //!   matrix and the moving-contact kernel of the wheel–rail interaction.
+//! - [`defect_path`]: the track defects' correction along a moving contact's path.
 //! - [`support_forces`]: what a support passes on (rail, sleeper, ballast, pad and subgrade
 //!   forces), stationary and under a moving load.
 //!
 //! Uses [`crate::track`] and the bottom layer; the loss factors enter in causal form
 //! ([`crate::loss`]).
+pub mod defect_path;
 pub mod green;
 pub mod moving;
 pub mod support_forces;

@@ -12,7 +12,8 @@
 //! ([`linear_harmonic`], Hill's method over the sleeper-passing harmonics with H_V) and, in the
 //! tests, direct time stepping of a finite beam-element track with the same wheel and contact.
 
-use crate::defects::{Defect, DefectPath};
+use crate::defect_path::DefectPath;
+use crate::defects::Defect;
 use crate::error::Error;
 use crate::moving::{moving_kernel, moving_receptance, Kernel};
 use crate::params::Params;

@@ -1,0 +1,251 @@
+//! The defects' part of the rail displacement under a moving contact, in the time domain:
+//! the per-line Woodbury correction of [`crate::defects`] along the contact's path as sliding
+//! sums on top of the periodic Green's matrix (the wheel–rail interaction uses it).
+
+use crate::defects::{bilinear, check, Defect, DefectFrequency};
+use crate::error::Error;
+use crate::params::Params;
+use crate::periodic::Frequency;
+use num_complex::Complex64 as C64;
+
+/// Most stored complex numbers of a moving contact's defect tables (memory bound, 16 B each).
+const MAX_TABLE: usize = 20_000_000;
+
+/// One spectral line of the defect correction along a moving contact's path.
+struct PathLine {
+    om: f64,
+    /// Window weight w_k and w_k (½dt − Σ_j c_j e^{iΩ t_j} dt) for the instantaneous part.
+    weight: f64,
+    inst: C64,
+    /// M, column-major.
+    m: Vec<C64>,
+    /// First rows of the right/left-decaying solutions at the kernel's local positions.
+    row_r: Vec<[C64; 2]>,
+    row_l: Vec<[C64; 2]>,
+    /// Per defect and bay b of the path (from `bay_min`): R_R^{b−b_a} a_R or R_L^{-(b_a−b)} a_L.
+    amp: Vec<Vec<[C64; 4]>>,
+    /// Σ_{j=n−L}^{n−1} Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt.
+    sum: Vec<C64>,
+    /// e^{−iΩ dt}, and e^{−iΩ t_j} at j = n (entering) and j = n − L (leaving).
+    rot: C64,
+    ph_new: C64,
+    ph_old: C64,
+}
+
+/// The defects' part of the rail displacement under a moving contact: with the correction
+/// ΔH = Φ(x) M Φ(ξ)ᵀ per line, Σ_j Δg(x_n, x_j, t_n − t_j) F_j dt over the kernel's memory is
+/// Re Σ_k w_k e^{iΩ_k t_n} Φ_k(x_n) M_k S_k(n) with S_k a sliding sum over the last `lags`
+/// steps (the total force F = P before t = 0: the steady state of the moving static load);
+/// the lag-0 term carries the same static correction as the periodic kernel.
+pub(crate) struct DefectPath {
+    lines: Vec<PathLine>,
+    /// ΔH(x, x, 0) line (exact static correction), weight unused.
+    zero: PathLine,
+    defect_bays: Vec<i64>,
+    bay0: i64,
+    bay_min: i64,
+    first: usize,
+    n_local: usize,
+    lags: usize,
+    dt: f64,
+    moving: bool,
+}
+
+impl DefectPath {
+    /// For the path of a kernel (`locals` from the sleeper of x0's bay `bay0`, step n at local
+    /// index (first + n) mod N), `steps` steps, `weights` per line of `spectrum`.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn new(
+        p: &Params,
+        defects: &[Defect],
+        spectrum: &crate::green::Spectrum,
+        weights: &[f64],
+        locals: &[f64],
+        first: usize,
+        bay0: i64,
+        dt: f64,
+        lags: usize,
+        steps: usize,
+        load: f64,
+        moving: bool,
+    ) -> Result<Self, Error> {
+        let supports = check(p, defects)?;
+        let n_local = locals.len();
+        let bay_of = |n: i64| {
+            if moving {
+                bay0 + (first as i64 + n).div_euclid(n_local as i64)
+            } else {
+                bay0
+            }
+        };
+        let bay_min = bay_of(-(lags as i64));
+        let bay_max = bay_of(steps as i64);
+        let nbays = (bay_max - bay_min + 1) as usize;
+        let cells = (spectrum.lines.len() + 1) * defects.len() * nbays * 4;
+        if cells > MAX_TABLE {
+            return Err(Error::input(
+                "defect",
+                format!("{} defects over {nbays} bays need {cells} table entries (at most {MAX_TABLE}); shorten the run or use fewer defects", defects.len()),
+            ));
+        }
+        let defect_bays: Vec<i64> = defects.iter().map(|d| d.sleeper).collect();
+        let kernel_sum = |om: f64| crate::green::trapezoid_phasor_sum(om, dt, lags as f64);
+        let build = |q: &Frequency, om: f64, weight: f64| -> Result<PathLine, Error> {
+            let with = DefectFrequency::new(q, defects, &supports)?;
+            let ts = q.rail.transfer(if n_local > 1 {
+                locals[1] - locals[0]
+            } else {
+                0.0
+            });
+            let mut tr = q.rail.transfer_row(locals[0]);
+            let (mut row_r, mut row_l) = (Vec::with_capacity(n_local), Vec::with_capacity(n_local));
+            for s in 0..n_local {
+                if s > 0 {
+                    tr = crate::rail::row_times(tr, &ts);
+                }
+                row_r.push(q.right_row(tr));
+                row_l.push(q.left_row(tr));
+            }
+            let amp = with
+                .sources
+                .iter()
+                .zip(&defect_bays)
+                .map(|(src, &ba)| {
+                    (0..nbays)
+                        .map(|i| {
+                            let b = bay_min + i as i64;
+                            let m = if b >= ba {
+                                crate::periodic::mat_pow(q.right_step(), (b - ba) as u64) * src.a_r
+                            } else {
+                                crate::periodic::mat_pow(q.left_step(), (ba - b) as u64) * src.a_l
+                            };
+                            [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
+                        })
+                        .collect()
+                })
+                .collect();
+            Ok(PathLine {
+                om,
+                weight,
+                inst: weight * (0.5 * dt - kernel_sum(om)),
+                m: with.m.as_slice().to_vec(),
+                row_r,
+                row_l,
+                amp,
+                sum: vec![C64::new(0.0, 0.0); 2 * defects.len()],
+                rot: C64::from_polar(1.0, -om * dt),
+                ph_new: C64::new(1.0, 0.0),
+                ph_old: C64::from_polar(1.0, om * lags as f64 * dt),
+            })
+        };
+        // Lines outside this window's band carry nothing.
+        let lines = spectrum
+            .lines
+            .iter()
+            .zip(weights)
+            .filter(|(_, &w)| w != 0.0)
+            .map(|(l, &w)| build(&l.q, l.om, w))
+            .collect::<Result<Vec<_>, _>>()?;
+        let zero = build(&Frequency::new(p, 0.0)?, 0.0, 0.0)?;
+        let mut path = DefectPath {
+            lines,
+            zero,
+            defect_bays,
+            bay0,
+            bay_min,
+            first,
+            n_local,
+            lags,
+            dt,
+            moving,
+        };
+        for j in -(lags as i64)..0 {
+            path.add(j, load, 1.0, None);
+        }
+        Ok(path)
+    }
+
+    /// Φ(x_n) of one line (rail w at the path's step n per unit force/moment at each defect).
+    fn phi(&self, line: &PathLine, (idx, b): (usize, i64), out: &mut [C64]) {
+        for (a, &ba) in self.defect_bays.iter().enumerate() {
+            let row = if b >= ba {
+                line.row_r[idx]
+            } else {
+                line.row_l[idx]
+            };
+            let m = &line.amp[a][(b - self.bay_min) as usize];
+            out[2 * a] = row[0] * m[0] + row[1] * m[2];
+            out[2 * a + 1] = row[0] * m[1] + row[1] * m[3];
+        }
+    }
+
+    /// Local position index and bay of the path's step n.
+    fn at(&self, n: i64) -> (usize, i64) {
+        let k = self.first as i64 + n;
+        let idx = k.rem_euclid(self.n_local as i64) as usize;
+        if self.moving {
+            (idx, self.bay0 + k.div_euclid(self.n_local as i64))
+        } else {
+            (idx, self.bay0)
+        }
+    }
+
+    /// Adds sign·Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt to every line's sliding sum; e^{−iΩ t_j} from
+    /// `phase(line)` (the running phasors of [`DefectPath::push`]) or computed.
+    fn add(&mut self, j: i64, force: f64, sign: f64, cached: Option<bool>) {
+        let mut ph = vec![C64::new(0.0, 0.0); 2 * self.defect_bays.len()];
+        let t = j as f64 * self.dt;
+        let at = self.at(j);
+        for k in 0..self.lines.len() {
+            self.phi(&self.lines[k], at, &mut ph);
+            let line = &mut self.lines[k];
+            let e = match cached {
+                Some(true) => line.ph_new,
+                Some(false) => line.ph_old,
+                None => C64::from_polar(1.0, -line.om * t),
+            };
+            let c = e * (sign * force * self.dt);
+            for (s, v) in line.sum.iter_mut().zip(&ph) {
+                *s += v * c;
+            }
+        }
+    }
+
+    /// At step n before the force is known: (the defects' displacement from the past forces,
+    /// their instantaneous compliance).
+    pub(crate) fn predict(&self, n: usize) -> (f64, f64) {
+        let nd = 2 * self.defect_bays.len();
+        let mut ph = vec![C64::new(0.0, 0.0); nd];
+        let (mut known, mut inst) = (0.0, 0.0);
+        let at = self.at(n as i64);
+        for line in &self.lines {
+            self.phi(line, at, &mut ph);
+            let v = bilinear(&line.m, &line.sum, &ph);
+            known += line.weight * (line.ph_new.conj() * v).re;
+            inst += (bilinear(&line.m, &ph, &ph) * line.inst).re;
+        }
+        self.phi(&self.zero, at, &mut ph);
+        inst += bilinear(&self.zero.m, &ph, &ph).re;
+        (known, inst)
+    }
+
+    /// Records the force at step n: it enters the sums, the one `lags` steps back leaves.
+    pub(crate) fn push(&mut self, n: usize, force: f64, old: f64) {
+        self.add(n as i64, force, 1.0, Some(true));
+        self.add(n as i64 - self.lags as i64, old, -1.0, Some(false));
+        // Advance the phasors to step n + 1 (exact every 256 steps, else by rotation).
+        let (next, back) = (
+            (n + 1) as f64 * self.dt,
+            (n + 1) as f64 * self.dt - self.lags as f64 * self.dt,
+        );
+        for line in &mut self.lines {
+            if (n + 1).is_multiple_of(256) {
+                line.ph_new = C64::from_polar(1.0, -line.om * next);
+                line.ph_old = C64::from_polar(1.0, -line.om * back);
+            } else {
+                line.ph_new *= line.rot;
+                line.ph_old *= line.rot;
+            }
+        }
+    }
+}
