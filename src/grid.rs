@@ -15,7 +15,7 @@ pub const MAX_BAY_SOLVES: usize = 64_000_000;
 
 /// Refuses a request of `work` units above `limit`, naming `flag` (what drives the cost);
 /// `what` says what was counted.
-pub fn check_work(work: usize, limit: usize, flag: &str, what: &str) -> Result<(), Error> {
+pub(crate) fn check_work(work: usize, limit: usize, flag: &str, what: &str) -> Result<(), Error> {
     if work > limit {
         return Err(Error::input(
             flag,
@@ -62,12 +62,6 @@ pub fn frequencies(fmin: f64, fmax: f64, df: f64) -> Result<Vec<f64>, Error> {
     Ok((0..=steps as usize).map(|i| fmin + i as f64 * df).collect())
 }
 
-/// Parses "FMIN:FMAX:DF" into the grid.
-pub fn parse_frequencies(text: &str) -> Result<Vec<f64>, Error> {
-    let (a, b, c) = parse_range(text)?;
-    frequencies(a, b, c)
-}
-
 /// Parses "FMIN:FMAX:DF" into its three numbers (checked).
 pub fn parse_range(text: &str) -> Result<(f64, f64, f64), Error> {
     let parts: Vec<&str> = text.split(':').collect();
@@ -92,7 +86,7 @@ pub fn parse_range(text: &str) -> Result<(f64, f64, f64), Error> {
 }
 
 /// Checks a list of positions along the rail, m.
-pub fn positions(xs: &[f64], flag: &str) -> Result<(), Error> {
+pub(crate) fn positions(xs: &[f64], flag: &str) -> Result<(), Error> {
     if xs.is_empty() {
         return Err(Error::input(flag, "needs at least one position"));
     }
@@ -132,7 +126,7 @@ pub const MAX_MODEL_BYTES: usize = 1 << 20;
 pub const MAX_DATA_BYTES: usize = 16 << 20;
 
 /// Positions of a request: finite, at most [`MAX_POSITIONS`], within ±[`MAX_ABS_POSITION`].
-pub fn check_positions(at: &[f64], flag: &str) -> Result<(), Error> {
+pub(crate) fn check_positions(at: &[f64], flag: &str) -> Result<(), Error> {
     positions(at, flag)?;
     if at.len() > MAX_POSITIONS {
         return Err(Error::input(
@@ -152,6 +146,12 @@ pub fn check_positions(at: &[f64], flag: &str) -> Result<(), Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// "FMIN:FMAX:DF" into the grid, as the front ends read it.
+    fn parse_frequencies(text: &str) -> Result<Vec<f64>, Error> {
+        let (a, b, c) = parse_range(text)?;
+        frequencies(a, b, c)
+    }
 
     #[test]
     fn grids() {

@@ -9,9 +9,8 @@ use serde::Deserialize;
 use serde_json::Value;
 
 // The request limits live with the grids at the bottom (physics modules check them too).
-pub use crate::grid::{
-    check_positions, MAX_ABS_POSITION, MAX_BAYS, MAX_DATA_BYTES, MAX_MODEL_BYTES, MAX_POSITIONS,
-};
+use crate::grid::check_positions;
+pub use crate::grid::{MAX_ABS_POSITION, MAX_BAYS, MAX_DATA_BYTES, MAX_MODEL_BYTES, MAX_POSITIONS};
 
 /// A receptance request, as the web page sends it (JSON / plain JS object).
 #[derive(Clone, Debug, Deserialize)]

@@ -25,7 +25,7 @@ pub struct Waves {
 }
 
 impl Waves {
-    pub fn from_multipliers(f: f64, lambda: [C64; 2]) -> Self {
+    pub(crate) fn from_multipliers(f: f64, lambda: [C64; 2]) -> Self {
         let mut w: Vec<(f64, f64)> = lambda
             .iter()
             .map(|l| ((-l.norm().ln()).max(0.0), -l.arg()))

@@ -54,7 +54,7 @@ pub struct Source {
 
 impl Source {
     /// a_L per unit vertical force: the left-decaying solution's amplitude at 0⁺ of ξ's bay.
-    pub fn left_amplitude(&self) -> [C64; 2] {
+    pub(crate) fn left_amplitude(&self) -> [C64; 2] {
         [self.a_l[(0, 0)], self.a_l[(1, 0)]]
     }
 }
@@ -277,7 +277,7 @@ impl Frequency {
     /// Row e_wᵀ U_L(r) of the left-decaying solution at a point, from t0 = first row of T(r):
     /// for a receiver ξ at or behind a source x, H(ξ, x) = row(r_ξ) · R_L⁻ᵐ · a_L(x), with m
     /// the number of bays between them ([`Frequency::left_step`]) and a_L = `Source::a_l`.
-    pub fn left_row(&self, t0: [C64; 4]) -> [C64; 2] {
+    pub(crate) fn left_row(&self, t0: [C64; 4]) -> [C64; 2] {
         let z = &self.z_l;
         [
             t0[0] + t0[2] * z[(0, 0)] + t0[3] * z[(1, 0)],
@@ -289,7 +289,7 @@ impl Frequency {
     /// without solving the point problem: the bilinear form uᵀf' − fᵀu' of two solutions is
     /// the same everywhere (reciprocity), which gives a_L = −W⁻ᵀ (e_wᵀ U_R(r))ᵀ with
     /// U_R(r) = T_uu + T_uf Z_R. Equals `Source::left_amplitude`.
-    pub fn left_amplitude_at(&self, t0: [C64; 4]) -> [C64; 2] {
+    pub(crate) fn left_amplitude_at(&self, t0: [C64; 4]) -> [C64; 2] {
         let z = &self.z_r;
         let rr = [
             t0[0] + t0[2] * z[(0, 0)] + t0[3] * z[(1, 0)],
@@ -303,17 +303,17 @@ impl Frequency {
     }
 
     /// R_L⁻¹: carries the left-decaying solution one bay further left (eigenvalues |λ| < 1).
-    pub fn left_step(&self) -> &M2 {
+    pub(crate) fn left_step(&self) -> &M2 {
         &self.r_l_inv
     }
 
     /// R_R: carries the right-decaying solution one bay further right (eigenvalues |λ| < 1).
-    pub fn right_step(&self) -> &M2 {
+    pub(crate) fn right_step(&self) -> &M2 {
         &self.r_r
     }
 
     /// As [`Frequency::left_row`] for the right-decaying solution: e_wᵀ U_R(r).
-    pub fn right_row(&self, t0: [C64; 4]) -> [C64; 2] {
+    pub(crate) fn right_row(&self, t0: [C64; 4]) -> [C64; 2] {
         let z = &self.z_r;
         [
             t0[0] + t0[2] * z[(0, 0)] + t0[3] * z[(1, 0)],
@@ -400,7 +400,7 @@ fn check_wavenumber(rail: &Rail, d: f64, f: f64) -> Result<(), Error> {
 }
 
 /// m^n by repeated squaring.
-pub fn mat_pow(m: &M2, mut n: u64) -> M2 {
+pub(crate) fn mat_pow(m: &M2, mut n: u64) -> M2 {
     let mut result = M2::identity();
     let mut base = *m;
     while n > 0 {

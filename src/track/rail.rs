@@ -76,7 +76,7 @@ impl Rail {
     }
 
     /// First row of [`Rail::transfer`]: how w at x + len depends on the state at x.
-    pub fn transfer_row(&self, len: f64) -> [C64; 4] {
+    pub(crate) fn transfer_row(&self, len: f64) -> [C64; 4] {
         let t = self.transfer(len);
         [t[(0, 0)], t[(0, 1)], t[(0, 2)], t[(0, 3)]]
     }
@@ -92,7 +92,7 @@ impl Rail {
 /// row · t for a 1×4 row: carries a first transfer row along, row(T(a + b)) = row(T(a)) · T(b).
 /// Written out on the column-major storage (the innermost loop of every time-domain path).
 #[inline]
-pub fn row_times(row: [C64; 4], t: &M4) -> [C64; 4] {
+pub(crate) fn row_times(row: [C64; 4], t: &M4) -> [C64; 4] {
     let m = t.as_slice();
     let col = |c: usize| {
         let m = &m[4 * c..4 * c + 4];

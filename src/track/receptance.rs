@@ -86,7 +86,7 @@ pub fn table(
 }
 
 /// A result that is not finite (an undamped resonance hit exactly) is an error, never NaN.
-pub fn finite_or_error(row: Vec<C64>, f: f64) -> Result<Vec<C64>, Error> {
+pub(crate) fn finite_or_error(row: Vec<C64>, f: f64) -> Result<Vec<C64>, Error> {
     if row.iter().all(|h| h.is_finite()) {
         Ok(row)
     } else {

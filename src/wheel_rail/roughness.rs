@@ -402,7 +402,7 @@ fn random_profile(s: &Spectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>
 /// Two numeric columns of a CSV text (the row rule of [`crate::table`]: comma, semicolon, tab
 /// or space separated; lines that are not numbers are headers or comments), naming `what` in
 /// errors.
-pub fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64>), Error> {
+pub(crate) fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64>), Error> {
     use crate::table::Row;
     let (mut a, mut b) = (Vec::new(), Vec::new());
     for (i, line) in text.lines().enumerate() {
