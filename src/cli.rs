@@ -2,6 +2,7 @@
 //! print CSV. Errors go to stderr with exit code 2 and name the offending flag or parameter.
 //! clap parses the flags (a well-kept parser instead of a hand-written one).
 
+use crate::request::specs;
 use crate::{api, grid, params, Error, Params};
 use clap::{ArgAction, Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::io::{Read, Write};
@@ -354,17 +355,7 @@ fn unit_harmonic(freq: f64, static_force: f64) -> api::ForceSpec {
 }
 
 fn defects(specs: &[String]) -> Result<Vec<crate::defects::Defect>, Error> {
-    specs
-        .iter()
-        .map(|s| crate::defects::Defect::from_spec(s))
-        .collect()
-}
-
-/// "A:B" → (A, B), or an error naming `flag` and the expected `form`.
-fn parse_pair(text: &str, flag: &str, form: &str) -> Result<(f64, f64), Error> {
-    text.split_once(':')
-        .and_then(|(a, b)| Some((a.trim().parse().ok()?, b.trim().parse().ok()?)))
-        .ok_or_else(|| Error::input(flag, format!("'{text}' is not {form}")))
+    specs.iter().map(|s| specs::defect(s)).collect()
 }
 
 /// A text file named by `flag`, at most `limit` bytes (a larger one, or a device such as
@@ -674,16 +665,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             };
             let modes = wheel_mode
                 .iter()
-                .map(|m| {
-                    let v: Vec<f64> = m.split(':').filter_map(|x| x.trim().parse().ok()).collect();
-                    match v[..] {
-                        [f, mass, zeta] => Ok(crate::wheel::Mode { f, mass, zeta }),
-                        _ => Err(Error::input(
-                            "wheel-mode",
-                            format!("'{m}' is not F:MASS:ZETA"),
-                        )),
-                    }
-                })
+                .map(|m| specs::wheel_mode(m))
                 .collect::<Result<Vec<_>, Error>>()?;
             let r = api::InteractionRequest {
                 model: Some(p.to_json()),
@@ -700,7 +682,7 @@ fn run(cli: Cli) -> Result<String, Error> {
                         c_h: hertz,
                         modes,
                     },
-                    roughness: crate::roughness::Roughness::from_spec(&roughness, file.as_deref())?,
+                    roughness: specs::roughness(&roughness, file.as_deref())?,
                     defects: defects(&defect)?,
                 },
             }
@@ -729,7 +711,7 @@ fn run(cli: Cli) -> Result<String, Error> {
         } => {
             let p = load_model(&model)?;
             let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let (from, to) = parse_pair(&range, "range", "FROM:TO")?;
+            let (from, to) = specs::pair(&range, "range", "FROM:TO")?;
             let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
             let r = api::SweepRequest {
                 model: Some(p.to_json()),
@@ -776,35 +758,8 @@ fn run(cli: Cli) -> Result<String, Error> {
         } => {
             let p = load_model(&model)?;
             let text = read_file(&data, "data", api::MAX_DATA_BYTES)?;
-            let quantity: crate::fit::Quantity = serde_json::from_value(serde_json::Value::String(
-                quantity.clone(),
-            ))
-            .map_err(|_| {
-                Error::input(
-                    "quantity",
-                    format!("'{quantity}' is not receptance, mobility or accelerance"),
-                )
-            })?;
-            let free = free
-                .split(',')
-                .map(|item| {
-                    let parts: Vec<&str> = item.split(':').map(str::trim).collect();
-                    let parsed = match parts[..] {
-                        [name, lo, hi] => {
-                            lo.parse::<f64>()
-                                .ok()
-                                .zip(hi.parse::<f64>().ok())
-                                .map(|(lo, hi)| crate::fit::Free {
-                                    name: name.to_string(),
-                                    lo,
-                                    hi,
-                                })
-                        }
-                        _ => None,
-                    };
-                    parsed.ok_or_else(|| Error::input("fit", format!("'{item}' is not NAME:LO:HI")))
-                })
-                .collect::<Result<Vec<_>, _>>()?;
+            let quantity = specs::quantity(&quantity)?;
+            let free = specs::fit_ranges(&free)?;
             let (_, r) = api::FitRequest {
                 model: Some(p.to_json()),
                 data: api::DataSpec::Text { text, quantity, db },
@@ -837,7 +792,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             per_band,
         } => {
             let p = load_model(&model)?;
-            let (lo, hi) = parse_pair(&bands, "bands", "FMIN:FMAX")?;
+            let (lo, hi) = specs::pair(&bands, "bands", "FMIN:FMAX")?;
             let spans = spans
                 .map(|s| grid::parse_positions(&s, "spans"))
                 .transpose()?;

@@ -294,12 +294,7 @@ pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
 pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::api::model(Some(&v)).map_err(js_err)?;
-    let defects = text
-        .split(';')
-        .filter(|s| !s.trim().is_empty())
-        .map(crate::defects::Defect::from_spec)
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(js_err)?;
+    let defects = crate::request::specs::defects(&text).map_err(js_err)?;
     crate::defects::check(&p, &defects).map_err(js_err)?;
     to_js(&defects)
 }
@@ -309,7 +304,7 @@ pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = parseRoughness)]
 pub fn parse_roughness(spec: String, text: Option<String>) -> Result<JsValue, JsValue> {
-    to_js(&crate::roughness::Roughness::from_spec(&spec, text.as_deref()).map_err(js_err)?)
+    to_js(&crate::request::specs::roughness(&spec, text.as_deref()).map_err(js_err)?)
 }
 
 /// `sweepValues({param, from, to, n, log})` → Float64Array of the values (checked).
@@ -369,13 +364,7 @@ pub fn model_list() -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = parseMeasured)]
 pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, JsValue> {
-    let q: crate::fit::Quantity =
-        serde_json::from_value(serde_json::Value::String(quantity.into())).map_err(|_| {
-            js_err(Error::input(
-                "quantity",
-                format!("'{quantity}' is not receptance, mobility or accelerance"),
-            ))
-        })?;
+    let q = crate::request::specs::quantity(quantity).map_err(js_err)?;
     let m = crate::fit::parse_measured(text, q, db).map_err(js_err)?;
     let obj = Object::new();
     set(&obj, "f", &Float64Array::from(m.f.as_slice()).into())?;
@@ -513,4 +502,12 @@ pub fn input_limits() -> Result<JsValue, JsValue> {
 #[wasm_bindgen]
 pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
+}
+
+/// `parseWheelModes("400:150:0.02, 900:60:0.01")`: the CLI's --wheel-mode specs, separated by
+/// commas → the array `interaction` takes in `setup.wheel.modes`.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = parseWheelModes)]
+pub fn parse_wheel_modes(text: String) -> Result<JsValue, JsValue> {
+    to_js(&crate::request::specs::wheel_modes(&text).map_err(js_err)?)
 }

@@ -284,11 +284,11 @@ fn support_forces_balance_the_load_statically() {
 /// visibly (else the check proves nothing) and the two must agree to 1e-5.
 #[test]
 fn defective_supports_agree_with_beam_finite_elements() {
-    use trackvib::defects::{Defect, DefectFrequency};
+    use trackvib::defects::DefectFrequency;
     let p = Params::default();
     let defects = vec![
-        Defect::from_spec("0:kb*0.01,cb*0.01").unwrap(),
-        Defect::from_spec("2:kr*0.2").unwrap(),
+        trackvib::request::specs::defect("0:kb*0.01,cb*0.01").unwrap(),
+        trackvib::request::specs::defect("2:kr*0.2").unwrap(),
     ];
     let supports: Vec<Params> = defects.iter().map(|d| d.params(&p).unwrap()).collect();
     let side = 300;

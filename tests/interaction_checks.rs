@@ -375,7 +375,6 @@ fn small_roughness_gives_the_frequency_domain_force() {
 /// nothing).
 #[test]
 fn hanging_sleeper_matches_direct_time_stepping() {
-    use trackvib::defects::Defect;
     let p = Params::default();
     for rough in [
         Roughness::Smooth,
@@ -387,7 +386,7 @@ fn hanging_sleeper_matches_direct_time_stepping() {
     ] {
         let s = fe_case(
             rough,
-            vec![Defect::from_spec("25:kb*0.01,cb*0.01").unwrap()],
+            vec![trackvib::request::specs::defect("25:kb*0.01,cb*0.01").unwrap()],
         );
         let gf = interaction(&p, &s).unwrap();
         let plain = interaction(

@@ -1,9 +1,11 @@
 //! The request layer both front ends call: [`api`], one request type per computation (as the
-//! page sends it and the CLI builds it, `deny_unknown_fields`), their checks and CSV writers.
+//! page sends it and the CLI builds it, `deny_unknown_fields`), their checks and CSV writers;
+//! [`specs`], the text syntaxes of the specs (roughness, defects, wheel modes, fit ranges).
 //!
 //! Uses every physics layer; nothing below calls it. The request limits it applies live at the
 //! bottom, in [`crate::grid`], where the physics modules check them too.
 pub mod api;
+pub mod specs;
 
 use crate::error::Error;
 

@@ -82,37 +82,6 @@ impl Defect {
         }
         Ok(q)
     }
-
-    /// `N:NAME=VALUE,NAME*FACTOR,…` (the CLI's --defect).
-    pub fn from_spec(spec: &str) -> Result<Self, Error> {
-        let bad = || {
-            Error::input(
-                "defect",
-                format!("'{spec}' is not SLEEPER:NAME=VALUE,NAME*FACTOR,… (e.g. 0:kb*0.01)"),
-            )
-        };
-        let (n, changes) = spec.split_once(':').ok_or_else(bad)?;
-        let mut d = Defect {
-            sleeper: n.trim().parse().map_err(|_| bad())?,
-            ..Defect::default()
-        };
-        for c in changes.split(',').filter(|c| !c.trim().is_empty()) {
-            if let Some((name, v)) = c.split_once('=') {
-                d.set.insert(
-                    name.trim().to_string(),
-                    v.trim().parse().map_err(|_| bad())?,
-                );
-            } else if let Some((name, f)) = c.split_once('*') {
-                d.scale.insert(
-                    name.trim().to_string(),
-                    f.trim().parse().map_err(|_| bad())?,
-                );
-            } else {
-                return Err(bad());
-            }
-        }
-        Ok(d)
-    }
 }
 
 /// Checks a defect list: at most [`MAX_DEFECTS`], distinct sleepers, valid parameters.

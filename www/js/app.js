@@ -210,32 +210,25 @@ function applyHash(hash) {
 
 // ---- the wheel–rail view's setup (units and the roughness/defect specs, checked by the module)
 
-/// The interaction setup from the form: kN and GN/m^1.5 to SI, the roughness and the defects
-/// through the module's own parsers (the CLI's --roughness and --defect).
+/// The interaction setup from the form: kN and GN/m^1.5 to SI; the roughness as the object the
+/// request takes (a file's rows and the typed wheel-mode list through the module's own readers,
+/// the CLI's syntax).
 function wheelSetup(ctx) {
   const s = ctx.s;
   const fail = (message, ids) => Object.assign(new Error(message), { ids });
-  const modes = s.wmodes.split(',').filter((m) => m.trim()).map((m) => {
-    const v = m.split(':').map((x) => Number(x.trim()));
-    if (v.length !== 3 || v.some((x) => !Number.isFinite(x))) throw fail(`--wheel-mode '${m.trim()}' is not F:MASS:ZETA`, ['wmodes']);
-    return { f: v[0], mass: v[1], zeta: v[2] };
-  });
+  const num = (t) => (t.trim() === '' ? NaN : Number(t));
+  let modes;
+  try { modes = tv.parseWheelModes(s.wmodes); } catch (e) { throw fail(String(e.message || e), ['wmodes']); }
   let roughness;
-  try {
-    if (s.wr === 'harmonic') roughness = tv.parseRoughness(`harmonic:${s.wl}:${toSI(s.wa, -6)}`);
-    else if (s.wr === 'fra') roughness = tv.parseRoughness(`fra:${s.wcls}:${s.wseed}`);
-    else if (s.wr === 'smooth') roughness = tv.parseRoughness('smooth');
-    else {
-      if (!roughnessFile) throw new Error('--roughness-file: load a roughness CSV first');
-      roughness = tv.parseRoughness(s.wr === 'bands' ? `bands:${s.wseed}` : 'samples', roughnessFile.text);
-    }
-  } catch (e) {
-    const m = String(e.message || e);
-    throw fail(m, m.startsWith('--roughness-file') ? ['wfile'] : { harmonic: ['wl', 'wa'], fra: ['wcls', 'wseed'] }[s.wr] || ['wfile']);
+  if (s.wr === 'harmonic') roughness = { kind: 'harmonic', wavelength: num(s.wl), amplitude: Number(toSI(s.wa, -6)), phase: 0 };
+  else if (s.wr === 'fra') roughness = { kind: 'random', seed: Number(s.wseed), spectrum: { kind: 'fra', class: Number(s.wcls) } };
+  else if (s.wr === 'smooth') roughness = { kind: 'smooth' };
+  else {
+    if (!roughnessFile) throw fail('--roughness-file: load a roughness CSV first', ['wfile']);
+    try { roughness = tv.parseRoughness(s.wr === 'bands' ? `bands:${s.wseed}` : 'samples', roughnessFile.text); } catch (e) { throw fail(String(e.message || e), ['wfile']); }
   }
   let defects;
   try { defects = tv.parseDefects(s.wdef, ctx.model); } catch (e) { throw fail(String(e.message || e), ['wdef']); }
-  const num = (t) => (t.trim() === '' ? NaN : Number(t));
   return {
     speed: num(s.wv), duration: num(s.wT), x0: num(s.wx0), band: num(s.wband),
     wheel: { mass: num(s.wM), load: toSI(s.wP, 3), c_h: toSI(s.wCH, 9), modes },
