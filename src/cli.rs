@@ -3,7 +3,7 @@
 //! clap parses the flags (a well-kept parser instead of a hand-written one).
 
 use crate::request::specs;
-use crate::{api, grid, params, Error, Params};
+use crate::{api, grid, Error, Params};
 use clap::{ArgAction, Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -35,313 +35,373 @@ struct ModelArgs {
 #[derive(Subcommand)]
 enum Command {
     /// Driving-point receptance H(x, x, f) as CSV: f_hz, then re and im per position (m/N)
-    Receptance {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
-        #[arg(long, value_name = "FMIN:FMAX:DF")]
-        freqs: String,
-        /// Positions in m from a sleeper (0 = above a sleeper, d/2 = mid-span); wrapped into the bay
-        #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
-        at: String,
-        /// periodic (exact infinite track, default) or finite (N bays, free rail ends)
-        #[arg(long, default_value = "periodic")]
-        method: String,
-        /// Number of bays for --method finite
-        #[arg(long)]
-        bays: Option<usize>,
-        /// Source position in m: print the transfer receptance H(x, source) at each --at x
-        #[arg(long, value_name = "XI", allow_hyphen_values = true)]
-        source: Option<f64>,
-        /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n sits
-        /// at x = n·d; e.g. 0:kb*0.01 hanging sleeper, 0:kr*0.2 soft pad; repeatable); positions
-        /// are then along the track, not wrapped
-        #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
-        defect: Vec<String>,
-    },
+    Receptance(ReceptanceArgs),
     /// Moving-load receptance H_V(x, f) as CSV (same columns as receptance), load at speed V
-    Moving {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Load speed V in m/s (0 gives the stationary receptance)
-        #[arg(long, value_name = "V")]
-        speed: f64,
-        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
-        #[arg(long, value_name = "FMIN:FMAX:DF")]
-        freqs: String,
-        /// Positions of the load in m from a sleeper (0 = above a sleeper, d/2 = mid-span)
-        #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
-        at: String,
-    },
+    Moving(MovingArgs),
     /// Loading-point displacement w(Vt, t) as CSV t_s,x_m,w_m for P(t) = cos(2π F t) N from rest
-    History {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Load speed V in m/s
-        #[arg(long, value_name = "V")]
-        speed: f64,
-        /// Force frequency F in Hz
-        #[arg(long, value_name = "F")]
-        freq: f64,
-        /// Duration T in s
-        #[arg(long, value_name = "T")]
-        duration: f64,
-        /// Start position of the load in m from a sleeper
-        #[arg(
-            long,
-            value_name = "X",
-            default_value_t = 0.0,
-            allow_hyphen_values = true
-        )]
-        x0: f64,
-        /// Largest time step in s (the step used divides the bay crossing time d/V)
-        #[arg(long, value_name = "DT")]
-        dt: Option<f64>,
-        /// Constant force added to the harmonic one, N (P = P0 + cos(2π F t))
-        #[arg(
-            long = "static",
-            value_name = "P0",
-            default_value_t = 0.0,
-            allow_hyphen_values = true
-        )]
-        static_force: f64,
-    },
+    History(HistoryArgs),
     /// Time-domain Green's functions for a unit impulse at --source: CSV t_s, rail w at --at, and
     /// the support dofs x, z, alpha, u, v of the sleeper that starts --at's bay
-    Green {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Receiver position in m
-        #[arg(long, value_name = "X", allow_hyphen_values = true)]
-        at: f64,
-        /// Impulse position in m
-        #[arg(long, value_name = "XI", allow_hyphen_values = true)]
-        source: f64,
-        /// Duration in s
-        #[arg(long, value_name = "T")]
-        duration: f64,
-        /// Frequency band to resolve in Hz
-        #[arg(long, value_name = "F", default_value_t = 2000.0)]
-        band: f64,
-    },
+    Green(GreenArgs),
     /// The Green's matrix of the track (paper §2) as CSV: one row per receiver position of one
     /// bay, x_m then g(x, x − V t, t) in m/(N s) at t = 0, dt, … (dt in the header)
-    Matrix {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Load speed V in m/s (> 0)
-        #[arg(long, value_name = "V")]
-        speed: f64,
-        /// Start position of the load in m from a sleeper
-        #[arg(
-            long,
-            value_name = "X",
-            default_value_t = 0.0,
-            allow_hyphen_values = true
-        )]
-        x0: f64,
-        /// Longest lag in s
-        #[arg(long, value_name = "T")]
-        duration: f64,
-        /// Frequency band to resolve in Hz
-        #[arg(long, value_name = "F", default_value_t = 2000.0)]
-        band: f64,
-    },
+    Matrix(MatrixArgs),
     /// The support alone as CSV: dynamic stiffness K_ww (N/m) and K_tt (N m/rad), then the
     /// sleeper/ballast dofs x, z, alpha, u, v per unit rail displacement w (re, im); with
     /// --source, the rail w and those dofs at the sleeper x = 0 per unit force on the track
-    Support {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
-        #[arg(long, value_name = "FMIN:FMAX:DF")]
-        freqs: String,
-        /// Position of a unit vertical force on the rail, m (0 = above the sleeper)
-        #[arg(long, value_name = "X", allow_hyphen_values = true)]
-        source: Option<f64>,
-    },
+    Support(SupportArgs),
     /// Print the parameter table as CSV (name, paper symbol, value, SI unit, the unit the page
     /// shows with SI = shown × 10^power, group, allowed range, description)
-    Params {
-        #[command(flatten)]
-        model: ModelArgs,
-    },
+    Params(ParamsArgs),
     /// The sleeper at x = 0 while a load P(t) = P0 + cos(2π F t) moves from X0 at V, as CSV:
     /// t, load position, rail w there, the support dofs, pad and subgrade force (m, rad, N)
-    SupportHistory {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Load speed V in m/s
-        #[arg(long, value_name = "V")]
-        speed: f64,
-        /// Force frequency F in Hz
-        #[arg(long, value_name = "F")]
-        freq: f64,
-        /// Duration T in s
-        #[arg(long, value_name = "T")]
-        duration: f64,
-        /// Start position of the load in m (negative: before the sleeper)
-        #[arg(long, value_name = "X", default_value_t = -3.0, allow_hyphen_values = true)]
-        x0: f64,
-        /// Constant force added to the harmonic one, N
-        #[arg(
-            long = "static",
-            value_name = "P0",
-            default_value_t = 0.0,
-            allow_hyphen_values = true
-        )]
-        static_force: f64,
-    },
+    SupportHistory(SupportHistoryArgs),
     /// A wheel rolling at V over the track (wheel–rail interaction on the Green's matrix,
     /// Hertz contact, from static equilibrium) as CSV: t, position, contact force, wheel and
     /// rail displacement, roughness (--output spectrum|harmonics for the spectra or the
     /// sleeper-passing components); a summary goes to stderr
-    Interaction {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Wheel speed V in m/s (0: standing wheel)
-        #[arg(long, value_name = "V")]
-        speed: f64,
-        /// Rolling time T in s
-        #[arg(long, value_name = "T")]
-        duration: f64,
-        /// Start position in m from a sleeper
-        #[arg(
-            long,
-            value_name = "X",
-            default_value_t = 0.0,
-            allow_hyphen_values = true
-        )]
-        x0: f64,
-        /// Frequency band resolved in Hz (at least 500)
-        #[arg(long, value_name = "F", default_value_t = 2000.0)]
-        band: f64,
-        /// Memory of the track's Green's function in s (lags kept in the convolution)
-        #[arg(long, value_name = "S", default_value_t = 0.15)]
-        memory: f64,
-        /// Start of the analysis window (extremes, spectra, harmonics) in s [default: 0.1]
-        #[arg(long, value_name = "S")]
-        settle: Option<f64>,
-        /// Unsprung mass per wheel in kg
-        #[arg(long, value_name = "KG", default_value_t = 600.0)]
-        wheel_mass: f64,
-        /// Static wheel load P in N
-        #[arg(long, value_name = "N", default_value_t = 98_100.0)]
-        load: f64,
-        /// Hertz contact constant C_H in N/m^1.5 (F = C_H δ^1.5)
-        #[arg(long, value_name = "C", default_value_t = 1.0236e11)]
-        hertz: f64,
-        /// Wheel mode at the contact point F:MASS:ZETA (Hz, kg, damping ratio; repeatable)
-        #[arg(long = "wheel-mode", value_name = "F:MASS:ZETA")]
-        wheel_mode: Vec<String>,
-        /// Rail roughness: smooth, harmonic:WAVELENGTH:AMPLITUDE[:PHASE] (m, m, rad),
-        /// fra:CLASS[:SEED] (FRA class 1-6 random profile), samples (x m, r m rows of
-        /// --roughness-file) or bands[:SEED] (third-octave wavelength m, level dB re 1 µm rows
-        /// of --roughness-file)
-        #[arg(long, value_name = "SPEC", default_value = "smooth")]
-        roughness: String,
-        /// CSV file for --roughness samples or bands
-        #[arg(long, value_name = "FILE.csv")]
-        roughness_file: Option<String>,
-        /// What to write: history, spectrum or harmonics (checked before the run)
-        #[arg(long, value_name = "WHAT", default_value = "history",
-              value_parser = ["history", "spectrum", "harmonics"])]
-        output: String,
-        /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n at
-        /// n·d; e.g. 5:kb*0.01 hanging sleeper; repeatable)
-        #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
-        defect: Vec<String>,
-    },
+    Interaction(InteractionArgs),
     /// Parameter sweep as CSV (one row per value and frequency): the receptance H(x, x, f) as
     /// PARAM runs over FROM:TO in N steps (--log: log spacing), on all cores
-    Sweep {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// The parameter to vary (a name of `trackvib params`)
-        #[arg(long, value_name = "NAME")]
-        param: String,
-        /// Range FROM:TO in SI units
-        #[arg(long, value_name = "FROM:TO")]
-        range: String,
-        /// Number of values
-        #[arg(long, value_name = "N", default_value_t = 50)]
-        n: usize,
-        /// Log spacing (both ends > 0)
-        #[arg(long)]
-        log: bool,
-        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
-        #[arg(long, value_name = "FMIN:FMAX:DF")]
-        freqs: String,
-        /// Position x in m (0 above a sleeper, d/2 mid-span)
-        #[arg(long, value_name = "X", allow_hyphen_values = true)]
-        at: f64,
-    },
+    Sweep(SweepArgs),
     /// The paper's model beside simpler ones (Euler–Bernoulli rail, continuous support, vertical
     /// pad, Zhai's and Nielsen's subgrades) as CSV: H(x, x, f) per model
-    Models {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
-        #[arg(long, value_name = "FMIN:FMAX:DF")]
-        freqs: String,
-        /// Position x in m
-        #[arg(long, value_name = "X", allow_hyphen_values = true)]
-        at: f64,
-        /// Models to compute (default all): paper, euler-bernoulli, continuous, vertical-pad,
-        /// zhai, nielsen
-        #[arg(long, value_name = "M1,M2,...")]
-        models: Option<String>,
-    },
+    Models(ModelsArgs),
     /// Fit model parameters to a measured receptance / mobility / accelerance (least squares
     /// on the log magnitude, bounded); prints name,start,fitted,rel_std_error,sensitivity_db
-    Fit {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// CSV file: f (Hz), magnitude, optionally phase (degrees)
-        #[arg(long, value_name = "FILE")]
-        data: String,
-        /// What the file holds: receptance (m/N), mobility (m/s/N) or accelerance (m/s²/N)
-        #[arg(long, value_name = "Q", default_value = "receptance")]
-        quantity: String,
-        /// Magnitudes in dB re 1 unit
-        #[arg(long)]
-        db: bool,
-        /// Measuring position x, m (0 above a sleeper, d/2 mid-span)
-        #[arg(long, value_name = "X", allow_hyphen_values = true)]
-        at: f64,
-        /// Parameters to fit with bounds: NAME:LO:HI,... (SI)
-        #[arg(long = "fit", value_name = "NAME:LO:HI,...")]
-        free: String,
-    },
+    Fit(FitArgs),
     /// Dispersion diagram as CSV: Floquet propagation constants per bay of the two
     /// right-going waves (attenuation α in Np, phase β in rad, decay in dB/m)
-    Dispersion {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
-        #[arg(long, value_name = "FMIN:FMAX:DF")]
-        freqs: String,
-    },
+    Dispersion(DispersionArgs),
     /// Track decay rate per one-third-octave band as CSV: EN 15461 from the transfer
     /// receptances (mid-span excitation) and from the least attenuated Floquet wave, dB/m
-    Decay {
-        #[command(flatten)]
-        model: ModelArgs,
-        /// Band centres from FMIN to FMAX, Hz
-        #[arg(long, value_name = "FMIN:FMAX", default_value = "100:5000")]
-        bands: String,
-        /// Receiver distances from the excitation in sleeper spans (default: EN 15461's 29)
-        #[arg(long, value_name = "S1,S2,...")]
-        spans: Option<String>,
-        /// Frequencies averaged per band
-        #[arg(long, value_name = "N", default_value_t = 10)]
-        per_band: usize,
-    },
+    Decay(DecayArgs),
     /// Print the model as JSON (the format --model reads)
-    Model {
-        #[command(flatten)]
-        model: ModelArgs,
-    },
+    Model(ModelCmdArgs),
+}
+
+/// The options of `trackvib receptance`.
+#[derive(Args)]
+struct ReceptanceArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    freqs: String,
+    /// Positions in m from a sleeper (0 = above a sleeper, d/2 = mid-span); wrapped into the bay
+    #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+    at: String,
+    /// periodic (exact infinite track, default) or finite (N bays, free rail ends)
+    #[arg(long, default_value = "periodic")]
+    method: String,
+    /// Number of bays for --method finite
+    #[arg(long)]
+    bays: Option<usize>,
+    /// Source position in m: print the transfer receptance H(x, source) at each --at x
+    #[arg(long, value_name = "XI", allow_hyphen_values = true)]
+    source: Option<f64>,
+    /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n sits
+    /// at x = n·d; e.g. 0:kb*0.01 hanging sleeper, 0:kr*0.2 soft pad; repeatable); positions
+    /// are then along the track, not wrapped
+    #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
+    defect: Vec<String>,
+}
+
+/// The options of `trackvib moving`.
+#[derive(Args)]
+struct MovingArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Load speed V in m/s (0 gives the stationary receptance)
+    #[arg(long, value_name = "V")]
+    speed: f64,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    freqs: String,
+    /// Positions of the load in m from a sleeper (0 = above a sleeper, d/2 = mid-span)
+    #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+    at: String,
+}
+
+/// The options of `trackvib history`.
+#[derive(Args)]
+struct HistoryArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Load speed V in m/s
+    #[arg(long, value_name = "V")]
+    speed: f64,
+    /// Force frequency F in Hz
+    #[arg(long, value_name = "F")]
+    freq: f64,
+    /// Duration T in s
+    #[arg(long, value_name = "T")]
+    duration: f64,
+    /// Start position of the load in m from a sleeper
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    x0: f64,
+    /// Largest time step in s (the step used divides the bay crossing time d/V)
+    #[arg(long, value_name = "DT")]
+    dt: Option<f64>,
+    /// Constant force added to the harmonic one, N (P = P0 + cos(2π F t))
+    #[arg(
+        long = "static",
+        value_name = "P0",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    static_force: f64,
+}
+
+/// The options of `trackvib green`.
+#[derive(Args)]
+struct GreenArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Receiver position in m
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    at: f64,
+    /// Impulse position in m
+    #[arg(long, value_name = "XI", allow_hyphen_values = true)]
+    source: f64,
+    /// Duration in s
+    #[arg(long, value_name = "T")]
+    duration: f64,
+    /// Frequency band to resolve in Hz
+    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    band: f64,
+}
+
+/// The options of `trackvib matrix`.
+#[derive(Args)]
+struct MatrixArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Load speed V in m/s (> 0)
+    #[arg(long, value_name = "V")]
+    speed: f64,
+    /// Start position of the load in m from a sleeper
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    x0: f64,
+    /// Longest lag in s
+    #[arg(long, value_name = "T")]
+    duration: f64,
+    /// Frequency band to resolve in Hz
+    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    band: f64,
+}
+
+/// The options of `trackvib support`.
+#[derive(Args)]
+struct SupportArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    freqs: String,
+    /// Position of a unit vertical force on the rail, m (0 = above the sleeper)
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    source: Option<f64>,
+}
+
+/// The options of `trackvib params`.
+#[derive(Args)]
+struct ParamsArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+}
+
+/// The options of `trackvib support-history`.
+#[derive(Args)]
+struct SupportHistoryArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Load speed V in m/s
+    #[arg(long, value_name = "V")]
+    speed: f64,
+    /// Force frequency F in Hz
+    #[arg(long, value_name = "F")]
+    freq: f64,
+    /// Duration T in s
+    #[arg(long, value_name = "T")]
+    duration: f64,
+    /// Start position of the load in m (negative: before the sleeper)
+    #[arg(long, value_name = "X", default_value_t = -3.0, allow_hyphen_values = true)]
+    x0: f64,
+    /// Constant force added to the harmonic one, N
+    #[arg(
+        long = "static",
+        value_name = "P0",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    static_force: f64,
+}
+
+/// The options of `trackvib interaction`.
+#[derive(Args)]
+struct InteractionArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Wheel speed V in m/s (0: standing wheel)
+    #[arg(long, value_name = "V")]
+    speed: f64,
+    /// Rolling time T in s
+    #[arg(long, value_name = "T")]
+    duration: f64,
+    /// Start position in m from a sleeper
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    x0: f64,
+    /// Frequency band resolved in Hz (at least 500)
+    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    band: f64,
+    /// Memory of the track's Green's function in s (lags kept in the convolution)
+    #[arg(long, value_name = "S", default_value_t = 0.15)]
+    memory: f64,
+    /// Start of the analysis window (extremes, spectra, harmonics) in s [default: 0.1]
+    #[arg(long, value_name = "S")]
+    settle: Option<f64>,
+    /// Unsprung mass per wheel in kg
+    #[arg(long, value_name = "KG", default_value_t = 600.0)]
+    wheel_mass: f64,
+    /// Static wheel load P in N
+    #[arg(long, value_name = "N", default_value_t = 98_100.0)]
+    load: f64,
+    /// Hertz contact constant C_H in N/m^1.5 (F = C_H δ^1.5)
+    #[arg(long, value_name = "C", default_value_t = 1.0236e11)]
+    hertz: f64,
+    /// Wheel mode at the contact point F:MASS:ZETA (Hz, kg, damping ratio; repeatable)
+    #[arg(long = "wheel-mode", value_name = "F:MASS:ZETA")]
+    wheel_mode: Vec<String>,
+    /// Rail roughness: smooth, harmonic:WAVELENGTH:AMPLITUDE[:PHASE] (m, m, rad),
+    /// fra:CLASS[:SEED] (FRA class 1-6 random profile), samples (x m, r m rows of
+    /// --roughness-file) or bands[:SEED] (third-octave wavelength m, level dB re 1 µm rows
+    /// of --roughness-file)
+    #[arg(long, value_name = "SPEC", default_value = "smooth")]
+    roughness: String,
+    /// CSV file for --roughness samples or bands
+    #[arg(long, value_name = "FILE.csv")]
+    roughness_file: Option<String>,
+    /// What to write: history, spectrum or harmonics (checked before the run)
+    #[arg(long, value_name = "WHAT", default_value = "history",
+          value_parser = ["history", "spectrum", "harmonics"])]
+    output: String,
+    /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n at
+    /// n·d; e.g. 5:kb*0.01 hanging sleeper; repeatable)
+    #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
+    defect: Vec<String>,
+}
+
+/// The options of `trackvib sweep`.
+#[derive(Args)]
+struct SweepArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// The parameter to vary (a name of `trackvib params`)
+    #[arg(long, value_name = "NAME")]
+    param: String,
+    /// Range FROM:TO in SI units
+    #[arg(long, value_name = "FROM:TO")]
+    range: String,
+    /// Number of values
+    #[arg(long, value_name = "N", default_value_t = 50)]
+    n: usize,
+    /// Log spacing (both ends > 0)
+    #[arg(long)]
+    log: bool,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    freqs: String,
+    /// Position x in m (0 above a sleeper, d/2 mid-span)
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    at: f64,
+}
+
+/// The options of `trackvib models`.
+#[derive(Args)]
+struct ModelsArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    freqs: String,
+    /// Position x in m
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    at: f64,
+    /// Models to compute (default all): paper, euler-bernoulli, continuous, vertical-pad,
+    /// zhai, nielsen
+    #[arg(long, value_name = "M1,M2,...")]
+    models: Option<String>,
+}
+
+/// The options of `trackvib fit`.
+#[derive(Args)]
+struct FitArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// CSV file: f (Hz), magnitude, optionally phase (degrees)
+    #[arg(long, value_name = "FILE")]
+    data: String,
+    /// What the file holds: receptance (m/N), mobility (m/s/N) or accelerance (m/s²/N)
+    #[arg(long, value_name = "Q", default_value = "receptance")]
+    quantity: String,
+    /// Magnitudes in dB re 1 unit
+    #[arg(long)]
+    db: bool,
+    /// Measuring position x, m (0 above a sleeper, d/2 mid-span)
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    at: f64,
+    /// Parameters to fit with bounds: NAME:LO:HI,... (SI)
+    #[arg(long = "fit", value_name = "NAME:LO:HI,...")]
+    free: String,
+}
+
+/// The options of `trackvib dispersion`.
+#[derive(Args)]
+struct DispersionArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    freqs: String,
+}
+
+/// The options of `trackvib decay`.
+#[derive(Args)]
+struct DecayArgs {
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Band centres from FMIN to FMAX, Hz
+    #[arg(long, value_name = "FMIN:FMAX", default_value = "100:5000")]
+    bands: String,
+    /// Receiver distances from the excitation in sleeper spans (default: EN 15461's 29)
+    #[arg(long, value_name = "S1,S2,...")]
+    spans: Option<String>,
+    /// Frequencies averaged per band
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    per_band: usize,
+}
+
+/// The options of `trackvib model`.
+#[derive(Args)]
+struct ModelCmdArgs {
+    #[command(flatten)]
+    model: ModelArgs,
 }
 
 /// P(t) = P0 + cos(2π F t) N, the force of `history` and `support-history`.
@@ -408,143 +468,168 @@ fn note_loss(p: &Params, f_hi: f64) {
 }
 
 fn run(cli: Cli) -> Result<String, Error> {
-    let mut out = String::new();
     match cli.command {
-        Command::Receptance {
-            model,
-            freqs,
-            at,
-            method: m,
-            source,
-            bays,
-            defect,
-        } => {
-            let p = load_model(&model)?;
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let req = api::ReceptanceRequest {
-                model: Some(p.to_json()),
-                fmin,
-                fmax,
-                df,
-                at: grid::parse_positions(&at, "at")?,
-                method: Some(m),
-                bays,
-                source,
-                defects: defects(&defect)?,
-            };
-            out = req.run()?.to_csv();
-        }
-        Command::Moving {
-            model,
-            speed,
-            freqs,
-            at,
-        } => {
-            let p = load_model(&model)?;
-            note_loss(&p, 2000.0);
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let req = api::MovingRequest {
-                model: Some(p.to_json()),
-                speed,
-                fmin,
-                fmax,
-                df,
-                at: grid::parse_positions(&at, "at")?,
-            };
-            let r = req.run()?;
-            eprintln!(
-                "trackvib: note: Green's functions on 0-{:.0} Hz (step {:.3} Hz); estimated error {:.1e} (band), {:.1e} (time window)",
-                r.window.f_stop, r.window.df, r.band_error, r.tail
-            );
-            out = r.table.to_csv();
-        }
-        Command::History {
-            model,
-            speed,
-            freq,
-            duration,
-            x0,
-            dt,
-            static_force,
-        } => {
-            let p = load_model(&model)?;
-            note_loss(&p, 2000.0);
-            let req = api::HistoryRequest {
-                model: Some(p.to_json()),
-                speed,
-                force: unit_harmonic(freq, static_force),
-                duration,
-                x0,
-                dt,
-            };
-            let h = req.run()?;
-            eprintln!(
-                "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |w| (band)",
-                h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
-            );
-            out = api::history_csv(&h);
-        }
-        Command::Green {
-            model,
-            at,
-            source,
-            duration,
-            band,
-        } => {
-            let p = load_model(&model)?;
-            note_loss(&p, band);
-            let req = api::GreenRequest {
-                model: Some(p.to_json()),
-                at,
-                source,
-                duration,
-                band,
-            };
-            let g = req.run()?;
-            eprintln!(
-                "trackvib: note: Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |g_w| (band)",
-                g.window.f_stop, g.band_error
-            );
-            out.push_str("t_s,g_w,g_x,g_z,g_alpha,g_u,g_v\n");
-            for i in 0..g.t.len() {
-                out.push_str(&format!("{},{:e}", g.t[i], g.w[i]));
-                for s in &g.support {
-                    out.push_str(&format!(",{:e}", s[i]));
-                }
-                out.push('\n');
-            }
-        }
-        Command::Matrix {
-            model,
-            speed,
-            x0,
-            duration,
-            band,
-        } => {
-            let p = load_model(&model)?;
-            note_loss(&p, band);
-            let req = api::GreensMatrixRequest {
-                model: Some(p.to_json()),
-                speed,
-                x0,
-                duration,
-                band,
-            };
-            let m = req.run()?;
-            out.push_str("x_m/t_s");
-            for j in 0..m.g.first().map_or(0, |r| r.len()) {
-                out.push_str(&format!(",{}", j as f64 * m.dt));
-            }
-            out.push('\n');
-            for (x, row) in m.x.iter().zip(&m.g) {
-                out.push_str(&format!("{x}"));
-                for v in row {
-                    out.push_str(&format!(",{v:e}"));
-                }
-                out.push('\n');
-            }
-        }
-        Command::Support {
+        Command::Receptance(a) => receptance(a),
+        Command::Moving(a) => moving(a),
+        Command::History(a) => history(a),
+        Command::Green(a) => green(a),
+        Command::Matrix(a) => matrix(a),
+        Command::Support(a) => support(a),
+        Command::Params(a) => params_cmd(a),
+        Command::SupportHistory(a) => support_history(a),
+        Command::Interaction(a) => interaction(a),
+        Command::Sweep(a) => sweep(a),
+        Command::Models(a) => models(a),
+        Command::Fit(a) => fit(a),
+        Command::Dispersion(a) => dispersion(a),
+        Command::Decay(a) => decay(a),
+        Command::Model(a) => model_cmd(a),
+    }
+}
+
+/// `trackvib receptance`.
+fn receptance(a: ReceptanceArgs) -> Result<String, Error> {
+    let ReceptanceArgs {
+        model,
+        freqs,
+        at,
+        method: m,
+        source,
+        bays,
+        defect,
+    } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let req = api::ReceptanceRequest {
+        model: Some(p.to_json()),
+        fmin,
+        fmax,
+        df,
+        at: grid::parse_positions(&at, "at")?,
+        method: Some(m),
+        bays,
+        source,
+        defects: defects(&defect)?,
+    };
+    let out = req.run()?.to_csv();
+    Ok(out)
+}
+
+/// `trackvib moving`.
+fn moving(a: MovingArgs) -> Result<String, Error> {
+    let MovingArgs {
+        model,
+        speed,
+        freqs,
+        at,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, 2000.0);
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let req = api::MovingRequest {
+        model: Some(p.to_json()),
+        speed,
+        fmin,
+        fmax,
+        df,
+        at: grid::parse_positions(&at, "at")?,
+    };
+    let r = req.run()?;
+    eprintln!(
+            "trackvib: note: Green's functions on 0-{:.0} Hz (step {:.3} Hz); estimated error {:.1e} (band), {:.1e} (time window)",
+            r.window.f_stop, r.window.df, r.band_error, r.tail
+        );
+    let out = r.table.to_csv();
+    Ok(out)
+}
+
+/// `trackvib history`.
+fn history(a: HistoryArgs) -> Result<String, Error> {
+    let HistoryArgs {
+        model,
+        speed,
+        freq,
+        duration,
+        x0,
+        dt,
+        static_force,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, 2000.0);
+    let req = api::HistoryRequest {
+        model: Some(p.to_json()),
+        speed,
+        force: unit_harmonic(freq, static_force),
+        duration,
+        x0,
+        dt,
+    };
+    let h = req.run()?;
+    eprintln!(
+            "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |w| (band)",
+            h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
+        );
+    let out = api::history_csv(&h);
+    Ok(out)
+}
+
+/// `trackvib green`.
+fn green(a: GreenArgs) -> Result<String, Error> {
+    let GreenArgs {
+        model,
+        at,
+        source,
+        duration,
+        band,
+    } = a;
+    let mut out = String::new();
+    let p = load_model(&model)?;
+    note_loss(&p, band);
+    let req = api::GreenRequest {
+        model: Some(p.to_json()),
+        at,
+        source,
+        duration,
+        band,
+    };
+    let g = req.run()?;
+    eprintln!(
+            "trackvib: note: Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |g_w| (band)",
+            g.window.f_stop, g.band_error
+        );
+    out.push_str(&api::green_csv(&g));
+    Ok(out)
+}
+
+/// `trackvib matrix`.
+fn matrix(a: MatrixArgs) -> Result<String, Error> {
+    let MatrixArgs {
+        model,
+        speed,
+        x0,
+        duration,
+        band,
+    } = a;
+    let mut out = String::new();
+    let p = load_model(&model)?;
+    note_loss(&p, band);
+    let req = api::GreensMatrixRequest {
+        model: Some(p.to_json()),
+        speed,
+        x0,
+        duration,
+        band,
+    };
+    let m = req.run()?;
+    out.push_str(&api::greens_matrix_csv(&m));
+    Ok(out)
+}
+
+/// `trackvib support`.
+fn support(a: SupportArgs) -> Result<String, Error> {
+    let mut out = String::new();
+    match a {
+        SupportArgs {
             model,
             freqs,
             source: Some(source),
@@ -561,7 +646,7 @@ fn run(cli: Cli) -> Result<String, Error> {
             .run()?;
             out.push_str(&api::support_receptance_csv(&r));
         }
-        Command::Support {
+        SupportArgs {
             model,
             freqs,
             source: None,
@@ -575,243 +660,246 @@ fn run(cli: Cli) -> Result<String, Error> {
                 df,
             }
             .run()?;
-            out.push_str("f_hz,re_kww,im_kww,re_ktt,im_ktt");
-            for d in crate::support::SUPPORT_DOFS {
-                out.push_str(&format!(",re_{d}_per_w,im_{d}_per_w"));
-            }
-            out.push('\n');
-            for i in 0..r.f.len() {
-                out.push_str(&format!("{}", r.f[i]));
-                for v in [r.k[0][i], r.k[1][i]]
-                    .iter()
-                    .chain(r.per_w.iter().map(|c| &c[i]))
-                {
-                    out.push_str(&format!(",{:e},{:e}", v.re, v.im));
-                }
-                out.push('\n');
-            }
+            out.push_str(&api::support_csv(&r));
         }
-        Command::Params { model } => {
-            let p = load_model(&model)?;
-            out.push_str("name,symbol,value,unit,shown_as,power,group,range,description\n");
-            let quote = |t: &str| format!("\"{}\"", t.replace('"', "\"\""));
-            for info in params::PARAMS {
-                let v = p.get(info.name).unwrap_or(f64::NAN);
-                let v = if v == f64::INFINITY {
-                    "rigid".to_string()
-                } else {
-                    format!("{v}")
-                };
-                out.push_str(&format!(
-                    "{},{},{},{},{},{},{},{},{}\n",
-                    info.name,
-                    info.symbol,
-                    v,
-                    info.unit,
-                    info.display_unit,
-                    info.power,
-                    info.group,
-                    quote(&info.range.describe()),
-                    quote(info.description)
-                ));
-            }
-        }
-        Command::SupportHistory {
-            model,
+    }
+    Ok(out)
+}
+
+/// `trackvib params`.
+fn params_cmd(a: ParamsArgs) -> Result<String, Error> {
+    let ParamsArgs { model } = a;
+    let mut out = String::new();
+    let p = load_model(&model)?;
+    out.push_str(&api::params_csv(&p));
+    Ok(out)
+}
+
+/// `trackvib support-history`.
+fn support_history(a: SupportHistoryArgs) -> Result<String, Error> {
+    let SupportHistoryArgs {
+        model,
+        speed,
+        freq,
+        duration,
+        x0,
+        static_force,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, 2000.0);
+    let h = api::SupportHistoryRequest {
+        model: Some(p.to_json()),
+        speed,
+        force: unit_harmonic(freq, static_force),
+        duration,
+        x0,
+    }
+    .run()?;
+    eprintln!(
+            "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of each row's peak (band)",
+            h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
+        );
+    let out = api::support_history_csv(&h);
+    Ok(out)
+}
+
+/// `trackvib interaction`.
+fn interaction(a: InteractionArgs) -> Result<String, Error> {
+    let InteractionArgs {
+        model,
+        speed,
+        duration,
+        x0,
+        band,
+        memory,
+        settle,
+        wheel_mass,
+        load,
+        hertz,
+        wheel_mode,
+        roughness,
+        roughness_file,
+        output,
+        defect,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, band);
+    let file = match &roughness_file {
+        Some(path) => Some(read_file(path, "roughness-file", api::MAX_DATA_BYTES)?),
+        None => None,
+    };
+    let modes = wheel_mode
+        .iter()
+        .map(|m| specs::wheel_mode(m))
+        .collect::<Result<Vec<_>, Error>>()?;
+    let r = api::InteractionRequest {
+        model: Some(p.to_json()),
+        setup: crate::interaction::Setup {
             speed,
-            freq,
-            duration,
             x0,
-            static_force,
-        } => {
-            let p = load_model(&model)?;
-            note_loss(&p, 2000.0);
-            let h = api::SupportHistoryRequest {
-                model: Some(p.to_json()),
-                speed,
-                force: unit_harmonic(freq, static_force),
-                duration,
-                x0,
-            }
-            .run()?;
-            eprintln!(
-                "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of each row's peak (band)",
-                h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
-            );
-            out = api::support_history_csv(&h);
-        }
-        Command::Interaction {
-            model,
-            speed,
             duration,
-            x0,
             band,
             memory,
             settle,
-            wheel_mass,
-            load,
-            hertz,
-            wheel_mode,
-            roughness,
-            roughness_file,
-            output,
-            defect,
-        } => {
-            let p = load_model(&model)?;
-            note_loss(&p, band);
-            let file = match &roughness_file {
-                Some(path) => Some(read_file(path, "roughness-file", api::MAX_DATA_BYTES)?),
-                None => None,
-            };
-            let modes = wheel_mode
-                .iter()
-                .map(|m| specs::wheel_mode(m))
-                .collect::<Result<Vec<_>, Error>>()?;
-            let r = api::InteractionRequest {
-                model: Some(p.to_json()),
-                setup: crate::interaction::Setup {
-                    speed,
-                    x0,
-                    duration,
-                    band,
-                    memory,
-                    settle,
-                    wheel: crate::wheel::Wheel {
-                        mass: wheel_mass,
-                        load,
-                        c_h: hertz,
-                        modes,
-                    },
-                    roughness: specs::roughness(&roughness, file.as_deref())?,
-                    defects: defects(&defect)?,
-                },
-            }
-            .run()?;
-            eprintln!("trackvib: {}", api::interaction_summary(&r));
-            out = match output.as_str() {
-                "history" => api::interaction_csv(&r),
-                "spectrum" => api::interaction_spectrum_csv(&r),
-                "harmonics" => api::interaction_harmonics_csv(&r),
-                other => {
-                    return Err(Error::input(
-                        "output",
-                        format!("'{other}' is not history, spectrum or harmonics"),
-                    ))
-                }
-            };
-        }
-        Command::Sweep {
-            model,
-            param,
-            range,
-            n,
-            log,
-            freqs,
-            at,
-        } => {
-            let p = load_model(&model)?;
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let (from, to) = specs::pair(&range, "range", "FROM:TO")?;
-            let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-            let r = api::SweepRequest {
-                model: Some(p.to_json()),
-                param,
-                values: None,
-                from: Some(from),
-                to: Some(to),
-                n: Some(n),
-                log,
-                fmin,
-                fmax,
-                df,
-                x: at,
-            }
-            .run(threads)?;
-            out = api::sweep_csv(&r);
-        }
-        Command::Models {
-            model,
-            freqs,
-            at,
-            models,
-        } => {
-            let p = load_model(&model)?;
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let r = api::ModelsRequest {
-                model: Some(p.to_json()),
-                fmin,
-                fmax,
-                df,
-                x: at,
-                models: models.map(|m| m.split(',').map(|s| s.trim().to_string()).collect()),
-            }
-            .run()?;
-            out = api::models_csv(&r);
-        }
-        Command::Fit {
-            model,
-            data,
-            quantity,
-            db,
-            at,
-            free,
-        } => {
-            let p = load_model(&model)?;
-            let text = read_file(&data, "data", api::MAX_DATA_BYTES)?;
-            let quantity = specs::quantity(&quantity)?;
-            let free = specs::fit_ranges(&free)?;
-            let (_, r) = api::FitRequest {
-                model: Some(p.to_json()),
-                data: api::DataSpec::Text { text, quantity, db },
-                x: at,
-                free,
-            }
-            .run()?;
-            eprintln!(
-                "trackvib: note: RMS residual {:.3} dB (start {:.3} dB), {} evaluations, {}",
-                r.rms_db, r.rms_start_db, r.evaluations, r.termination
-            );
-            out = api::fit_csv(&r);
-        }
-        Command::Dispersion { model, freqs } => {
-            let p = load_model(&model)?;
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let (p, waves) = api::DispersionRequest {
-                model: Some(p.to_json()),
-                fmin,
-                fmax,
-                df,
-            }
-            .run()?;
-            out.push_str(&api::dispersion_csv(&p, &waves));
-        }
-        Command::Decay {
-            model,
-            bands,
-            spans,
-            per_band,
-        } => {
-            let p = load_model(&model)?;
-            let (lo, hi) = specs::pair(&bands, "bands", "FMIN:FMAX")?;
-            let spans = spans
-                .map(|s| grid::parse_positions(&s, "spans"))
-                .transpose()?;
-            let r = api::DecayRequest {
-                model: Some(p.to_json()),
-                fmin: Some(lo),
-                fmax: Some(hi),
-                spans,
-                per_band: Some(per_band),
-            }
-            .run()?;
-            out.push_str(&api::decay_csv(&r));
-        }
-        Command::Model { model } => {
-            let p = load_model(&model)?;
-            out = serde_json::to_string_pretty(&p.to_json()).unwrap_or_default();
-            out.push('\n');
-        }
+            wheel: crate::wheel::Wheel {
+                mass: wheel_mass,
+                load,
+                c_h: hertz,
+                modes,
+            },
+            roughness: specs::roughness(&roughness, file.as_deref())?,
+            defects: defects(&defect)?,
+        },
     }
+    .run()?;
+    eprintln!("trackvib: {}", api::interaction_summary(&r));
+    let out = match output.as_str() {
+        "history" => api::interaction_csv(&r),
+        "spectrum" => api::interaction_spectrum_csv(&r),
+        "harmonics" => api::interaction_harmonics_csv(&r),
+        other => {
+            return Err(Error::input(
+                "output",
+                format!("'{other}' is not history, spectrum or harmonics"),
+            ))
+        }
+    };
+    Ok(out)
+}
+
+/// `trackvib sweep`.
+fn sweep(a: SweepArgs) -> Result<String, Error> {
+    let SweepArgs {
+        model,
+        param,
+        range,
+        n,
+        log,
+        freqs,
+        at,
+    } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let (from, to) = specs::pair(&range, "range", "FROM:TO")?;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let r = api::SweepRequest {
+        model: Some(p.to_json()),
+        param,
+        values: None,
+        from: Some(from),
+        to: Some(to),
+        n: Some(n),
+        log,
+        fmin,
+        fmax,
+        df,
+        x: at,
+    }
+    .run(threads)?;
+    let out = api::sweep_csv(&r);
+    Ok(out)
+}
+
+/// `trackvib models`.
+fn models(a: ModelsArgs) -> Result<String, Error> {
+    let ModelsArgs {
+        model,
+        freqs,
+        at,
+        models,
+    } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let r = api::ModelsRequest {
+        model: Some(p.to_json()),
+        fmin,
+        fmax,
+        df,
+        x: at,
+        models: models.map(|m| m.split(',').map(|s| s.trim().to_string()).collect()),
+    }
+    .run()?;
+    let out = api::models_csv(&r);
+    Ok(out)
+}
+
+/// `trackvib fit`.
+fn fit(a: FitArgs) -> Result<String, Error> {
+    let FitArgs {
+        model,
+        data,
+        quantity,
+        db,
+        at,
+        free,
+    } = a;
+    let p = load_model(&model)?;
+    let text = read_file(&data, "data", api::MAX_DATA_BYTES)?;
+    let quantity = specs::quantity(&quantity)?;
+    let free = specs::fit_ranges(&free)?;
+    let (_, r) = api::FitRequest {
+        model: Some(p.to_json()),
+        data: api::DataSpec::Text { text, quantity, db },
+        x: at,
+        free,
+    }
+    .run()?;
+    eprintln!(
+        "trackvib: note: RMS residual {:.3} dB (start {:.3} dB), {} evaluations, {}",
+        r.rms_db, r.rms_start_db, r.evaluations, r.termination
+    );
+    let out = api::fit_csv(&r);
+    Ok(out)
+}
+
+/// `trackvib dispersion`.
+fn dispersion(a: DispersionArgs) -> Result<String, Error> {
+    let DispersionArgs { model, freqs } = a;
+    let mut out = String::new();
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let (p, waves) = api::DispersionRequest {
+        model: Some(p.to_json()),
+        fmin,
+        fmax,
+        df,
+    }
+    .run()?;
+    out.push_str(&api::dispersion_csv(&p, &waves));
+    Ok(out)
+}
+
+/// `trackvib decay`.
+fn decay(a: DecayArgs) -> Result<String, Error> {
+    let DecayArgs {
+        model,
+        bands,
+        spans,
+        per_band,
+    } = a;
+    let mut out = String::new();
+    let p = load_model(&model)?;
+    let (lo, hi) = specs::pair(&bands, "bands", "FMIN:FMAX")?;
+    let spans = spans
+        .map(|s| grid::parse_positions(&s, "spans"))
+        .transpose()?;
+    let r = api::DecayRequest {
+        model: Some(p.to_json()),
+        fmin: Some(lo),
+        fmax: Some(hi),
+        spans,
+        per_band: Some(per_band),
+    }
+    .run()?;
+    out.push_str(&api::decay_csv(&r));
+    Ok(out)
+}
+
+/// `trackvib model`.
+fn model_cmd(a: ModelCmdArgs) -> Result<String, Error> {
+    let p = load_model(&a.model)?;
+    let mut out = serde_json::to_string_pretty(&p.to_json()).unwrap_or_default();
+    out.push('\n');
     Ok(out)
 }
 

@@ -865,3 +865,85 @@ pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
     ));
     s
 }
+
+/// The time-domain Green's functions as CSV `t_s,g_w,g_x,g_z,g_alpha,g_u,g_v`.
+pub fn green_csv(g: &crate::green::Green) -> String {
+    let mut out = String::new();
+    out.push_str("t_s,g_w,g_x,g_z,g_alpha,g_u,g_v\n");
+    for i in 0..g.t.len() {
+        out.push_str(&format!("{},{:e}", g.t[i], g.w[i]));
+        for s in &g.support {
+            out.push_str(&format!(",{:e}", s[i]));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The Green's matrix as CSV: header `x_m/t_s` and the lags, one row per receiver.
+pub fn greens_matrix_csv(m: &crate::moving::GreensMatrix) -> String {
+    let mut out = String::new();
+    out.push_str("x_m/t_s");
+    for j in 0..m.g.first().map_or(0, |r| r.len()) {
+        out.push_str(&format!(",{}", j as f64 * m.dt));
+    }
+    out.push('\n');
+    for (x, row) in m.x.iter().zip(&m.g) {
+        out.push_str(&format!("{x}"));
+        for v in row {
+            out.push_str(&format!(",{v:e}"));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The support alone as CSV: K_ww, K_tt, then the support dofs per unit rail displacement.
+pub fn support_csv(r: &SupportResult) -> String {
+    let mut out = String::new();
+    out.push_str("f_hz,re_kww,im_kww,re_ktt,im_ktt");
+    for d in crate::support::SUPPORT_DOFS {
+        out.push_str(&format!(",re_{d}_per_w,im_{d}_per_w"));
+    }
+    out.push('\n');
+    for i in 0..r.f.len() {
+        out.push_str(&format!("{}", r.f[i]));
+        for v in [r.k[0][i], r.k[1][i]]
+            .iter()
+            .chain(r.per_w.iter().map(|c| &c[i]))
+        {
+            out.push_str(&format!(",{:e},{:e}", v.re, v.im));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The parameter table of a model as CSV (name, symbol, value, SI unit, display unit, power,
+/// group, allowed range, description).
+pub fn params_csv(p: &crate::params::Params) -> String {
+    let mut out = String::new();
+    out.push_str("name,symbol,value,unit,shown_as,power,group,range,description\n");
+    let quote = |t: &str| format!("\"{}\"", t.replace('"', "\"\""));
+    for info in crate::params::PARAMS {
+        let v = p.get(info.name).unwrap_or(f64::NAN);
+        let v = if v == f64::INFINITY {
+            "rigid".to_string()
+        } else {
+            format!("{v}")
+        };
+        out.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{}\n",
+            info.name,
+            info.symbol,
+            v,
+            info.unit,
+            info.display_unit,
+            info.power,
+            info.group,
+            quote(&info.range.describe()),
+            quote(info.description)
+        ));
+    }
+    out
+}
