@@ -458,6 +458,10 @@ pub struct History {
 /// w(Vt, t) = ∫₀ᵗ g(Vt, Vτ, t − τ) P(τ) dτ (eq. 2.8), load at x0 + Vt, system at rest at t = 0.
 /// The step is at most `dt` (and fine enough for the window), made to divide the bay crossing
 /// time d/V into whole steps (the paper's periodic Green's matrix).
+///
+/// Stages: the plan (spectrum, partition, positions), the convolution per block of lines
+/// (running sums along the path), the lag-0 correction per harmonic component of the force,
+/// the band error.
 pub fn history(
     p: &Params,
     v: f64,
@@ -486,52 +490,140 @@ pub fn history(
             return Err(Error::input("dt", format!("DT = {h} s must be > 0")));
         }
     }
-    let window = Window::for_load(force.band(), v, p.d, duration);
-    // A history has no frequency grid: its lines grow with the duration (and the force's
-    // frequency), so that is the flag to name.
-    let spectrum = Spectrum::new(p, window).map_err(|e| Error::input("duration", e.message))?;
-    let narrow = window.narrowed(0.8);
-    // Fine enough for the window's band and for 10 samples per period of the force.
-    let dt_max = (1.0 / (2.0 * window.f_stop))
-        .min(1.0 / (10.0 * force.band().max(1.0)))
-        .min(dt.unwrap_or(f64::INFINITY));
-    let est = (duration / dt_max).ceil() as usize;
-    if est > 2_000_000 {
-        return Err(Error::input(
-            "dt",
-            format!("{est} time steps are too many (at most 2e6)"),
-        ));
-    }
-    let part = Partition::new(dt_max, v, p.d, est);
-    let steps = (duration / part.dt * (1.0 + 1e-12)).floor() as usize + 1;
-    // The cost grows as spectral lines × time steps, both ∝ T: bound it (about 30 s natively).
-    crate::grid::check_work(
-        spectrum.lines.len() * steps,
-        MAX_LINE_STEPS,
-        "duration",
-        &format!(
-            "{} spectral lines × {steps} time steps",
-            spectrum.lines.len()
-        ),
-    )?;
-    let ds = v * part.dt;
-    let distinct = part.per_bay.unwrap_or(steps).min(steps);
-    let (bay0, r0) = split(x0, p.d);
-    // Distinct positions of one cycle: local coordinate and bay offset from bay0.
-    let mut cells = Vec::with_capacity(distinct);
-    for i in 0..distinct {
-        let (b, r) = split(x0 + i as f64 * ds, p.d);
-        cells.push((b - bay0, r));
-    }
+    let plan = HistoryPlan::new(p, v, x0, force, duration, dt)?;
+    let (part, steps) = (plan.part, plan.steps);
     let force_n: Vec<f64> = (0..steps).map(|n| force.at(n as f64 * part.dt)).collect();
     let (mut out, mut out_narrow) = (vec![0.0; steps], vec![0.0; steps]);
-    let t_step = |q: &Frequency| q.rail.transfer(ds);
-    // Lag-0 correction ("missing mass"): g has a jump at lag 0 that no band limit resolves, and
-    // the band-limited g leaks to negative lags, which a convolution from τ = 0 never sees.
-    // For each harmonic component ω_c of the force the lost part is exactly
-    // c(x, ω_c) = H(x, x, ω_c) − Σ_j c_j g_W(x, x, t_j) e^{−iω_c t_j} dt (lags over the decay of
-    // g), added as Re[p̂_c e^{iω_c t} c(x, ω_c)]; sampled forces get the static part P(t) c(x, 0).
-    let comps: Vec<(f64, C64)> = match force {
+    let comps = force_components(force);
+    let lags = ((1.0 / plan.window.df - 0.05) / part.dt).floor().max(1.0);
+    let mut missing = vec![vec![[C64::new(0.0, 0.0); 2]; comps.len()]; plan.cells.len()];
+    // Lines in blocks, state stored by line (structure of arrays) so the per-step update over
+    // the lines of a block is a straight loop the compiler vectorises.
+    const BLOCK: usize = 64;
+    let active: Vec<&Line> = plan.spectrum.lines.iter().collect();
+    for block in active.chunks(BLOCK) {
+        let state = BlockState::new(&plan, block, &comps, lags, &mut missing);
+        state.convolve(&plan, block, &force_n, &mut out, &mut out_narrow);
+    }
+    let t: Vec<f64> = (0..steps).map(|n| n as f64 * part.dt).collect();
+    lag0_correction(
+        p,
+        &plan,
+        &comps,
+        &mut missing,
+        force,
+        &force_n,
+        &t,
+        &mut out,
+        &mut out_narrow,
+    )?;
+    let wv: Vec<f64> = out.iter().map(|o| o * part.dt).collect();
+    // Error estimate after the switch-on (a force jump at t = 0 has energy at all frequencies,
+    // which no band limit resolves; the first 20 ms are left out of the estimate).
+    let settled = t.iter().position(|&t| t >= 0.02).unwrap_or(steps);
+    let peak = wv[settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+    // `out` is w / dt: the peak on the same scale.
+    let band_error =
+        crate::green::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
+    if !wv.iter().all(|w| w.is_finite()) {
+        return Err(Error::param(
+            "model",
+            "history is unbounded (an undamped resonance?)",
+        ));
+    }
+    Ok(History {
+        x: t.iter().map(|t| x0 + v * t).collect(),
+        t,
+        w: wv,
+        band_error,
+        window: plan.window,
+    })
+}
+
+/// The set-up of a history: the sampled spectrum and its narrowed window (error estimate), the
+/// time partition, and the distinct load positions of one cycle.
+struct HistoryPlan {
+    window: Window,
+    narrow: Window,
+    spectrum: Spectrum,
+    part: Partition,
+    steps: usize,
+    /// Distinct positions of one cycle: bay offset from `bay0` and local coordinate.
+    cells: Vec<(i64, f64)>,
+    bay0: i64,
+    r0: f64,
+    ds: f64,
+}
+
+impl HistoryPlan {
+    fn new(
+        p: &Params,
+        v: f64,
+        x0: f64,
+        force: &Force,
+        duration: f64,
+        dt: Option<f64>,
+    ) -> Result<Self, Error> {
+        let window = Window::for_load(force.band(), v, p.d, duration);
+        // A history has no frequency grid: its lines grow with the duration (and the force's
+        // frequency), so that is the flag to name.
+        let spectrum = Spectrum::new(p, window).map_err(|e| Error::input("duration", e.message))?;
+        let narrow = window.narrowed(0.8);
+        // Fine enough for the window's band and for 10 samples per period of the force.
+        let dt_max = (1.0 / (2.0 * window.f_stop))
+            .min(1.0 / (10.0 * force.band().max(1.0)))
+            .min(dt.unwrap_or(f64::INFINITY));
+        let est = (duration / dt_max).ceil() as usize;
+        if est > 2_000_000 {
+            return Err(Error::input(
+                "dt",
+                format!("{est} time steps are too many (at most 2e6)"),
+            ));
+        }
+        let part = Partition::new(dt_max, v, p.d, est);
+        let steps = (duration / part.dt * (1.0 + 1e-12)).floor() as usize + 1;
+        // The cost grows as spectral lines × time steps, both ∝ T: bound it (about 30 s natively).
+        crate::grid::check_work(
+            spectrum.lines.len() * steps,
+            MAX_LINE_STEPS,
+            "duration",
+            &format!(
+                "{} spectral lines × {steps} time steps",
+                spectrum.lines.len()
+            ),
+        )?;
+        let ds = v * part.dt;
+        let distinct = part.per_bay.unwrap_or(steps).min(steps);
+        let (bay0, r0) = split(x0, p.d);
+        // Distinct positions of one cycle: local coordinate and bay offset from bay0.
+        let mut cells = Vec::with_capacity(distinct);
+        for i in 0..distinct {
+            let (b, r) = split(x0 + i as f64 * ds, p.d);
+            cells.push((b - bay0, r));
+        }
+        Ok(HistoryPlan {
+            window,
+            narrow,
+            spectrum,
+            part,
+            steps,
+            cells,
+            bay0,
+            r0,
+            ds,
+        })
+    }
+}
+
+/// The force's harmonic components (ω_c, complex amplitude p̂_c) for the lag-0 correction.
+///
+/// Lag-0 correction ("missing mass"): g has a jump at lag 0 that no band limit resolves, and
+/// the band-limited g leaks to negative lags, which a convolution from τ = 0 never sees.
+/// For each harmonic component ω_c of the force the lost part is exactly
+/// c(x, ω_c) = H(x, x, ω_c) − Σ_j c_j g_W(x, x, t_j) e^{−iω_c t_j} dt (lags over the decay of
+/// g), added as Re[p̂_c e^{iω_c t} c(x, ω_c)]; sampled forces get the static part P(t) c(x, 0).
+fn force_components(force: &Force) -> Vec<(f64, C64)> {
+    match force {
         Force::Harmonic { p0, p1, f, phase } if *f > 0.0 => {
             vec![
                 (0.0, C64::new(*p0, 0.0)),
@@ -540,15 +632,34 @@ pub fn history(
         }
         Force::Harmonic { p0, p1, phase, .. } => vec![(0.0, C64::new(p0 + p1 * phase.cos(), 0.0))],
         Force::Samples { .. } => vec![(0.0, C64::new(1.0, 0.0))],
-    };
-    let lags = ((1.0 / window.df - 0.05) / part.dt).floor().max(1.0);
-    let kernel = |nu: f64| trapezoid_phasor_sum(nu, part.dt, lags);
-    let mut missing = vec![vec![[C64::new(0.0, 0.0); 2]; comps.len()]; distinct];
-    // Lines in blocks, state stored by line (structure of arrays) so the per-step update over
-    // the lines of a block is a straight loop the compiler vectorises.
-    const BLOCK: usize = 64;
-    let active: Vec<&Line> = spectrum.lines.iter().collect();
-    for block in active.chunks(BLOCK) {
+    }
+}
+
+/// One block of lines: per distinct position i and line kk (index i·nb + kk) the left row ρ
+/// and amplitude a (re/im split), the bay step, window weights and the step's phase rotation.
+struct BlockState {
+    rho: [Vec<f64>; 4],
+    amp: [Vec<f64>; 4],
+    steps_m: Vec<crate::rail::M2>,
+    wf: Vec<f64>,
+    wn: Vec<f64>,
+    rot: Vec<C64>,
+}
+
+impl BlockState {
+    /// Rows and amplitudes along the path, and each line's part of the lag-0 sums `missing`.
+    fn new(
+        plan: &HistoryPlan,
+        block: &[&Line],
+        comps: &[(f64, C64)],
+        lags: f64,
+        missing: &mut [Vec<[C64; 2]>],
+    ) -> Self {
+        let (window, narrow, part, cells, r0) =
+            (&plan.window, &plan.narrow, plan.part, &plan.cells, plan.r0);
+        let distinct = cells.len();
+        let t_step = |q: &Frequency| q.rail.transfer(plan.ds);
+        let kernel = |nu: f64| trapezoid_phasor_sum(nu, part.dt, lags);
         let nb = block.len();
         // Per distinct position i and line kk (index i·nb + kk): left row ρ and amplitude a.
         let mut rho = [
@@ -602,6 +713,34 @@ pub fn history(
                 }
             }
         }
+        BlockState {
+            rho,
+            amp,
+            steps_m,
+            wf,
+            wn,
+            rot,
+        }
+    }
+
+    /// Adds the block's part of the convolution to `out` and `out_narrow` (w / dt).
+    fn convolve(
+        &self,
+        plan: &HistoryPlan,
+        block: &[&Line],
+        force_n: &[f64],
+        out: &mut [f64],
+        out_narrow: &mut [f64],
+    ) {
+        let BlockState {
+            rho,
+            amp,
+            steps_m,
+            wf,
+            wn,
+            rot,
+        } = self;
+        let (part, cells, steps, nb) = (plan.part, &plan.cells, plan.steps, block.len());
         // Running sums S = Σ_j c_j P_j e^{−iΩ t_j} ρ(r_j) R^{bay_n − bay_j} per line.
         let (mut s0r, mut s0i, mut s1r, mut s1i) =
             (vec![0.0; nb], vec![0.0; nb], vec![0.0; nb], vec![0.0; nb]);
@@ -663,11 +802,27 @@ pub fn history(
                 let (rr, ri) = (rot[kk].re, rot[kk].im);
                 (phr[kk], phi[kk]) = (phr[kk] * rr - phi[kk] * ri, phr[kk] * ri + phi[kk] * rr);
             }
-            out[n] += vals.iter().zip(&wf).map(|(v, w)| v * w).sum::<f64>();
-            out_narrow[n] += vals.iter().zip(&wn).map(|(v, w)| v * w).sum::<f64>();
+            out[n] += vals.iter().zip(wf).map(|(v, w)| v * w).sum::<f64>();
+            out_narrow[n] += vals.iter().zip(wn).map(|(v, w)| v * w).sum::<f64>();
         }
     }
-    let t: Vec<f64> = (0..steps).map(|n| n as f64 * part.dt).collect();
+}
+
+/// Adds the lag-0 correction to `out` and `out_narrow`: `missing` holds Σ_j c_j g_W e^{−iω_c t_j}
+/// dt per position and component; c = H(x, x, ω_c) − that.
+#[allow(clippy::too_many_arguments)]
+fn lag0_correction(
+    p: &Params,
+    plan: &HistoryPlan,
+    comps: &[(f64, C64)],
+    missing: &mut [Vec<[C64; 2]>],
+    force: &Force,
+    force_n: &[f64],
+    t: &[f64],
+    out: &mut [f64],
+    out_narrow: &mut [f64],
+) -> Result<(), Error> {
+    let (part, steps, cells, bay0) = (plan.part, plan.steps, &plan.cells, plan.bay0);
     for (c, &(oc, _)) in comps.iter().enumerate() {
         let q = Frequency::new(p, oc / (2.0 * PI))?;
         for (i, &(b, r)) in cells.iter().enumerate() {
@@ -695,27 +850,7 @@ pub fn history(
         out[n] += correction(n, 0) / part.dt;
         out_narrow[n] += correction(n, 1) / part.dt;
     }
-    let wv: Vec<f64> = out.iter().map(|o| o * part.dt).collect();
-    // Error estimate after the switch-on (a force jump at t = 0 has energy at all frequencies,
-    // which no band limit resolves; the first 20 ms are left out of the estimate).
-    let settled = t.iter().position(|&t| t >= 0.02).unwrap_or(steps);
-    let peak = wv[settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-    // `out` is w / dt: the peak on the same scale.
-    let band_error =
-        crate::green::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
-    if !wv.iter().all(|w| w.is_finite()) {
-        return Err(Error::param(
-            "model",
-            "history is unbounded (an undamped resonance?)",
-        ));
-    }
-    Ok(History {
-        x: t.iter().map(|t| x0 + v * t).collect(),
-        t,
-        w: wv,
-        band_error,
-        window,
-    })
+    Ok(())
 }
 
 /// The Green's matrix of the track (paper §2): g^w(x_i, x_i − V t_j, t_j) for the receivers
