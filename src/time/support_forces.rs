@@ -111,47 +111,130 @@ pub fn moving_history(
             format!("x0 = {x0} m must be finite and within ±1e5 m"),
         ));
     }
-    let window = Window::for_load(force.band(), v, p.d, duration);
-    let narrow = window.narrowed(0.8);
-    let spectrum = Spectrum::new(p, window)?;
-    // Steps fine enough for the band (and for sampled forces, which are interpolated); an
-    // integer number per bay so the load's positions within a bay repeat.
-    let dt_max = (1.0 / (2.0 * window.f_stop)).min(1.0 / (10.0 * force.band().max(1.0)));
-    let (dt, per_bay) = if v > 0.0 {
-        let n = (p.d / (v * dt_max)).ceil().max(1.0);
-        (p.d / (v * n), n as usize)
-    } else {
-        (dt_max, 1)
-    };
-    let steps = (duration / dt).floor() as usize + 1;
-    // Cost and memory grow as lines × steps, both ∝ T, plus lines × the distinct positions of
-    // a bay's steps (a transfer row each; at a crawl every step is distinct): bound both at
-    // about 10 s of work (measured: 0.001 m/s for 10 s, 3.7e7 of each, took 49 s).
-    let lines = spectrum.lines.len();
-    let work = |count: usize, limit: usize, what: String| {
-        crate::grid::check_work(count * lines, limit, "duration", &what)
-    };
-    work(
-        steps,
-        50_000_000,
-        format!("{steps} time steps × {lines} spectral lines"),
-    )?;
-    let distinct = per_bay.min(steps);
-    work(
-        distinct,
-        5_000_000,
-        format!("{distinct} positions in a bay × {lines} spectral lines"),
-    )?;
-    if steps > 200_000 {
-        return Err(Error::input(
-            "duration",
-            format!("{steps} time steps are too many (at most 200000)"),
-        ));
+    let plan = SupportPlan::new(p, v, x0, force, duration)?;
+    let steps = plan.t.len();
+    let (terms, samples) = force_terms(force, &plan.t);
+    let mut out = vec![vec![0.0; steps]; 8];
+    let mut out2 = vec![vec![0.0; steps]; 8];
+    let mut seen = vec![vec![[C64::new(0.0, 0.0); 8]; steps]; terms.len()];
+    let mut seen2 = vec![vec![[C64::new(0.0, 0.0); 8]; steps]; terms.len()];
+    for line in &plan.spectrum.lines {
+        let mut acc = Accumulators {
+            out: &mut out,
+            out2: &mut out2,
+            seen: &mut seen,
+            seen2: &mut seen2,
+        };
+        add_line(p, &plan, line, &terms, samples.as_deref(), &mut acc)?;
     }
-    let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();
-    let x: Vec<f64> = t.iter().map(|t| x0 + v * t).collect();
-    // The force as Σ c_σ e^{iστ} (harmonic: σ = 0, ±ω0) or as samples multiplying S.
-    let (terms, samples): (Vec<(f64, C64)>, Option<Vec<f64>>) = match force {
+    lag0_correction(
+        p,
+        &plan,
+        &terms,
+        samples.as_deref(),
+        &seen,
+        &seen2,
+        &mut out,
+        &mut out2,
+    )?;
+    let band_error = (0..8)
+        .map(|c| {
+            let peak = out[c].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            crate::green::band_error(&out[c], &out2[c], peak)
+        })
+        .fold(0.0f64, f64::max);
+    Ok(SupportHistory {
+        t: plan.t,
+        x: plan.x,
+        rows: out,
+        band_error,
+        window: plan.window,
+    })
+}
+
+/// The set-up of a support history: spectrum and narrowed window, the steps (a whole number
+/// per bay), and each step's bay and distinct local position.
+struct SupportPlan {
+    window: Window,
+    narrow: Window,
+    spectrum: Spectrum,
+    dt: f64,
+    t: Vec<f64>,
+    x: Vec<f64>,
+    /// Local positions of the first cycle's steps.
+    locals: Vec<f64>,
+    /// Per step: bay and index into `locals`.
+    place: Vec<(i64, usize)>,
+}
+
+impl SupportPlan {
+    fn new(p: &Params, v: f64, x0: f64, force: &Force, duration: f64) -> Result<Self, Error> {
+        let window = Window::for_load(force.band(), v, p.d, duration);
+        let narrow = window.narrowed(0.8);
+        let spectrum = Spectrum::new(p, window)?;
+        // Steps fine enough for the band (and for sampled forces, which are interpolated); an
+        // integer number per bay so the load's positions within a bay repeat.
+        let dt_max = (1.0 / (2.0 * window.f_stop)).min(1.0 / (10.0 * force.band().max(1.0)));
+        let (dt, per_bay) = if v > 0.0 {
+            let n = (p.d / (v * dt_max)).ceil().max(1.0);
+            (p.d / (v * n), n as usize)
+        } else {
+            (dt_max, 1)
+        };
+        let steps = (duration / dt).floor() as usize + 1;
+        // Cost and memory grow as lines × steps, both ∝ T, plus lines × the distinct positions of
+        // a bay's steps (a transfer row each; at a crawl every step is distinct): bound both at
+        // about 10 s of work (measured: 0.001 m/s for 10 s, 3.7e7 of each, took 49 s).
+        let lines = spectrum.lines.len();
+        let work = |count: usize, limit: usize, what: String| {
+            crate::grid::check_work(count * lines, limit, "duration", &what)
+        };
+        work(
+            steps,
+            50_000_000,
+            format!("{steps} time steps × {lines} spectral lines"),
+        )?;
+        let distinct = per_bay.min(steps);
+        work(
+            distinct,
+            5_000_000,
+            format!("{distinct} positions in a bay × {lines} spectral lines"),
+        )?;
+        if steps > 200_000 {
+            return Err(Error::input(
+                "duration",
+                format!("{steps} time steps are too many (at most 200000)"),
+            ));
+        }
+        let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();
+        let x: Vec<f64> = t.iter().map(|t| x0 + v * t).collect();
+        // Bay and local position of every step from the first cycle, so that a step's bay and its
+        // row always belong to the same point (no rounding at the bay ends).
+        let first: Vec<(i64, f64)> = (0..per_bay.min(steps)).map(|j| split(x[j], p.d)).collect();
+        let locals: Vec<f64> = first.iter().map(|c| c.1).collect();
+        let place: Vec<(i64, usize)> = (0..steps)
+            .map(|n| {
+                let j = n % first.len();
+                (first[j].0 + (n / first.len()) as i64, j)
+            })
+            .collect();
+        Ok(SupportPlan {
+            window,
+            narrow,
+            spectrum,
+            dt,
+            t,
+            x,
+            locals,
+            place,
+        })
+    }
+}
+
+/// The force as Σ c_σ e^{iστ} (harmonic: σ = 0, ±ω0), or one term c = 1 with the samples
+/// multiplying S.
+fn force_terms(force: &Force, t: &[f64]) -> (Vec<(f64, C64)>, Option<Vec<f64>>) {
+    match force {
         Force::Harmonic { p0, p1, f, phase } => {
             let w0 = 2.0 * std::f64::consts::PI * f;
             let half = C64::from_polar(0.5 * p1, *phase);
@@ -164,19 +247,37 @@ pub fn moving_history(
             vec![(0.0, C64::new(1.0, 0.0))],
             Some(t.iter().map(|&t| force.at(t)).collect()),
         ),
-    };
-    // Bay and local position of every step from the first cycle, so that a step's bay and its
-    // row always belong to the same point (no rounding at the bay ends).
-    let first: Vec<(i64, f64)> = (0..per_bay.min(steps)).map(|j| split(x[j], p.d)).collect();
-    let locals: Vec<f64> = first.iter().map(|c| c.1).collect();
-    let place: Vec<(i64, usize)> = (0..steps)
-        .map(|n| {
-            let j = n % first.len();
-            (first[j].0 + (n / first.len()) as i64, j)
-        })
-        .collect();
-    let mut out = vec![vec![0.0; steps]; 8];
-    let mut out2 = vec![vec![0.0; steps]; 8];
+    }
+}
+
+/// The sums one spectral line adds to: the rows (full and narrowed window) and the lag-0
+/// integrals `seen` per force term and step.
+struct Accumulators<'a> {
+    out: &'a mut [Vec<f64>],
+    out2: &'a mut [Vec<f64>],
+    seen: &'a mut [Vec<[C64; 8]>],
+    seen2: &'a mut [Vec<[C64; 8]>],
+}
+
+/// One spectral line's part of q_s: the running product-integration sums along the path, and
+/// its part of the lag-0 integrals.
+fn add_line(
+    p: &Params,
+    plan: &SupportPlan,
+    line: &crate::green::Line,
+    terms: &[(f64, C64)],
+    samples: Option<&[f64]>,
+    acc_out: &mut Accumulators,
+) -> Result<(), Error> {
+    let (window, narrow, dt, t, locals, place) = (
+        &plan.window,
+        &plan.narrow,
+        plan.dt,
+        &plan.t,
+        &plan.locals,
+        &plan.place,
+    );
+    let steps = t.len();
     // Lag-0 correction (as for the loading-point history): the band-limited g leaks to
     // negative lags, which a convolution from τ = 0 never sees; near the load (the rail row,
     // the pad force) that part is not small. Per force term σ and step, the lost part is
@@ -191,80 +292,99 @@ pub fn moving_history(
             (C64::from_polar(1.0, nu * lag_span) - 1.0) / C64::new(0.0, nu)
         }
     };
-    let mut seen = vec![vec![[C64::new(0.0, 0.0); 8]; steps]; terms.len()];
-    let mut seen2 = vec![vec![[C64::new(0.0, 0.0); 8]; steps]; terms.len()];
-    for line in &spectrum.lines {
-        let q = &line.q;
-        let (wk, wk2) = (window.w(line.k), narrow.w(line.k));
-        let src = q.source(0.0)?;
-        let (rr, rl): (Vec<[C64; 2]>, Vec<[C64; 2]>) = locals
-            .iter()
-            .map(|&r| {
-                let t0 = q.rail.transfer_row(r);
-                (q.right_row(t0), q.left_row(t0))
-            })
-            .unzip();
-        // Per force term σ: rotation over a step and the two product-integration weights.
-        let per_term: Vec<(C64, C64, C64, f64, C64)> = terms
-            .iter()
-            .map(|&(sigma, c)| {
-                let nu = line.om - sigma;
-                let (a, b) = filon(nu, dt);
-                (C64::from_polar(1.0, nu * dt), a, b, sigma, c)
-            })
-            .collect();
-        let leak: Vec<(C64, C64)> = terms
-            .iter()
-            .map(|&(sigma, _)| (big_i(line.om - sigma) * 0.5, big_i(-line.om - sigma) * 0.5))
-            .collect();
-        let mut acc = vec![[C64::new(0.0, 0.0); 2]; terms.len()];
-        let mut bay = i64::MIN;
-        let mut amp = M2::zeros();
-        let mut prev = [C64::new(0.0, 0.0); 2];
-        for n in 0..steps {
-            let (b, j) = place[n];
-            if b != bay {
-                bay = b;
-                amp = if b >= 0 {
-                    mat_pow(q.right_step(), b as u64) * src.a_r
-                } else {
-                    mat_pow(q.left_step(), b.unsigned_abs()) * src.a_l
-                };
-            }
-            let row = if b >= 0 { rr[j] } else { rl[j] };
-            // (w, θ) at the sleeper per unit force at the load (× the sampled force).
-            let scale = samples.as_ref().map_or(1.0, |s| s[n]);
-            let cur = [
-                (row[0] * amp[(0, 0)] + row[1] * amp[(1, 0)]) * scale,
-                (row[0] * amp[(0, 1)] + row[1] * amp[(1, 1)]) * scale,
-            ];
-            let mut total = [C64::new(0.0, 0.0); 2];
-            for (a, &(rot, wa, wb, sigma, c)) in acc.iter_mut().zip(&per_term) {
-                if n > 0 {
-                    for i in 0..2 {
-                        a[i] = a[i] * rot + prev[i] * wa + cur[i] * wb;
-                    }
-                }
-                let phase = c * C64::from_polar(1.0, sigma * t[n]);
-                total[0] += a[0] * phase;
-                total[1] += a[1] * phase;
-            }
-            prev = cur;
-            let unit = rows(p, q, cur);
-            for (ti, &(ia, ib)) in leak.iter().enumerate() {
-                for c in 0..8 {
-                    let v = unit[c] * ia + unit[c].conj() * ib;
-                    seen[ti][n][c] += v * wk;
-                    seen2[ti][n][c] += v * wk2;
+    let (out, out2, seen, seen2) = (
+        &mut *acc_out.out,
+        &mut *acc_out.out2,
+        &mut *acc_out.seen,
+        &mut *acc_out.seen2,
+    );
+    let q = &line.q;
+    let (wk, wk2) = (window.w(line.k), narrow.w(line.k));
+    let src = q.source(0.0)?;
+    let (rr, rl): (Vec<[C64; 2]>, Vec<[C64; 2]>) = locals
+        .iter()
+        .map(|&r| {
+            let t0 = q.rail.transfer_row(r);
+            (q.right_row(t0), q.left_row(t0))
+        })
+        .unzip();
+    // Per force term σ: rotation over a step and the two product-integration weights.
+    let per_term: Vec<(C64, C64, C64, f64, C64)> = terms
+        .iter()
+        .map(|&(sigma, c)| {
+            let nu = line.om - sigma;
+            let (a, b) = filon(nu, dt);
+            (C64::from_polar(1.0, nu * dt), a, b, sigma, c)
+        })
+        .collect();
+    let leak: Vec<(C64, C64)> = terms
+        .iter()
+        .map(|&(sigma, _)| (big_i(line.om - sigma) * 0.5, big_i(-line.om - sigma) * 0.5))
+        .collect();
+    let mut acc = vec![[C64::new(0.0, 0.0); 2]; terms.len()];
+    let mut bay = i64::MIN;
+    let mut amp = M2::zeros();
+    let mut prev = [C64::new(0.0, 0.0); 2];
+    for n in 0..steps {
+        let (b, j) = place[n];
+        if b != bay {
+            bay = b;
+            amp = if b >= 0 {
+                mat_pow(q.right_step(), b as u64) * src.a_r
+            } else {
+                mat_pow(q.left_step(), b.unsigned_abs()) * src.a_l
+            };
+        }
+        let row = if b >= 0 { rr[j] } else { rl[j] };
+        // (w, θ) at the sleeper per unit force at the load (× the sampled force).
+        let scale = samples.as_ref().map_or(1.0, |s| s[n]);
+        let cur = [
+            (row[0] * amp[(0, 0)] + row[1] * amp[(1, 0)]) * scale,
+            (row[0] * amp[(0, 1)] + row[1] * amp[(1, 1)]) * scale,
+        ];
+        let mut total = [C64::new(0.0, 0.0); 2];
+        for (a, &(rot, wa, wb, sigma, c)) in acc.iter_mut().zip(&per_term) {
+            if n > 0 {
+                for i in 0..2 {
+                    a[i] = a[i] * rot + prev[i] * wa + cur[i] * wb;
                 }
             }
-            let r = rows(p, q, total);
+            let phase = c * C64::from_polar(1.0, sigma * t[n]);
+            total[0] += a[0] * phase;
+            total[1] += a[1] * phase;
+        }
+        prev = cur;
+        let unit = rows(p, q, cur);
+        for (ti, &(ia, ib)) in leak.iter().enumerate() {
             for c in 0..8 {
-                out[c][n] += wk * r[c].re;
-                out2[c][n] += wk2 * r[c].re;
+                let v = unit[c] * ia + unit[c].conj() * ib;
+                seen[ti][n][c] += v * wk;
+                seen2[ti][n][c] += v * wk2;
             }
         }
+        let r = rows(p, q, total);
+        for c in 0..8 {
+            out[c][n] += wk * r[c].re;
+            out2[c][n] += wk2 * r[c].re;
+        }
     }
+    Ok(())
+}
+
+/// Adds the lag-0 correction: per force term σ and step, the exact per-unit response at σ minus
+/// what the band-limited g gave (`seen`), times the term's phase.
+#[allow(clippy::too_many_arguments)]
+fn lag0_correction(
+    p: &Params,
+    plan: &SupportPlan,
+    terms: &[(f64, C64)],
+    samples: Option<&[f64]>,
+    seen: &[Vec<[C64; 8]>],
+    seen2: &[Vec<[C64; 8]>],
+    out: &mut [Vec<f64>],
+    out2: &mut [Vec<f64>],
+) -> Result<(), Error> {
+    let (t, x, steps) = (&plan.t, &plan.x, plan.t.len());
     // The exact per-unit responses at the force terms' frequencies (σ = −ω0 is the conjugate).
     for (ti, &(sigma, coef)) in terms.iter().enumerate() {
         let q = Frequency::new(p, sigma.abs() / (2.0 * std::f64::consts::PI))?;
@@ -274,7 +394,7 @@ pub fn moving_history(
             if sigma < 0.0 {
                 exact.iter_mut().for_each(|v| *v = v.conj());
             }
-            let scale = samples.as_ref().map_or(1.0, |s| s[n]);
+            let scale = samples.map_or(1.0, |s| s[n]);
             let phase = coef * C64::from_polar(1.0, sigma * t[n]) * scale;
             for c in 0..8 {
                 out[c][n] += ((exact[c] - seen[ti][n][c]) * phase).re;
@@ -282,19 +402,7 @@ pub fn moving_history(
             }
         }
     }
-    let band_error = (0..8)
-        .map(|c| {
-            let peak = out[c].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            crate::green::band_error(&out[c], &out2[c], peak)
-        })
-        .fold(0.0f64, f64::max);
-    Ok(SupportHistory {
-        t,
-        x,
-        rows: out,
-        band_error,
-        window,
-    })
+    Ok(())
 }
 
 #[cfg(test)]
