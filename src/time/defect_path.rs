@@ -32,6 +32,74 @@ struct PathLine {
     ph_old: C64,
 }
 
+/// Where a moving contact's path runs, for its defect tables: the defects and their support
+/// parameters, the kernel's local positions, the bays visited and the time partition.
+struct PathGeometry<'a> {
+    defects: &'a [Defect],
+    supports: Vec<Params>,
+    locals: &'a [f64],
+    defect_bays: Vec<i64>,
+    bay_min: i64,
+    nbays: usize,
+    dt: f64,
+    lags: usize,
+}
+
+impl PathLine {
+    /// Line `om` (window weight `weight`) of the defect correction along the path.
+    fn new(q: &Frequency, om: f64, weight: f64, g: &PathGeometry) -> Result<Self, Error> {
+        let (locals, n_local, dt, lags) = (g.locals, g.locals.len(), g.dt, g.lags);
+        let (defect_bays, bay_min, nbays) = (&g.defect_bays, g.bay_min, g.nbays);
+        let kernel_sum = |om: f64| crate::green::trapezoid_phasor_sum(om, dt, lags as f64);
+        let with = DefectFrequency::new(q, g.defects, &g.supports)?;
+        let ts = q.rail.transfer(if n_local > 1 {
+            locals[1] - locals[0]
+        } else {
+            0.0
+        });
+        let mut tr = q.rail.transfer_row(locals[0]);
+        let (mut row_r, mut row_l) = (Vec::with_capacity(n_local), Vec::with_capacity(n_local));
+        for s in 0..n_local {
+            if s > 0 {
+                tr = crate::rail::row_times(tr, &ts);
+            }
+            row_r.push(q.right_row(tr));
+            row_l.push(q.left_row(tr));
+        }
+        let amp = with
+            .sources
+            .iter()
+            .zip(defect_bays)
+            .map(|(src, &ba)| {
+                (0..nbays)
+                    .map(|i| {
+                        let b = bay_min + i as i64;
+                        let m = if b >= ba {
+                            crate::periodic::mat_pow(q.right_step(), (b - ba) as u64) * src.a_r
+                        } else {
+                            crate::periodic::mat_pow(q.left_step(), (ba - b) as u64) * src.a_l
+                        };
+                        [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
+                    })
+                    .collect()
+            })
+            .collect();
+        Ok(PathLine {
+            om,
+            weight,
+            inst: weight * (0.5 * dt - kernel_sum(om)),
+            m: with.m.as_slice().to_vec(),
+            row_r,
+            row_l,
+            amp,
+            sum: vec![C64::new(0.0, 0.0); 2 * g.defects.len()],
+            rot: C64::from_polar(1.0, -om * dt),
+            ph_new: C64::new(1.0, 0.0),
+            ph_old: C64::from_polar(1.0, om * lags as f64 * dt),
+        })
+    }
+}
+
 /// The defects' part of the rail displacement under a moving contact: with the correction
 /// ΔH = Φ(x) M Φ(ξ)ᵀ per line, Σ_j Δg(x_n, x_j, t_n − t_j) F_j dt over the kernel's memory is
 /// Re Σ_k w_k e^{iΩ_k t_n} Φ_k(x_n) M_k S_k(n) with S_k a sliding sum over the last `lags`
@@ -88,55 +156,15 @@ impl DefectPath {
                 format!("{} defects over {nbays} bays need {cells} table entries (at most {MAX_TABLE}); shorten the run or use fewer defects", defects.len()),
             ));
         }
-        let defect_bays: Vec<i64> = defects.iter().map(|d| d.sleeper).collect();
-        let kernel_sum = |om: f64| crate::green::trapezoid_phasor_sum(om, dt, lags as f64);
-        let build = |q: &Frequency, om: f64, weight: f64| -> Result<PathLine, Error> {
-            let with = DefectFrequency::new(q, defects, &supports)?;
-            let ts = q.rail.transfer(if n_local > 1 {
-                locals[1] - locals[0]
-            } else {
-                0.0
-            });
-            let mut tr = q.rail.transfer_row(locals[0]);
-            let (mut row_r, mut row_l) = (Vec::with_capacity(n_local), Vec::with_capacity(n_local));
-            for s in 0..n_local {
-                if s > 0 {
-                    tr = crate::rail::row_times(tr, &ts);
-                }
-                row_r.push(q.right_row(tr));
-                row_l.push(q.left_row(tr));
-            }
-            let amp = with
-                .sources
-                .iter()
-                .zip(&defect_bays)
-                .map(|(src, &ba)| {
-                    (0..nbays)
-                        .map(|i| {
-                            let b = bay_min + i as i64;
-                            let m = if b >= ba {
-                                crate::periodic::mat_pow(q.right_step(), (b - ba) as u64) * src.a_r
-                            } else {
-                                crate::periodic::mat_pow(q.left_step(), (ba - b) as u64) * src.a_l
-                            };
-                            [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
-                        })
-                        .collect()
-                })
-                .collect();
-            Ok(PathLine {
-                om,
-                weight,
-                inst: weight * (0.5 * dt - kernel_sum(om)),
-                m: with.m.as_slice().to_vec(),
-                row_r,
-                row_l,
-                amp,
-                sum: vec![C64::new(0.0, 0.0); 2 * defects.len()],
-                rot: C64::from_polar(1.0, -om * dt),
-                ph_new: C64::new(1.0, 0.0),
-                ph_old: C64::from_polar(1.0, om * lags as f64 * dt),
-            })
+        let g = PathGeometry {
+            defects,
+            supports,
+            locals,
+            defect_bays: defects.iter().map(|d| d.sleeper).collect(),
+            bay_min,
+            nbays,
+            dt,
+            lags,
         };
         // Lines outside this window's band carry nothing.
         let lines = spectrum
@@ -144,13 +172,13 @@ impl DefectPath {
             .iter()
             .zip(weights)
             .filter(|(_, &w)| w != 0.0)
-            .map(|(l, &w)| build(&l.q, l.om, w))
+            .map(|(l, &w)| PathLine::new(&l.q, l.om, w, &g))
             .collect::<Result<Vec<_>, _>>()?;
-        let zero = build(&Frequency::new(p, 0.0)?, 0.0, 0.0)?;
+        let zero = PathLine::new(&Frequency::new(p, 0.0)?, 0.0, 0.0, &g)?;
         let mut path = DefectPath {
             lines,
             zero,
-            defect_bays,
+            defect_bays: g.defect_bays,
             bay0,
             bay_min,
             first,
