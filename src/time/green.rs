@@ -51,6 +51,16 @@ impl Window {
         }
     }
 
+    /// The window of the band-error estimate: the band narrowed to [`NARROW`] of itself.
+    pub(crate) fn for_error(&self) -> Self {
+        self.narrowed(NARROW)
+    }
+
+    /// The longest time step that resolves the window: half the period of its stop frequency.
+    pub(crate) fn dt_max(&self) -> f64 {
+        1.0 / (2.0 * self.f_stop)
+    }
+
     /// The same grid with a band narrowed by `factor` (for the error estimate).
     pub(crate) fn narrowed(&self, factor: f64) -> Self {
         Window {
@@ -132,6 +142,28 @@ impl Spectrum {
     }
 }
 
+/// The set-up every time-domain result shares, planned once and then executed (as RustFFT
+/// plans a transform): the window, its narrowed twin for the band error ([`Window::for_error`])
+/// and the track solved on every line of the grid. Used by the Green's functions, the moving
+/// receptance, histories, the Green's matrix, the moving-contact kernel (and through it the
+/// wheel–rail interaction and its defects) and the support history; each adds its own time
+/// partition (a whole number of steps per bay, or none for a standing load).
+pub struct Plan {
+    pub window: Window,
+    pub narrow: Window,
+    pub spectrum: Spectrum,
+}
+
+impl Plan {
+    pub fn new(p: &Params, window: Window) -> Result<Self, Error> {
+        Ok(Plan {
+            window,
+            narrow: window.for_error(),
+            spectrum: Spectrum::new(p, window)?,
+        })
+    }
+}
+
 pub(crate) fn check_duration(duration: f64) -> Result<(), Error> {
     if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
         return Err(Error::input(
@@ -210,6 +242,9 @@ pub(crate) fn mul_col(m: &M2, c: [C64; 2]) -> [C64; 2] {
         m[(1, 0)] * c[0] + m[(1, 1)] * c[1],
     ]
 }
+
+/// The band of the error estimate, as a fraction of the full band.
+pub(crate) const NARROW: f64 = 0.8;
 
 /// Error estimates come from the same computation with the window band narrowed by 20 %: the
 /// result converges algebraically in the band (the sleepers make the moving load's influence
@@ -380,10 +415,12 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
     check_duration(duration)?;
     check_band(f_band)?;
     crate::grid::check_positions(&[x, xi], "at")?;
-    let window = Window::for_load(f_band, 0.0, p.d, duration);
-    let narrow = window.narrowed(0.8);
-    let spectrum = Spectrum::new(p, window)?;
-    let dt = 1.0 / (2.0 * window.f_stop);
+    let Plan {
+        window,
+        narrow,
+        spectrum,
+    } = Plan::new(p, Window::for_load(f_band, 0.0, p.d, duration))?;
+    let dt = window.dt_max();
     let steps = (duration / dt).floor() as usize + 1;
     let node = split(x, p.d).0 as f64 * p.d;
     let mut out = vec![vec![0.0; steps]; 6];
@@ -442,7 +479,7 @@ pub fn green_at(
     let p = &p.for_time_domain();
     p.validate()?;
     crate::grid::check_positions(&[x, xi], "at")?;
-    let spectrum = Spectrum::new(p, window)?;
+    let spectrum = Plan::new(p, window)?.spectrum;
     let mut out = vec![0.0; times.len()];
     for line in &spectrum.lines {
         let h = line.q.receptance(x, xi)?;

@@ -1,7 +1,8 @@
 //! Time-domain Green's functions and moving loads (paper §2, eq. 2.6–2.8): inverse Fourier
 //! transforms of the exact receptances of [`crate::track`], band-limited and sampled.
 //!
-//! - [`green`]: the Green's functions g(x, ξ, t), the sampled spectrum, the window and the time
+//! - [`green`]: the Green's functions g(x, ξ, t), the plan every time-domain result shares
+//!   ([`green::Plan`]: window, its narrowed twin for the band error, the solved spectrum), the time
 //!   partition, and g along a moving load's path.
 //! - [`moving`]: the moving-load receptance H_V (eq. 2.8), loading-point histories, the Green's
 //!   matrix and the moving-contact kernel of the wheel–rail interaction.

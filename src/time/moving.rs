@@ -12,7 +12,7 @@
 use crate::error::Error;
 use crate::green::{
     along_path, check_band, check_duration, mul_col, mul_row, trapezoid_phasor_sum, Line,
-    Partition, Spectrum, Window, BAND_BOUND,
+    Partition, Plan, Spectrum, Window, BAND_BOUND,
 };
 use crate::params::Params;
 use crate::periodic::{split, Frequency};
@@ -96,11 +96,11 @@ pub fn moving_receptance_with(
             duration: 0.0,
         });
     }
-    let spectrum = Spectrum::new(p, window)?;
+    let spectrum = Plan::new(p, window)?.spectrum;
     // Twice the Nyquist rate: the trapezoid sum of ∫ D e^{−iωt} then errs by O(dt²) at the
     // kinks of D (the source crossing a sleeper), and the same sum over every other sample
     // (still at the Nyquist rate) measures that error.
-    let dt_max = dt_max.unwrap_or(1.0 / (4.0 * window.f_stop));
+    let dt_max = dt_max.unwrap_or(0.5 * window.dt_max());
     let steps = (duration / dt_max).ceil() as usize;
     let part = Partition::new(dt_max, v, p.d, steps);
     let steps = (duration / part.dt).ceil() as usize;
@@ -215,9 +215,10 @@ impl HighBand {
             f_stop,
             low_cut: Some((low.f_pass, low.f_stop)),
         };
-        let narrow = window.narrowed(0.8);
-        let spectrum = Spectrum::new(p, window)?;
-        let dt = 1.0 / (2.0 * f_stop);
+        let Plan {
+            narrow, spectrum, ..
+        } = Plan::new(p, window)?;
+        let dt = window.dt_max();
         let steps = (Self::LAGS / dt).ceil() as usize;
         let part = Partition::new(dt, v, p.d, steps);
         let steps = (Self::LAGS / part.dt).ceil() as usize;
@@ -567,10 +568,12 @@ impl HistoryPlan {
         let window = Window::for_load(force.band(), v, p.d, duration);
         // A history has no frequency grid: its lines grow with the duration (and the force's
         // frequency), so that is the flag to name.
-        let spectrum = Spectrum::new(p, window).map_err(|e| Error::input("duration", e.message))?;
-        let narrow = window.narrowed(0.8);
+        let Plan {
+            narrow, spectrum, ..
+        } = Plan::new(p, window).map_err(|e| Error::input("duration", e.message))?;
         // Fine enough for the window's band and for 10 samples per period of the force.
-        let dt_max = (1.0 / (2.0 * window.f_stop))
+        let dt_max = window
+            .dt_max()
             .min(1.0 / (10.0 * force.band().max(1.0)))
             .min(dt.unwrap_or(f64::INFINITY));
         let est = (duration / dt_max).ceil() as usize;
@@ -891,8 +894,8 @@ pub fn greens_matrix(
     check_band(f_band)?;
     crate::grid::check_positions(&[x0], "x0")?;
     let window = Window::for_load(f_band, v, p.d, duration);
-    let spectrum = Spectrum::new(p, window)?;
-    let dt_max = 1.0 / (2.0 * window.f_stop);
+    let spectrum = Plan::new(p, window)?.spectrum;
+    let dt_max = window.dt_max();
     let est = (duration / dt_max).ceil() as usize;
     let part = Partition::new(dt_max, v, p.d, est);
     let steps = (duration / part.dt).floor() as usize + 1;
@@ -965,6 +968,18 @@ pub fn moving_kernel(
     memory: f64,
     f_band: f64,
 ) -> Result<Kernel, Error> {
+    kernel_and_plan(p, v, x0, memory, f_band).map(|(k, _)| k)
+}
+
+/// [`moving_kernel`] and the plan it was built on (the interaction's defects reuse its solved
+/// spectrum).
+pub(crate) fn kernel_and_plan(
+    p: &Params,
+    v: f64,
+    x0: f64,
+    memory: f64,
+    f_band: f64,
+) -> Result<(Kernel, Plan), Error> {
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     p.validate()?;
@@ -983,8 +998,7 @@ pub fn moving_kernel(
         df: 1.0 / (1.5 * memory),
         ..base
     };
-    let narrow = window.narrowed(0.8);
-    let dt_max = 1.0 / (2.0 * window.f_stop);
+    let dt_max = window.dt_max();
     // Force a periodic partition (per_bay) for every V > 0, however slow.
     let part = Partition::new(dt_max, v, p.d, usize::MAX / 4);
     let lags = (memory / part.dt).floor() as usize;
@@ -1000,7 +1014,8 @@ pub fn moving_kernel(
             ),
         ));
     }
-    let spectrum = Spectrum::new(p, window)?;
+    let plan = Plan::new(p, window)?;
+    let (spectrum, narrow) = (&plan.spectrum, plan.narrow);
     let dt = part.dt;
     // Receivers by local position from the sleeper, l_s = r0' + s·ds, s < N, r0' = r0 mod ds:
     // all in one bay; step n is at receiver (first + n) mod N.
@@ -1013,7 +1028,7 @@ pub fn moving_kernel(
         (r0, 0)
     };
     let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
-    let (g, hxx) = kernel_matrix(&spectrum, &[window, narrow], &locals, part, lags, v > 0.0);
+    let (g, hxx) = kernel_matrix(spectrum, &[window, narrow], &locals, part, lags, v > 0.0);
     let q0 = Frequency::new(p, 0.0)?;
     let (mut alpha, mut compliance) = (vec![vec![]; 2], vec![vec![]; 2]);
     for w in 0..2 {
@@ -1037,7 +1052,7 @@ pub fn moving_kernel(
             "the track's Green's function is not bounded and decaying (an undamped resonance?)",
         ));
     }
-    Ok(Kernel {
+    let kernel = Kernel {
         dt,
         x,
         first,
@@ -1047,7 +1062,8 @@ pub fn moving_kernel(
         compliance,
         tail: if peak > 0.0 { last / peak } else { 0.0 },
         window,
-    })
+    };
+    Ok((kernel, plan))
 }
 
 /// G_ij = Σ_k w_k Re[H_k(x_i, x_i − V t_j) e^{iΩ_k t_j}] for receivers at the local positions

@@ -8,7 +8,7 @@
 //! block's balance, valid for rigid ground too).
 
 use crate::error::Error;
-use crate::green::{check_duration, Spectrum, Window};
+use crate::green::{check_duration, Plan, Spectrum, Window};
 use crate::moving::Force;
 use crate::params::Params;
 use crate::periodic::{mat_pow, split, Frequency};
@@ -170,11 +170,12 @@ struct SupportPlan {
 impl SupportPlan {
     fn new(p: &Params, v: f64, x0: f64, force: &Force, duration: f64) -> Result<Self, Error> {
         let window = Window::for_load(force.band(), v, p.d, duration);
-        let narrow = window.narrowed(0.8);
-        let spectrum = Spectrum::new(p, window)?;
+        let Plan {
+            narrow, spectrum, ..
+        } = Plan::new(p, window)?;
         // Steps fine enough for the band (and for sampled forces, which are interpolated); an
         // integer number per bay so the load's positions within a bay repeat.
-        let dt_max = (1.0 / (2.0 * window.f_stop)).min(1.0 / (10.0 * force.band().max(1.0)));
+        let dt_max = window.dt_max().min(1.0 / (10.0 * force.band().max(1.0)));
         let (dt, per_bay) = if v > 0.0 {
             let n = (p.d / (v * dt_max)).ceil().max(1.0);
             (p.d / (v * n), n as usize)

@@ -15,7 +15,7 @@
 use crate::defect_path::DefectPath;
 use crate::defects::Defect;
 use crate::error::Error;
-use crate::moving::{moving_kernel, moving_receptance, Kernel};
+use crate::moving::{kernel_and_plan, moving_receptance, Kernel};
 use crate::params::Params;
 use crate::roughness::Roughness;
 use crate::wheel::{hertz, solve_contact, Wheel, WheelState};
@@ -272,7 +272,7 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let p = &p.for_time_domain();
     setup.validate()?;
     let v = setup.speed;
-    let k = moving_kernel(p, v, setup.x0, setup.memory, setup.band)?;
+    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band)?;
     let dt = k.dt;
     let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
@@ -285,15 +285,14 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let paths = if setup.defects.is_empty() {
         [None, None]
     } else {
-        let spectrum = crate::green::Spectrum::new(p, k.window)?;
-        let narrow = k.window.narrowed(0.8);
+        let (spectrum, narrow) = (&plan.spectrum, plan.narrow);
         let bay0 = crate::periodic::split(setup.x0, p.d).0;
         let path = |w: &crate::green::Window| -> Result<DefectPath, Error> {
             let weights: Vec<f64> = spectrum.lines.iter().map(|l| w.w(l.k)).collect();
             DefectPath::new(
                 p,
                 &setup.defects,
-                &spectrum,
+                spectrum,
                 &weights,
                 &k.x,
                 k.first,
