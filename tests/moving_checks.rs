@@ -88,6 +88,63 @@ fn moving_receptance_matches_direct_time_stepping() {
     println!("  worst difference: {worst:.1e}");
 }
 
+/// The history's reported error figure bounds its measured error. A harmonic force moving at
+/// V: the Green's-function history (P = cos 2πFt switched on at t = 0, the track at rest)
+/// against the independent beam-element time stepping (the same force ramped on over 40 ms,
+/// h = d/24 and d/48, Richardson), compared at the common time steps after both have settled to
+/// the steady moving response (the start-up transients differ). The largest difference,
+/// relative to max |w|, must be within the history's reported band error plus the FE's own
+/// error (its Richardson correction).
+#[test]
+fn history_error_figure_bounds_the_difference_to_time_stepping() {
+    let p = Params::default();
+    println!("history: Green's functions vs direct time stepping (after settling):");
+    for (v, f) in [(80.0, 480.0), (20.0, 480.0), (80.0, 1074.0)] {
+        let nb = 140;
+        let t_settle = 0.16 + 3.0 * p.d / v;
+        let t_end = t_settle + 4.0 * p.d / v;
+        let force = Force::Harmonic {
+            p0: 0.0,
+            p1: 1.0,
+            f,
+            phase: 0.0,
+        };
+        let gf = moving::history(&p, v, 0.0, &force, t_end, None).unwrap();
+        let dt = gf.t[1];
+        let per_bay = (p.d / (v * dt)).round() as usize;
+        let x_start = ((nb as f64 * p.d - v * t_end) / 2.0 / p.d).round() * p.d;
+        // FE steps 10 and 20 per GF step: every GF sample is an FE sample.
+        let fe = |ne: usize, k: usize| -> Vec<f64> {
+            let run = ind::fe_moving_harmonic(&p, v, f, nb, ne, k * per_bay, x_start, t_end, 0.04);
+            let mut w = vec![f64::NAN; gf.t.len()];
+            for (i, (_, _, z)) in run.iter().enumerate() {
+                if (i + 1) % k == 0 && (i + 1) / k < w.len() {
+                    w[(i + 1) / k] = z.re;
+                }
+            }
+            w
+        };
+        let (coarse, fine) = (fe(24, 10), fe(48, 20));
+        let settled: Vec<usize> = (0..gf.t.len()).filter(|&n| gf.t[n] > t_settle).collect();
+        let peak = settled.iter().fold(0.0f64, |a, &n| a.max(gf.w[n].abs()));
+        let (mut diff, mut fe_err) = (0.0f64, 0.0f64);
+        for &n in &settled {
+            let rich = (4.0 * fine[n] - coarse[n]) / 3.0;
+            diff = diff.max((gf.w[n] - rich).abs() / peak);
+            fe_err = fe_err.max((fine[n] - rich).abs() / peak);
+        }
+        println!(
+            "  V = {v} m/s, F = {f} Hz: max |w| {peak:.3e} m; GF - FE {diff:.1e} of it (FE error {fe_err:.1e}); reported band error {:.1e}",
+            gf.band_error
+        );
+        assert!(
+            diff <= gf.band_error + fe_err,
+            "V = {v}, F = {f}: difference {diff:e} above the reported error {:e} + FE {fe_err:e}",
+            gf.band_error
+        );
+    }
+}
+
 /// H_V → H as V → 0: the moving receptance approaches the stationary one continuously
 /// (the difference shrinks with the speed), and V = 0 is exactly the stationary receptance.
 #[test]
