@@ -405,8 +405,8 @@ struct ModelCmdArgs {
 }
 
 /// P(t) = P0 + cos(2π F t) N, the force of `history` and `support-history`.
-fn unit_harmonic(freq: f64, static_force: f64) -> api::ForceSpec {
-    api::ForceSpec::Harmonic {
+fn unit_harmonic(freq: f64, static_force: f64) -> api::Force {
+    api::Force::Harmonic {
         freq,
         amplitude: 1.0,
         static_: static_force,

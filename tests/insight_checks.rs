@@ -116,9 +116,9 @@ mod support {
         let p = Params::mazilu2010();
         for f in [120.0, 480.0] {
             let force = Force::Harmonic {
-                p0: 0.0,
-                p1: 1.0,
-                f,
+                static_: 0.0,
+                amplitude: 1.0,
+                freq: f,
                 phase: 0.0,
             };
             let h = moving_history(&p, 0.0, 0.0, &force, 0.6).unwrap();
@@ -154,9 +154,9 @@ mod support {
     fn slow_constant_load_follows_the_static_influence_line() {
         let p = Params::mazilu2010();
         let force = Force::Harmonic {
-            p0: 1.0,
-            p1: 0.0,
-            f: 0.0,
+            static_: 1.0,
+            amplitude: 0.0,
+            freq: 0.0,
             phase: 0.0,
         };
         let peak = receptance(&p, &[0.0], 0.0).unwrap()[0];

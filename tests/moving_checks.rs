@@ -104,9 +104,9 @@ fn history_error_figure_bounds_the_difference_to_time_stepping() {
         let t_settle = 0.16 + 3.0 * p.d / v;
         let t_end = t_settle + 4.0 * p.d / v;
         let force = Force::Harmonic {
-            p0: 0.0,
-            p1: 1.0,
-            f,
+            static_: 0.0,
+            amplitude: 1.0,
+            freq: f,
             phase: 0.0,
         };
         let gf = moving::history(&p, v, 0.0, &force, t_end, None).unwrap();
@@ -188,9 +188,9 @@ fn harmonic_history_settles_to_the_moving_receptance() {
     let p = Params::default();
     for (v, f) in [(20.0, 480.0), (80.0, 1074.0)] {
         let force = Force::Harmonic {
-            p0: 0.0,
-            p1: 1.0,
-            f,
+            static_: 0.0,
+            amplitude: 1.0,
+            freq: f,
             phase: 0.0,
         };
         let h = moving::history(&p, v, 0.0, &force, 0.3, None).unwrap();
@@ -223,9 +223,9 @@ fn harmonic_history_settles_to_the_moving_receptance() {
 fn constant_force_gives_the_quasi_static_deflection() {
     let p = Params::default();
     let force = Force::Harmonic {
-        p0: 1.0,
-        p1: 0.0,
-        f: 0.0,
+        static_: 1.0,
+        amplitude: 0.0,
+        freq: 0.0,
         phase: 0.0,
     };
     let h = moving::history(&p, 2.0, 0.0, &force, 1.0, None).unwrap();

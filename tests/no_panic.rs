@@ -134,8 +134,8 @@ proptest! {
             Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
         }
         let force = match samples {
-            Some((sdt, values)) => trackvib::api::ForceSpec::Samples { dt: sdt, values },
-            None => trackvib::api::ForceSpec::Harmonic { freq, amplitude: 1.0, static_: 0.5, phase: 0.0 },
+            Some((sdt, values)) => trackvib::api::Force::Samples { dt: sdt, values },
+            None => trackvib::api::Force::Harmonic { freq, amplitude: 1.0, static_: 0.5, phase: 0.0 },
         };
         let g = trackvib::api::GreenRequest { model: model.clone(), at: x0, source: fmin * 0.01, duration: duration.min(0.02), band: freq.max(1.0) };
         match g.run() {
@@ -180,7 +180,7 @@ proptest! {
         lo in prop_oneof![3 => 0.0f64..5e8, 1 => num()],
         hi in prop_oneof![3 => 1e6f64..2e9, 1 => num()],
     ) {
-        use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, ForceSpec, ModelsRequest, SupportHistoryRequest, SweepRequest};
+        use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, Force, ModelsRequest, SupportHistoryRequest, SweepRequest};
         let fmax = fmin + steps as f64 * df;
         let named = |e: &trackvib::Error| !e.param.is_empty() && !e.message.is_empty();
         match (DispersionRequest { model: model.clone(), fmin, fmax, df }).run() {
@@ -201,7 +201,7 @@ proptest! {
             Ok(r) => prop_assert!(r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite())),
             Err(e) => prop_assert!(named(&e)),
         }
-        let sh = SupportHistoryRequest { model: model.clone(), speed, force: ForceSpec::Harmonic { freq, amplitude: 1.0, static_: 0.0, phase: 0.0 }, duration, x0: x };
+        let sh = SupportHistoryRequest { model: model.clone(), speed, force: Force::Harmonic { freq, amplitude: 1.0, static_: 0.0, phase: 0.0 }, duration, x0: x };
         match sh.run() {
             Ok(h) => prop_assert!(h.rows.iter().flatten().all(|v| v.is_finite())),
             Err(e) => prop_assert!(named(&e)),

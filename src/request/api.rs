@@ -195,49 +195,8 @@ impl MovingRequest {
     }
 }
 
-/// The force of a time history.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
-pub enum ForceSpec {
-    /// P = static + amplitude · cos(2π freq t + phase), N.
-    Harmonic {
-        freq: f64,
-        #[serde(default = "one")]
-        amplitude: f64,
-        #[serde(default, rename = "static")]
-        static_: f64,
-        #[serde(default)]
-        phase: f64,
-    },
-    /// P(k·dt) = values[k], N, linearly interpolated.
-    Samples { dt: f64, values: Vec<f64> },
-}
-
-fn one() -> f64 {
-    1.0
-}
-
-impl ForceSpec {
-    pub fn to_force(&self) -> crate::moving::Force {
-        match self {
-            ForceSpec::Harmonic {
-                freq,
-                amplitude,
-                static_,
-                phase,
-            } => crate::moving::Force::Harmonic {
-                p0: *static_,
-                p1: *amplitude,
-                f: *freq,
-                phase: *phase,
-            },
-            ForceSpec::Samples { dt, values } => crate::moving::Force::Samples {
-                dt: *dt,
-                values: values.clone(),
-            },
-        }
-    }
-}
+/// The force of a time history (one type for the requests and the solver).
+pub use crate::moving::Force;
 
 /// A loading-point time history request (paper eq. 2.8).
 #[derive(Clone, Debug, Deserialize)]
@@ -246,7 +205,7 @@ pub struct HistoryRequest {
     #[serde(default)]
     pub model: Option<Value>,
     pub speed: f64,
-    pub force: ForceSpec,
+    pub force: Force,
     pub duration: f64,
     /// Start position of the load, m from a sleeper.
     #[serde(default)]
@@ -259,7 +218,7 @@ pub struct HistoryRequest {
 impl HistoryRequest {
     pub fn run(&self) -> Result<crate::moving::History, Error> {
         let p = model(self.model.as_ref())?;
-        let force = self.force.to_force();
+        let force = self.force.clone();
         crate::moving::history(&p, self.speed, self.x0, &force, self.duration, self.dt)
     }
 }
@@ -402,7 +361,7 @@ pub struct SupportHistoryRequest {
     #[serde(default)]
     pub model: Option<Value>,
     pub speed: f64,
-    pub force: ForceSpec,
+    pub force: Force,
     pub duration: f64,
     #[serde(default)]
     pub x0: f64,
@@ -411,13 +370,7 @@ pub struct SupportHistoryRequest {
 impl SupportHistoryRequest {
     pub fn run(&self) -> Result<crate::support_forces::SupportHistory, Error> {
         let p = model(self.model.as_ref())?;
-        crate::support_forces::moving_history(
-            &p,
-            self.speed,
-            self.x0,
-            &self.force.to_force(),
-            self.duration,
-        )
+        crate::support_forces::moving_history(&p, self.speed, self.x0, &self.force, self.duration)
     }
 }
 

@@ -6,7 +6,7 @@
 use crate::defects::Defect;
 use crate::error::Error;
 use crate::fit::{Free, Quantity};
-use crate::roughness::{parse_columns, Roughness, Spectrum};
+use crate::roughness::{parse_columns, Roughness, RoughnessSpectrum};
 use crate::wheel::Mode;
 
 /// The CLI's spec: `smooth`, `harmonic:λ:a[:φ]` (m, m, rad), `fra:CLASS[:SEED]`, or with a
@@ -52,7 +52,7 @@ pub fn roughness(spec: &str, file: Option<&str>) -> Result<Roughness, Error> {
             },
         },
         "fra" => Roughness::Random {
-            spectrum: Spectrum::Fra {
+            spectrum: RoughnessSpectrum::Fra {
                 class: num(1, "FRA class (1-6)")? as u8,
             },
             seed: seed(2)?,
@@ -64,7 +64,7 @@ pub fn roughness(spec: &str, file: Option<&str>) -> Result<Roughness, Error> {
         "bands" => {
             let (wavelength, level) = parse_columns(file_text()?, "roughness bands")?;
             Roughness::Random {
-                spectrum: Spectrum::Bands { wavelength, level },
+                spectrum: RoughnessSpectrum::Bands { wavelength, level },
                 seed: seed(1)?,
             }
         }

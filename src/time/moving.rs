@@ -365,24 +365,38 @@ pub const MAX_FORCE: f64 = 1e9;
 /// Most spectral lines × time steps of one history (its cost grows as T²).
 pub const MAX_LINE_STEPS: usize = 500_000_000;
 
-/// A force history P(t), N, switched on at t = 0.
-#[derive(Clone, Debug, PartialEq)]
+/// A force history P(t), N, switched on at t = 0 (as the requests take it, `{kind: "harmonic",
+/// freq, amplitude?, static?, phase?}` or `{kind: "samples", dt, values}`).
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Force {
-    /// P = p0 + p1 cos(2π f t + phase).
+    /// P = static + amplitude · cos(2π freq t + phase), N.
     Harmonic {
-        p0: f64,
-        p1: f64,
-        f: f64,
+        freq: f64,
+        #[serde(default = "one")]
+        amplitude: f64,
+        #[serde(default, rename = "static")]
+        static_: f64,
+        #[serde(default)]
         phase: f64,
     },
     /// Samples P(k·dt), linearly interpolated, 0 after the last one.
     Samples { dt: f64, values: Vec<f64> },
 }
 
+fn one() -> f64 {
+    1.0
+}
+
 impl Force {
     pub(crate) fn check(&self) -> Result<(), Error> {
         match self {
-            Force::Harmonic { p0, p1, f, phase } => {
+            Force::Harmonic {
+                static_: p0,
+                amplitude: p1,
+                freq: f,
+                phase,
+            } => {
                 if ![p0, p1]
                     .iter()
                     .all(|v| v.is_finite() && v.abs() <= MAX_FORCE)
@@ -421,14 +435,19 @@ impl Force {
     /// Highest frequency the force carries, Hz.
     pub(crate) fn band(&self) -> f64 {
         match self {
-            Force::Harmonic { f, .. } => *f,
+            Force::Harmonic { freq: f, .. } => *f,
             Force::Samples { dt, .. } => 0.5 / dt,
         }
     }
 
     pub(crate) fn at(&self, t: f64) -> f64 {
         match self {
-            Force::Harmonic { p0, p1, f, phase } => p0 + p1 * (2.0 * PI * f * t + phase).cos(),
+            Force::Harmonic {
+                static_: p0,
+                amplitude: p1,
+                freq: f,
+                phase,
+            } => p0 + p1 * (2.0 * PI * f * t + phase).cos(),
             Force::Samples { dt, values } => {
                 let u = t / dt;
                 let i = u.floor() as usize;
@@ -627,13 +646,23 @@ impl HistoryPlan {
 /// g), added as Re[p̂_c e^{iω_c t} c(x, ω_c)]; sampled forces get the static part P(t) c(x, 0).
 fn force_components(force: &Force) -> Vec<(f64, C64)> {
     match force {
-        Force::Harmonic { p0, p1, f, phase } if *f > 0.0 => {
+        Force::Harmonic {
+            static_: p0,
+            amplitude: p1,
+            freq: f,
+            phase,
+        } if *f > 0.0 => {
             vec![
                 (0.0, C64::new(*p0, 0.0)),
                 (2.0 * PI * f, C64::from_polar(*p1, *phase)),
             ]
         }
-        Force::Harmonic { p0, p1, phase, .. } => vec![(0.0, C64::new(p0 + p1 * phase.cos(), 0.0))],
+        Force::Harmonic {
+            static_: p0,
+            amplitude: p1,
+            phase,
+            ..
+        } => vec![(0.0, C64::new(p0 + p1 * phase.cos(), 0.0))],
         Force::Samples { .. } => vec![(0.0, C64::new(1.0, 0.0))],
     }
 }

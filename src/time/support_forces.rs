@@ -236,7 +236,12 @@ impl SupportPlan {
 /// multiplying S.
 fn force_terms(force: &Force, t: &[f64]) -> (Vec<(f64, C64)>, Option<Vec<f64>>) {
     match force {
-        Force::Harmonic { p0, p1, f, phase } => {
+        Force::Harmonic {
+            static_: p0,
+            amplitude: p1,
+            freq: f,
+            phase,
+        } => {
             let w0 = 2.0 * std::f64::consts::PI * f;
             let half = C64::from_polar(0.5 * p1, *phase);
             (

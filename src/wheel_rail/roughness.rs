@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 /// "class": 4}` or `{"kind": "bands", "wavelength": [...], "level": [...]}`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "Flat", into = "Flat")]
-pub enum Spectrum {
+pub enum RoughnessSpectrum {
     /// US Federal Railroad Administration vertical profile, classes 1 (worst) to 6:
     /// S(k) = κ A_v k_c² / (k² (k² + k_c²)) cm²/(rad/m), κ = 0.25, k_c = 0.8245 rad/m,
     /// A_v = 1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339 cm²·rad/m; stated for
@@ -30,10 +30,10 @@ pub enum Spectrum {
 
 const FRA_AV: [f64; 6] = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
 
-impl Spectrum {
+impl RoughnessSpectrum {
     fn validate(&self) -> Result<(), Error> {
         match self {
-            Spectrum::Fra { class } => {
+            RoughnessSpectrum::Fra { class } => {
                 if !(1..=6).contains(class) {
                     return Err(Error::input(
                         "roughness",
@@ -41,7 +41,7 @@ impl Spectrum {
                     ));
                 }
             }
-            Spectrum::Bands { wavelength, level } => {
+            RoughnessSpectrum::Bands { wavelength, level } => {
                 if wavelength.is_empty()
                     || wavelength.len() != level.len()
                     || wavelength.len() > 200
@@ -72,12 +72,12 @@ impl Spectrum {
     /// S(k), m²/(rad/m).
     pub fn density(&self, k: f64) -> f64 {
         match self {
-            Spectrum::Fra { class } => {
+            RoughnessSpectrum::Fra { class } => {
                 let (kap, kc) = (0.25, 0.8245);
                 let av = FRA_AV[(*class as usize).clamp(1, 6) - 1];
                 1e-4 * kap * av * kc * kc / (k * k * (k * k + kc * kc))
             }
-            Spectrum::Bands { wavelength, level } => {
+            RoughnessSpectrum::Bands { wavelength, level } => {
                 let step = 2f64.powf(1.0 / 6.0);
                 for (l, db) in wavelength.iter().zip(level) {
                     let kc = 2.0 * PI / l;
@@ -95,8 +95,8 @@ impl Spectrum {
     /// Wavelength range the spectrum is stated for, m.
     fn range(&self) -> (f64, f64) {
         match self {
-            Spectrum::Fra { .. } => (1.5, 300.0),
-            Spectrum::Bands { wavelength, .. } => {
+            RoughnessSpectrum::Fra { .. } => (1.5, 300.0),
+            RoughnessSpectrum::Bands { wavelength, .. } => {
                 let step = 2f64.powf(1.0 / 6.0);
                 let lo = wavelength.iter().cloned().fold(f64::INFINITY, f64::min);
                 let hi = wavelength.iter().cloned().fold(0.0, f64::max);
@@ -123,10 +123,13 @@ pub enum Roughness {
     Samples { x: Vec<f64>, r: Vec<f64> },
     /// Seeded random profile with the given spectrum, wavelengths clipped to what the path
     /// and the sampling resolve.
-    Random { spectrum: Spectrum, seed: u64 },
+    Random {
+        spectrum: RoughnessSpectrum,
+        seed: u64,
+    },
 }
 
-/// The JSON of [`Roughness`] and [`Spectrum`]: one flat object tagged by `kind` (a plain
+/// The JSON of [`Roughness`] and [`RoughnessSpectrum`]: one flat object tagged by `kind` (a plain
 /// struct, so that the wasm module does not carry serde's buffering of tagged enums).
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -164,14 +167,14 @@ fn need<T>(v: Option<T>, kind: &str, field: &str) -> Result<T, String> {
     v.ok_or_else(|| format!("roughness kind '{kind}' needs '{field}'"))
 }
 
-impl TryFrom<Flat> for Spectrum {
+impl TryFrom<Flat> for RoughnessSpectrum {
     type Error = String;
     fn try_from(f: Flat) -> Result<Self, String> {
         match f.kind.as_str() {
-            "fra" => Ok(Spectrum::Fra {
+            "fra" => Ok(RoughnessSpectrum::Fra {
                 class: need(f.class, "fra", "class")?,
             }),
-            "bands" => Ok(Spectrum::Bands {
+            "bands" => Ok(RoughnessSpectrum::Bands {
                 wavelength: match need(f.wavelength, "bands", "wavelength")? {
                     Values::Many(v) => v,
                     Values::One(v) => vec![v],
@@ -183,15 +186,15 @@ impl TryFrom<Flat> for Spectrum {
     }
 }
 
-impl From<Spectrum> for Flat {
-    fn from(s: Spectrum) -> Self {
+impl From<RoughnessSpectrum> for Flat {
+    fn from(s: RoughnessSpectrum) -> Self {
         match s {
-            Spectrum::Fra { class } => Flat {
+            RoughnessSpectrum::Fra { class } => Flat {
                 kind: "fra".into(),
                 class: Some(class),
                 ..Flat::default()
             },
-            Spectrum::Bands { wavelength, level } => Flat {
+            RoughnessSpectrum::Bands { wavelength, level } => Flat {
                 kind: "bands".into(),
                 wavelength: Some(Values::Many(wavelength)),
                 level: Some(level),
@@ -219,7 +222,7 @@ impl TryFrom<Flat> for Roughness {
                 r: need(f.r, "samples", "r")?,
             }),
             "random" => Ok(Roughness::Random {
-                spectrum: Spectrum::try_from(*need(f.spectrum, "random", "spectrum")?)?,
+                spectrum: RoughnessSpectrum::try_from(*need(f.spectrum, "random", "spectrum")?)?,
                 seed: f.seed.unwrap_or(1),
             }),
             k => Err(format!(
@@ -367,7 +370,7 @@ impl Roughness {
 
 /// A random profile on n samples of step ds by inverse FFT (periodic over the grid, which is
 /// at least twice the path so the profile does not repeat along it).
-fn random_profile(s: &Spectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
+fn random_profile(s: &RoughnessSpectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
     if !(ds.is_finite() && ds > 0.0) {
         // A standing wheel sees one height.
         return Ok(vec![0.0; n]);
@@ -440,7 +443,7 @@ mod tests {
     /// the same seed gives the same profile.
     #[test]
     fn random_profile_has_the_spectrum_variance() {
-        let s = Spectrum::Bands {
+        let s = RoughnessSpectrum::Bands {
             wavelength: vec![0.1, 0.05, 0.025],
             level: vec![10.0, 5.0, 0.0],
         };
