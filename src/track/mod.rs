@@ -10,9 +10,8 @@
 //!   parameters; [`receptance`] tables over frequency and position; [`dispersion`] the Floquet
 //!   waves and the track decay rates.
 //!
-//! Uses only the bottom layer ([`crate::params`], [`crate::error`], [`crate::grid`]). Known
-//! exception, to be split: [`defects`] also holds the time-domain defect path of the wheel–rail
-//! interaction.
+//! Uses only the bottom layer ([`crate::params`], [`crate::error`], [`crate::grid`]);
+//! `tests/layers.rs` checks it. (The defects' time-domain path lives in `time/defect_path.rs`.)
 pub mod defects;
 pub mod dispersion;
 pub mod finite;
