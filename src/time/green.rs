@@ -143,7 +143,7 @@ impl Spectrum {
 }
 
 /// The set-up every time-domain result shares, planned once and then executed (as RustFFT
-/// plans a transform): the window, its narrowed twin for the band error ([`Window::for_error`])
+/// plans a transform): the window, its narrowed twin for the band error (`Window::for_error`)
 /// and the track solved on every line of the grid. Used by the Green's functions, the moving
 /// receptance, histories, the Green's matrix, the moving-contact kernel (and through it the
 /// wheel–rail interaction and its defects) and the support history; each adds its own time

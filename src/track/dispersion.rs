@@ -92,8 +92,8 @@ pub fn third_octave_bands(fmin: f64, fmax: f64) -> Vec<f64> {
         .collect()
 }
 
-/// EN 15461's estimate from squared transfer magnitudes a2[n] = |A(x_n)|² at distances x_n
-/// (ascending, x_0 = 0 the excitation point): TDR = 10 lg(e) / Σ_n (a2[n] / a2[0]) Δx_n, dB/m,
+/// EN 15461's estimate from squared transfer magnitudes `a2[n]` = |A(x_n)|² at distances x_n
+/// (ascending, x_0 = 0 the excitation point): TDR = 10 lg(e) / Σ_n (`a2[n] / a2[0]`) Δx_n, dB/m,
 /// with Δx_n half the distance between the neighbouring points (half an interval at the ends).
 pub fn en15461_tdr(x: &[f64], a2: &[f64]) -> f64 {
     let n = x.len();
