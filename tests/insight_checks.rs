@@ -110,7 +110,8 @@ mod support {
 
     /// A harmonic force switched on above a sleeper (V = 0): once the start-up has died away
     /// the time-domain support Green's functions give Re[S(ω) e^{iωt}] with S the stationary
-    /// support receptance (frequency domain, solved directly) — rail, sleeper, ballast, forces.
+    /// support receptance (frequency domain, solved directly) — rail, sleeper, ballast, forces —
+    /// within the support history's reported error figure.
     #[test]
     fn stationary_harmonic_load_settles_to_the_support_receptance() {
         let p = Params::mazilu2010();
@@ -138,9 +139,16 @@ mod support {
                     .fold(0.0f64, f64::max)
                     / peak;
                 println!(
-                    "  {f} Hz {name}: settled history vs receptance, {worst:.1e} of the amplitude"
+                    "  {f} Hz {name}: settled history vs receptance, {worst:.1e} of the amplitude (reported band error {:.1e})",
+                    h.band_error
                 );
                 assert!(worst < 5e-3, "{f} Hz {name}: {worst:e}");
+                // The reported error figure bounds the measured one.
+                assert!(
+                    worst <= h.band_error,
+                    "{f} Hz {name}: {worst:e} above the reported {:e}",
+                    h.band_error
+                );
             }
         }
     }

@@ -63,7 +63,7 @@ pub struct SupportHistory {
     /// One series per [`ROWS`] entry (m, rad or N).
     pub rows: Vec<Vec<f64>>,
     /// Largest change of any row when the Green's-function band is narrowed by 20 %, relative
-    /// to that row's peak (an error estimate).
+    /// to that row's peak, × 4 (the one band-error rule), for t ≥ 20 ms (after the switch-on).
     pub band_error: f64,
     pub window: Window,
 }
@@ -137,10 +137,14 @@ pub fn moving_history(
         &mut out,
         &mut out2,
     )?;
+    // After the switch-on, as for the loading-point history: a force that jumps at t = 0 has
+    // energy at all frequencies, which no band limit resolves (it made the figure 0.5 where the
+    // settled history matched the frequency domain to 1e-8).
+    let settled = plan.t.iter().position(|&t| t >= 0.02).unwrap_or(steps);
     let band_error = (0..8)
         .map(|c| {
-            let peak = out[c].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            crate::green::band_error(&out[c], &out2[c], peak)
+            let peak = out[c][settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
+            crate::green::band_error(&out[c][settled..], &out2[c][settled..], peak)
         })
         .fold(0.0f64, f64::max);
     Ok(SupportHistory {
