@@ -997,17 +997,23 @@ pub fn moving_kernel(
     memory: f64,
     f_band: f64,
 ) -> Result<Kernel, Error> {
-    kernel_and_plan(p, v, x0, memory, f_band).map(|(k, _)| k)
+    kernel_and_plan(p, v, x0, memory, f_band, None).map(|(k, _)| k)
 }
 
 /// [`moving_kernel`] and the plan it was built on (the interaction's defects reuse its solved
 /// spectrum).
+///
+/// `alone` = Some(s): the band (and with it the time step) scaled by s ≤ 1 and no separate
+/// error window (both window entries of the kernel are that band, the second costs nothing):
+/// the interaction's run (s = 1) and the consistent coarser one its error figure compares with
+/// (s = [`crate::green::NARROW`]).
 pub(crate) fn kernel_and_plan(
     p: &Params,
     v: f64,
     x0: f64,
     memory: f64,
     f_band: f64,
+    alone: Option<f64>,
 ) -> Result<(Kernel, Plan), Error> {
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
@@ -1027,6 +1033,7 @@ pub(crate) fn kernel_and_plan(
         df: 1.0 / (1.5 * memory),
         ..base
     };
+    let window = alone.map_or(window, |s| window.narrowed(s));
     let dt_max = window.dt_max();
     // Force a periodic partition (per_bay) for every V > 0, however slow.
     let part = Partition::new(dt_max, v, p.d, usize::MAX / 4);
@@ -1057,6 +1064,7 @@ pub(crate) fn kernel_and_plan(
         (r0, 0)
     };
     let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
+    let narrow = if alone.is_some() { window } else { narrow };
     let (g, hxx) = kernel_matrix(spectrum, &[window, narrow], &locals, part, lags, v > 0.0);
     let q0 = Frequency::new(p, 0.0)?;
     let (mut alpha, mut compliance) = (vec![vec![]; 2], vec![vec![]; 2]);

@@ -272,7 +272,7 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let p = &p.for_time_domain();
     setup.validate()?;
     let v = setup.speed;
-    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band)?;
+    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(1.0))?;
     let dt = k.dt;
     let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
@@ -282,33 +282,14 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         ));
     }
     let r = setup.roughness.profile(setup.x0, v * dt, steps)?;
-    let paths = if setup.defects.is_empty() {
-        [None, None]
-    } else {
-        let (spectrum, narrow) = (&plan.spectrum, plan.narrow);
-        let bay0 = crate::periodic::split(setup.x0, p.d).0;
-        let path = |w: &crate::green::Window| -> Result<DefectPath, Error> {
-            let weights: Vec<f64> = spectrum.lines.iter().map(|l| w.w(l.k)).collect();
-            DefectPath::new(
-                p,
-                &setup.defects,
-                spectrum,
-                &weights,
-                &k.x,
-                k.first,
-                bay0,
-                dt,
-                k.lags,
-                steps,
-                setup.wheel.load,
-                v > 0.0,
-            )
-        };
-        [Some(path(&k.window)?), Some(path(&narrow)?)]
-    };
-    let [pf, pn] = paths;
-    let full = run(&k, 0, setup, &r, steps, pf);
-    let narrow = run(&k, 1, setup, &r, steps, pn);
+    let full = run(
+        &k,
+        0,
+        setup,
+        &r,
+        steps,
+        defect_path(p, setup, &k, &plan, steps)?,
+    );
     if !full
         .force
         .iter()
@@ -317,6 +298,27 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     {
         return Err(Error::param("model", "the interaction diverged"));
     }
+    // The error figure's run: band and time step narrowed together (a consistent coarser
+    // discretisation, so the figure sees the step's error as well as the band's; narrowing the
+    // band at the same step missed the first, and under-reported).
+    let (kc, plan_c) = kernel_and_plan(
+        p,
+        v,
+        setup.x0,
+        setup.memory,
+        setup.band,
+        Some(crate::green::NARROW),
+    )?;
+    let steps_c = (setup.duration / kc.dt * (1.0 + 1e-12)).floor() as usize + 1;
+    let r_c = setup.roughness.profile(setup.x0, v * kc.dt, steps_c)?;
+    let coarse = run(
+        &kc,
+        0,
+        setup,
+        &r_c,
+        steps_c,
+        defect_path(p, setup, &kc, &plan_c, steps_c)?,
+    );
     let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();
     let settle = setup.settle_time();
     let s0 = t.iter().position(|&x| x >= settle).unwrap_or(steps - 1);
@@ -327,8 +329,15 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         .collect();
     let (loss_time, first_loss) = time_below_zero(&delta, dt, 0);
     let (loss_time_window, _) = time_below_zero(&delta, dt, s0);
-    let band_error =
-        crate::green::band_error(&full.force[s0..], &narrow.force[s0..], setup.wheel.load);
+    let band_error = coarse_error(
+        &full.force,
+        dt,
+        &coarse.force,
+        kc.dt,
+        settle,
+        setup.band,
+        setup.wheel.load,
+    );
     let harmonics = if v > 0.0 {
         sleeper_harmonics(&full.force, dt, s0, k.x.len(), v / p.d, setup.band)
     } else {
@@ -356,6 +365,95 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         band_error,
         tail: k.tail,
     })
+}
+
+/// The defects' path for a kernel and its plan (none without defects).
+fn defect_path(
+    p: &Params,
+    setup: &Setup,
+    k: &Kernel,
+    plan: &crate::green::Plan,
+    steps: usize,
+) -> Result<Option<DefectPath>, Error> {
+    if setup.defects.is_empty() {
+        return Ok(None);
+    }
+    let weights: Vec<f64> = plan
+        .spectrum
+        .lines
+        .iter()
+        .map(|l| k.window.w(l.k))
+        .collect();
+    DefectPath::new(
+        p,
+        &setup.defects,
+        &plan.spectrum,
+        &weights,
+        &k.x,
+        k.first,
+        crate::periodic::split(setup.x0, p.d).0,
+        k.dt,
+        k.lags,
+        steps,
+        setup.wheel.load,
+        setup.speed > 0.0,
+    )
+    .map(Some)
+}
+
+/// The band-error rule ([`crate::green::band_error`]) between the run and the coarser one,
+/// both low-passed to the band `f_band` they resolve (as the force is compared with a
+/// reference: near the sleepers' kinks unfiltered samples of two resolutions differ by what
+/// neither resolves), at the coarse samples from `settle` on, relative to the static load.
+#[allow(clippy::too_many_arguments)]
+fn coarse_error(
+    fine: &[f64],
+    dt: f64,
+    coarse: &[f64],
+    dt_c: f64,
+    settle: f64,
+    f_band: f64,
+    load: f64,
+) -> f64 {
+    if !coarse.iter().all(|x| x.is_finite()) {
+        return f64::INFINITY;
+    }
+    let half = LOWPASS_ZEROS as f64 / (2.0 * f_band);
+    let t_end = ((fine.len() - 1) as f64 * dt).min((coarse.len() - 1) as f64 * dt_c);
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for n in 0..coarse.len() {
+        let t = n as f64 * dt_c;
+        if t >= settle.max(half) && t <= t_end - half {
+            a.push(lowpass_at(fine, dt, f_band, t));
+            b.push(lowpass_at(coarse, dt_c, f_band, t));
+        }
+    }
+    crate::green::band_error(&a, &b, load)
+}
+
+/// Zero crossings a side of the windowed-sinc low-pass of [`lowpass_at`].
+const LOWPASS_ZEROS: usize = 8;
+
+/// Samples x (step dt) low-passed to `fc` Hz at time t: Σ x_k h(t − t_k) / Σ h(t − t_k) with
+/// h(τ) = sinc(2 fc τ) × the Lanczos window over [`LOWPASS_ZEROS`] zero crossings a side
+/// (normalised: a constant passes exactly).
+fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
+    let half = LOWPASS_ZEROS as f64 / (2.0 * fc);
+    let k0 = ((t - half) / dt).ceil().max(0.0) as usize;
+    let k1 = (((t + half) / dt).floor() as usize).min(x.len() - 1);
+    let (mut sum, mut norm) = (0.0, 0.0);
+    for (k, xk) in x.iter().enumerate().take(k1 + 1).skip(k0) {
+        let u = 2.0 * fc * (t - k as f64 * dt);
+        let h = if u.abs() < 1e-12 {
+            1.0
+        } else {
+            let (pu, pw) = (PI * u, PI * u / LOWPASS_ZEROS as f64);
+            (pu.sin() / pu) * (pw.sin() / pw)
+        };
+        sum += xk * h;
+        norm += h;
+    }
+    sum / norm
 }
 
 /// Largest and smallest value of the band-limited signal behind the samples x[from..]: around
