@@ -813,7 +813,7 @@ pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
         s.push_str(&format!("sleeper passing: {}; ", h.join(", ")));
     }
     s.push_str(&format!(
-        "step {:.3e} s; estimated error {:.1e} of the static load (band), kernel tail {:.1e}",
+        "step {:.3e} s; error bound {:.1e} of the static load (band and time step), kernel tail {:.1e}",
         r.dt, r.band_error, r.tail
     ));
     s
