@@ -511,8 +511,7 @@ fn receptance(a: ReceptanceArgs) -> Result<String, Error> {
         source,
         defects: defects(&defect)?,
     };
-    let out = req.run()?.to_csv();
-    Ok(out)
+    Ok(req.run()?.to_csv())
 }
 
 /// `trackvib moving`.
@@ -539,8 +538,7 @@ fn moving(a: MovingArgs) -> Result<String, Error> {
             "trackvib: note: Green's functions on 0-{:.0} Hz (step {:.3} Hz); estimated error {:.1e} (band), {:.1e} (time window)",
             r.window.f_stop, r.window.df, r.band_error, r.tail
         );
-    let out = r.table.to_csv();
-    Ok(out)
+    Ok(r.table.to_csv())
 }
 
 /// `trackvib history`.
@@ -569,8 +567,7 @@ fn history(a: HistoryArgs) -> Result<String, Error> {
             "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |w| (band)",
             h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
         );
-    let out = api::history_csv(&h);
-    Ok(out)
+    Ok(api::history_csv(&h))
 }
 
 /// `trackvib green`.
@@ -582,7 +579,6 @@ fn green(a: GreenArgs) -> Result<String, Error> {
         duration,
         band,
     } = a;
-    let mut out = String::new();
     let p = load_model(&model)?;
     note_loss(&p, band);
     let req = api::GreenRequest {
@@ -597,8 +593,7 @@ fn green(a: GreenArgs) -> Result<String, Error> {
             "trackvib: note: Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |g_w| (band)",
             g.window.f_stop, g.band_error
         );
-    out.push_str(&api::green_csv(&g));
-    Ok(out)
+    Ok(api::green_csv(&g))
 }
 
 /// `trackvib matrix`.
@@ -610,7 +605,6 @@ fn matrix(a: MatrixArgs) -> Result<String, Error> {
         duration,
         band,
     } = a;
-    let mut out = String::new();
     let p = load_model(&model)?;
     note_loss(&p, band);
     let req = api::GreensMatrixRequest {
@@ -621,58 +615,42 @@ fn matrix(a: MatrixArgs) -> Result<String, Error> {
         band,
     };
     let m = req.run()?;
-    out.push_str(&api::greens_matrix_csv(&m));
-    Ok(out)
+    Ok(api::greens_matrix_csv(&m))
 }
 
 /// `trackvib support`.
 fn support(a: SupportArgs) -> Result<String, Error> {
-    let mut out = String::new();
-    match a {
-        SupportArgs {
-            model,
-            freqs,
-            source: Some(source),
-        } => {
-            let p = load_model(&model)?;
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let r = api::SupportReceptanceRequest {
-                model: Some(p.to_json()),
+    let p = load_model(&a.model)?;
+    let (fmin, fmax, df) = grid::parse_range(&a.freqs)?;
+    let model = Some(p.to_json());
+    Ok(match a.source {
+        Some(source) => api::support_receptance_csv(
+            &api::SupportReceptanceRequest {
+                model,
                 fmin,
                 fmax,
                 df,
                 source: Some(source),
             }
-            .run()?;
-            out.push_str(&api::support_receptance_csv(&r));
-        }
-        SupportArgs {
-            model,
-            freqs,
-            source: None,
-        } => {
-            let p = load_model(&model)?;
-            let (fmin, fmax, df) = grid::parse_range(&freqs)?;
-            let r = api::SupportRequest {
-                model: Some(p.to_json()),
+            .run()?,
+        ),
+        None => api::support_csv(
+            &api::SupportRequest {
+                model,
                 fmin,
                 fmax,
                 df,
             }
-            .run()?;
-            out.push_str(&api::support_csv(&r));
-        }
-    }
-    Ok(out)
+            .run()?,
+        ),
+    })
 }
 
 /// `trackvib params`.
 fn params_cmd(a: ParamsArgs) -> Result<String, Error> {
     let ParamsArgs { model } = a;
-    let mut out = String::new();
     let p = load_model(&model)?;
-    out.push_str(&api::params_csv(&p));
-    Ok(out)
+    Ok(api::params_csv(&p))
 }
 
 /// `trackvib support-history`.
@@ -699,8 +677,7 @@ fn support_history(a: SupportHistoryArgs) -> Result<String, Error> {
             "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of each row's peak (band)",
             h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
         );
-    let out = api::support_history_csv(&h);
-    Ok(out)
+    Ok(api::support_history_csv(&h))
 }
 
 /// `trackvib interaction`.
@@ -753,7 +730,7 @@ fn interaction(a: InteractionArgs) -> Result<String, Error> {
     }
     .run()?;
     eprintln!("trackvib: {}", api::interaction_summary(&r));
-    let out = match output.as_str() {
+    Ok(match output.as_str() {
         "history" => api::interaction_csv(&r),
         "spectrum" => api::interaction_spectrum_csv(&r),
         "harmonics" => api::interaction_harmonics_csv(&r),
@@ -763,8 +740,7 @@ fn interaction(a: InteractionArgs) -> Result<String, Error> {
                 format!("'{other}' is not history, spectrum or harmonics"),
             ))
         }
-    };
-    Ok(out)
+    })
 }
 
 /// `trackvib sweep`.
@@ -796,8 +772,7 @@ fn sweep(a: SweepArgs) -> Result<String, Error> {
         x: at,
     }
     .run(threads)?;
-    let out = api::sweep_csv(&r);
-    Ok(out)
+    Ok(api::sweep_csv(&r))
 }
 
 /// `trackvib models`.
@@ -819,8 +794,7 @@ fn models(a: ModelsArgs) -> Result<String, Error> {
         models: models.map(|m| m.split(',').map(|s| s.trim().to_string()).collect()),
     }
     .run()?;
-    let out = api::models_csv(&r);
-    Ok(out)
+    Ok(api::models_csv(&r))
 }
 
 /// `trackvib fit`.
@@ -848,14 +822,12 @@ fn fit(a: FitArgs) -> Result<String, Error> {
         "trackvib: note: RMS residual {:.3} dB (start {:.3} dB), {} evaluations, {}",
         r.rms_db, r.rms_start_db, r.evaluations, r.termination
     );
-    let out = api::fit_csv(&r);
-    Ok(out)
+    Ok(api::fit_csv(&r))
 }
 
 /// `trackvib dispersion`.
 fn dispersion(a: DispersionArgs) -> Result<String, Error> {
     let DispersionArgs { model, freqs } = a;
-    let mut out = String::new();
     let p = load_model(&model)?;
     let (fmin, fmax, df) = grid::parse_range(&freqs)?;
     let (p, waves) = api::DispersionRequest {
@@ -865,8 +837,7 @@ fn dispersion(a: DispersionArgs) -> Result<String, Error> {
         df,
     }
     .run()?;
-    out.push_str(&api::dispersion_csv(&p, &waves));
-    Ok(out)
+    Ok(api::dispersion_csv(&p, &waves))
 }
 
 /// `trackvib decay`.
@@ -877,7 +848,6 @@ fn decay(a: DecayArgs) -> Result<String, Error> {
         spans,
         per_band,
     } = a;
-    let mut out = String::new();
     let p = load_model(&model)?;
     let (lo, hi) = specs::pair(&bands, "bands", "FMIN:FMAX")?;
     let spans = spans
@@ -891,8 +861,7 @@ fn decay(a: DecayArgs) -> Result<String, Error> {
         per_band: Some(per_band),
     }
     .run()?;
-    out.push_str(&api::decay_csv(&r));
-    Ok(out)
+    Ok(api::decay_csv(&r))
 }
 
 /// `trackvib model`.

@@ -177,20 +177,13 @@ struct Run {
     rail: Vec<f64>,
 }
 
-fn run(
-    k: &Kernel,
-    win: usize,
-    setup: &Setup,
-    r: &[f64],
-    steps: usize,
-    mut defects: Option<DefectPath>,
-) -> Run {
+fn run(k: &Kernel, setup: &Setup, r: &[f64], steps: usize, mut defects: Option<DefectPath>) -> Run {
     let wh = &setup.wheel;
     let p = wh.load;
     let n_rec = k.x.len();
     let dt = k.dt;
-    let g = &k.g[win];
-    let (alpha, comp) = (&k.alpha[win], &k.compliance[win]);
+    let g = &k.g[0];
+    let (alpha, comp) = (&k.alpha[0], &k.compliance[0]);
     // Rows reversed (lag L first) for a contiguous dot product with the force history, which
     // is padded with `lags` zeros in front (f = 0 before t = 0).
     let lags = k.lags;
@@ -272,24 +265,7 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     let p = &p.for_time_domain();
     setup.validate()?;
     let v = setup.speed;
-    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(1.0))?;
-    let dt = k.dt;
-    let steps = (setup.duration / dt * (1.0 + 1e-12)).floor() as usize + 1;
-    if steps > 2_000_000 {
-        return Err(Error::input(
-            "duration",
-            format!("{steps} time steps are too many (at most 2e6)"),
-        ));
-    }
-    let r = setup.roughness.profile(setup.x0, v * dt, steps)?;
-    let full = run(
-        &k,
-        0,
-        setup,
-        &r,
-        steps,
-        defect_path(p, setup, &k, &plan, steps)?,
-    );
+    let (full, k, r) = roll(p, setup, 1.0)?;
     if !full
         .force
         .iter()
@@ -301,24 +277,8 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     // The error figure's run: band and time step narrowed together (a consistent coarser
     // discretisation, so the figure sees the step's error as well as the band's; narrowing the
     // band at the same step missed the first, and under-reported).
-    let (kc, plan_c) = kernel_and_plan(
-        p,
-        v,
-        setup.x0,
-        setup.memory,
-        setup.band,
-        Some(crate::green::NARROW),
-    )?;
-    let steps_c = (setup.duration / kc.dt * (1.0 + 1e-12)).floor() as usize + 1;
-    let r_c = setup.roughness.profile(setup.x0, v * kc.dt, steps_c)?;
-    let coarse = run(
-        &kc,
-        0,
-        setup,
-        &r_c,
-        steps_c,
-        defect_path(p, setup, &kc, &plan_c, steps_c)?,
-    );
+    let (coarse, kc, _) = roll(p, setup, crate::green::NARROW)?;
+    let (dt, steps) = (k.dt, full.force.len());
     let t: Vec<f64> = (0..steps).map(|n| n as f64 * dt).collect();
     let settle = setup.settle_time();
     let s0 = t.iter().position(|&x| x >= settle).unwrap_or(steps - 1);
@@ -365,6 +325,23 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
         band_error,
         tail: k.tail,
     })
+}
+
+/// One rolling run with the band (and so the time step) scaled by `scale`: its kernel, the
+/// roughness on its steps, the defects' path, the time stepping.
+fn roll(p: &Params, setup: &Setup, scale: f64) -> Result<(Run, Kernel, Vec<f64>), Error> {
+    let v = setup.speed;
+    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(scale))?;
+    let steps = (setup.duration / k.dt * (1.0 + 1e-12)).floor() as usize + 1;
+    if steps > 2_000_000 {
+        return Err(Error::input(
+            "duration",
+            format!("{steps} time steps are too many (at most 2e6)"),
+        ));
+    }
+    let r = setup.roughness.profile(setup.x0, v * k.dt, steps)?;
+    let defects = defect_path(p, setup, &k, &plan, steps)?;
+    Ok((run(&k, setup, &r, steps, defects), k, r))
 }
 
 /// The defects' path for a kernel and its plan (none without defects).
