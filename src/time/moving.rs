@@ -1021,8 +1021,8 @@ pub fn greens_matrix(
 /// narrowed by 20 % for the error estimate),
 ///
 /// ```text
-///   w_n = w_s(x_{i(n)}) + Σ_{j=1}^{lags} G_ij dt f_{n−j} + α_i f_n,
-///   α_i = ½ G_i0 dt + c_i,   w_s(x_i) = P (Σ_{j≥1} G_ij dt + α_i),
+///   w_n = w_s(x_{i(n)}) + Σ_{j=1}^{lags} (G_ij dt + s_j) f_{n−j} + α_i f_n,
+///   α_i = ½ G_i0 dt + c_i + s_0,   w_s(x_i) = P (Σ_{j≥1} (G_ij dt + s_j) + α_i),
 /// ```
 ///
 /// for a force P + f(t) with f = 0 before t = 0: w_s is the steady response to the constant
@@ -1030,7 +1030,8 @@ pub fn greens_matrix(
 /// c_i = H(x_i, x_i, 0) − Σ_j c_j g_W(x_i, x_i, t_j) dt restores what the band limit and the
 /// truncation take from the static compliance (the lag-0 correction of [`history`] at ω = 0,
 /// exact for constant forces); the moving part of the tail beyond the memory is what is left
-/// out (reported as `tail`).
+/// out (reported as `tail`). s_j puts the rail's shear step back that the band limit smears
+/// over negative lags (`shear_step_taps`; s_j sum to 0 up to round-off).
 #[derive(Clone, Debug)]
 pub struct Kernel {
     pub dt: f64,
@@ -1039,19 +1040,67 @@ pub struct Kernel {
     pub x: Vec<f64>,
     pub first: usize,
     pub lags: usize,
-    /// Per window: `g[w][i][j]` = G_ij, m/(N s).
+    /// Per window: `g[w][i][j]` = G_ij, m/(N s) (the band-limited line sums).
     pub g: Vec<Vec<Vec<f64>>>,
+    /// Per window: the shear step's change of each lag's weight, m/N (`shear_step_taps`; lag 0
+    /// is in α): the convolution weights are G_ij dt + `shear[w][j]`.
+    pub shear: Vec<Vec<f64>>,
     /// Per window: α_i, m/N.
     pub alpha: Vec<Vec<f64>>,
-    /// Per window: Σ_{j≥1} G_ij dt + α_i = steady moving static compliance at x_i, m/N.
+    /// Per window: Σ_{j≥1} (G_ij dt + shear_j) + α_i = steady moving static compliance at x_i,
+    /// m/N.
     pub compliance: Vec<Vec<f64>>,
     /// max |G| over the last 10 % of the memory relative to max |G|.
     pub tail: f64,
     pub window: Window,
 }
 
+/// How a contact's kernel is discretised ([`kernel_and_plan`]).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Steps {
+    /// Band (and with it the time step) scaled by this (≤ 1).
+    pub(crate) scale: f64,
+    /// Steps per sample of the band-limited g ([`STEP_REFINE`], 1 for a preview).
+    pub(crate) refine: f64,
+    /// Stiffness of the contact the kernel carries, N/m (0 if none): the shear step's last
+    /// interval ([`STIFF_CONTACT`]).
+    pub(crate) contact: f64,
+}
+
+impl Default for Steps {
+    fn default() -> Self {
+        Steps {
+            scale: 1.0,
+            refine: STEP_REFINE,
+            contact: 0.0,
+        }
+    }
+}
+
 /// Most receivers × lags × spectral lines of one kernel (about a second of work natively).
 pub const MAX_KERNEL_WORK: f64 = 6e8;
+
+/// Kernel steps per sample of the band-limited g (dt = 1/(2 f_stop · r)), where the work
+/// allows. Against the node-aligned FE reference (docs/validation.md) the wheel–rail force at
+/// 2 kHz was 2.4e-2 … 7.6e-3 of the dynamic force off with r = 1 (no shear-step split),
+/// 1.5e-2 … 3.5e-3 with the split alone, 6.5e-3 … 1.7e-3 with both at r = 2, 5.6e-3 … 1.6e-3
+/// at r = 2.5.
+pub const STEP_REFINE: f64 = 2.0;
+
+/// Decay rate a of the shear step s(τ) = Y∞ e^{−aτ} taken out of the band limit, 1/s (at
+/// least 40/memory, so that s has decayed within the memory). Slower is smoother: the rest
+/// g − s then bends less at τ = 0 and leaks less (a = 500, 1000, 3000 s⁻¹: 1.7e-3, 1.9e-3,
+/// 2.4e-3 of the carrier at worst in the linear-limit check, 0.5–1.9 kHz).
+pub const SHEAR_STEP_DECAY: f64 = 500.0;
+
+/// Largest k_c Y∞ dt (k_c the contact stiffness, Y∞ the shear step) for which the shear
+/// step's last interval is integrated with the one-sided cubic; above it linearly. A wheel
+/// pressed by its contact spring onto the rail's shear impedance relaxes at the rate k_c Y∞,
+/// and the one-sided cubic (the weights of Adams–Moulton's fourth order) is stable only for
+/// small rate × step: the wheel rolling at 0.5 m/s with a 500 Hz band (k_c Y∞ dt = 1.7 and
+/// 2.7) went unstable with it, not with the linear rule; at 2 kHz k_c Y∞ dt is 0.4–0.5.
+/// Margin for impacts, whose contact stiffness grows as F^{1/3}.
+pub const STIFF_CONTACT: f64 = 0.9;
 
 /// The moving-contact kernel for speed V ≥ 0 from x0, memory `memory` s, resolving `f_band` Hz.
 pub fn moving_kernel(
@@ -1067,9 +1116,9 @@ pub fn moving_kernel(
 /// [`moving_kernel`] and the plan it was built on (the interaction's defects reuse its solved
 /// spectrum).
 ///
-/// `alone` = Some(s): the band (and with it the time step) scaled by s ≤ 1 and no separate
-/// error window (both window entries of the kernel are that band, the second costs nothing):
-/// the interaction's run (s = 1) and the consistent coarser one its error figure compares with
+/// `alone` = Some(steps): the band (and with it the time step) scaled by s = `steps.scale` ≤ 1
+/// and no separate error window (both window entries of the kernel are that band, the second
+/// costs nothing): the interaction's run (s = 1) and the consistent coarser one its error figure compares with
 /// (s = [`crate::green::NARROW`]).
 pub(crate) fn kernel_and_plan(
     p: &Params,
@@ -1077,8 +1126,12 @@ pub(crate) fn kernel_and_plan(
     x0: f64,
     memory: f64,
     f_band: f64,
-    alone: Option<f64>,
+    alone: Option<Steps>,
 ) -> Result<(Kernel, Plan), Error> {
+    let Steps {
+        refine, contact, ..
+    } = alone.unwrap_or_default();
+    let alone = alone.map(|s| s.scale);
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     p.validate()?;
@@ -1098,13 +1151,23 @@ pub(crate) fn kernel_and_plan(
         ..base
     };
     let window = alone.map_or(window, |s| window.narrowed(s));
-    let dt_max = window.dt_max();
-    // Force a periodic partition (per_bay) for every V > 0, however slow.
-    let part = Partition::new(dt_max, v, p.d, usize::MAX / 4);
-    let lags = (memory / part.dt).floor() as usize;
-    let receivers = part.per_bay.unwrap_or(1);
-    let lines = (window.f_stop / window.df).ceil();
-    let work = receivers as f64 * (lags + 1) as f64 * lines;
+    // Steps of 1/(2 f_stop · r), r = STEP_REFINE where the work allows (at least 1): a force
+    // linear over a step and the cubic quadrature of the shear step (`shear_step_taps`) carry
+    // O((ω dt)²) and O((ω dt)⁴) errors, 1.6 rad at 2 kHz with r = 1.
+    let plan_steps = |r: f64| {
+        // Force a periodic partition (per_bay) for every V > 0, however slow.
+        let part = Partition::new(window.dt_max() / r, v, p.d, usize::MAX / 4);
+        let lags = (memory / part.dt).floor() as usize;
+        let receivers = part.per_bay.unwrap_or(1);
+        let work = receivers as f64 * (lags + 1) as f64 * (window.f_stop / window.df).ceil();
+        (part, lags, receivers, work)
+    };
+    let mut steps = plan_steps(refine);
+    if steps.3 > MAX_KERNEL_WORK {
+        // The work grows as r²: the finest refinement within the limit.
+        steps = plan_steps((refine * (MAX_KERNEL_WORK / steps.3).sqrt() * 0.98).max(1.0));
+    }
+    let (part, lags, receivers, work) = steps;
     if work > MAX_KERNEL_WORK {
         return Err(Error::input(
             "speed",
@@ -1129,15 +1192,29 @@ pub(crate) fn kernel_and_plan(
     };
     let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
     let narrow = if alone.is_some() { window } else { narrow };
-    let (g, hxx) = kernel_matrix(spectrum, &[window, narrow], &locals, part, lags, v > 0.0);
+    let wins = [window, narrow];
+    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, lags, v > 0.0);
+    // The shear step taken out of the band limit and put back exactly (`shear_step_taps`).
+    let decay = SHEAR_STEP_DECAY.max(40.0 / memory);
+    let y_inf = crate::rail::shear_step(p);
+    let cubic = contact * y_inf * dt <= STIFF_CONTACT;
+    let (lag0, shear): (Vec<f64>, Vec<Vec<f64>>) = wins
+        .iter()
+        .map(|win| shear_step_taps(spectrum, win, y_inf, decay, dt, lags, cubic))
+        .unzip();
     let q0 = Frequency::new(p, 0.0)?;
     let (mut alpha, mut compliance) = (vec![vec![]; 2], vec![vec![]; 2]);
     for w in 0..2 {
         for (i, &xi) in locals.iter().enumerate() {
             let c = q0.driving_point(xi)?.re - hxx[w][i];
-            let a = 0.5 * g[w][i][0] * dt + c;
+            let a = 0.5 * g[w][i][0] * dt + c + lag0[w];
             alpha[w].push(a);
-            compliance[w].push(g[w][i][1..].iter().sum::<f64>() * dt + a);
+            let sum: f64 = g[w][i][1..]
+                .iter()
+                .zip(&shear[w][1..])
+                .map(|(g, s)| g * dt + s)
+                .sum();
+            compliance[w].push(sum + a);
         }
     }
     let x = locals;
@@ -1159,12 +1236,91 @@ pub(crate) fn kernel_and_plan(
         first,
         lags,
         g,
+        shear,
         alpha,
         compliance,
         tail: if peak > 0.0 { last / peak } else { 0.0 },
         window,
     };
     Ok((kernel, plan))
+}
+
+/// The shear step of the rail at the contact, out of the band limit. A Timoshenko rail answers
+/// an impulse at the loading point at once with its shear wave: g(x, x, 0⁺) = Y∞
+/// ([`crate::rail::shear_step`]), for a moving contact too (the wave outruns the wheel).
+/// Band-limited, that step rings to negative lags, which a causal convolution never sees; α
+/// restores the lost part at ω = 0 only, so the driving point's kernel was 4–18 % of |H| off
+/// at 1–2 kHz (V = 0, 2 kHz band). So the step s(τ) = Y∞ e^{−aτ} (S = Y∞/(iΩ + a)) is
+/// subtracted from every line of the kernel and added back as exact quadrature weights h_j of
+/// ∫₀^∞ s(τ) f(t_n − τ) dτ for the force interpolated by cubics through the four samples
+/// around each step; for the step ending now, by the cubic through the four latest samples if
+/// `cubic_last`, else linearly (that one-sided cubic is not A-stable: see
+/// [`STIFF_CONTACT`]). What is left, g − s, is continuous at τ = 0. Returns the change of the lag-0 weight (m/N) and of each lag's
+/// weight G_ij dt (m/N; index 0 unused): h_j − s_W(t_j) dt for j ≥ 1, and at lag 0 h_0 minus
+/// the band-limited s's own α (½ s_W(0) dt + S(0) − Σ_j c_j s_W(t_j) dt), so the static
+/// compliance is the same as without the split up to the quadrature's round-off.
+fn shear_step_taps(
+    spectrum: &Spectrum,
+    win: &Window,
+    y_inf: f64,
+    a: f64,
+    dt: f64,
+    lags: usize,
+    cubic_last: bool,
+) -> (f64, Vec<f64>) {
+    // s_W(t_j) = Σ_k w_k Re[S(Ω_k) e^{iΩ_k t_j}]: the band-limited step, as the kernel has it.
+    let mut sw = vec![0.0; lags + 1];
+    for line in &spectrum.lines {
+        let wk = win.w(line.k);
+        if wk == 0.0 {
+            continue;
+        }
+        let mut z = C64::new(y_inf * wk, 0.0) / C64::new(a, line.om);
+        let step = C64::from_polar(1.0, line.om * dt);
+        for v in sw.iter_mut() {
+            *v += z.re;
+            z *= step;
+        }
+    }
+    let trapezoid = (sw.iter().sum::<f64>() - 0.5 * sw[0]) * dt;
+    let alpha_s = 0.5 * sw[0] * dt + y_inf / a - trapezoid;
+    // ∫ over each step [j, j + 1] (in steps) of s × the cubic through samples lo … lo + 3,
+    // by 8-point Gauss–Legendre (exact to round-off for the smooth s).
+    const GAUSS: [(f64, f64); 8] = [
+        (0.019_855_071_751_231_9, 0.050_614_268_145_188_1),
+        (0.101_666_761_293_186_6, 0.111_190_517_226_687_2),
+        (0.237_233_795_041_835_5, 0.156_853_322_938_943_6),
+        (0.408_282_678_752_175, 0.181_341_891_689_181),
+        (0.591_717_321_247_825, 0.181_341_891_689_181),
+        (0.762_766_204_958_164_5, 0.156_853_322_938_943_6),
+        (0.898_333_238_706_813_4, 0.111_190_517_226_687_2),
+        (0.980_144_928_248_768_1, 0.050_614_268_145_188_1),
+    ];
+    let mut h = vec![0.0; lags + 1];
+    // Steps until s < 1e-18 Y∞ (e^{−41}).
+    let reach = ((41.0 / (a * dt)).ceil() as usize).min(lags);
+    for j in 0..reach {
+        let (lo, nn) = if j == 0 {
+            (0, if cubic_last { 4 } else { 2 })
+        } else {
+            (j.saturating_sub(1).min(lags - 3), 4)
+        };
+        for &(u, wq) in &GAUSS {
+            let lag = j as f64 + u;
+            let sv = y_inf * (-a * lag * dt).exp() * wq * dt;
+            for m in 0..nn {
+                let mut l = 1.0;
+                for q in (0..nn).filter(|&q| q != m) {
+                    l *= (lag - (lo + q) as f64) / (m as f64 - q as f64);
+                }
+                h[lo + m] += sv * l;
+            }
+        }
+    }
+    let taps = (0..=lags)
+        .map(|j| if j == 0 { 0.0 } else { h[j] - sw[j] * dt })
+        .collect();
+    (h[0] - alpha_s, taps)
 }
 
 /// G_ij = Σ_k w_k Re[H_k(x_i, x_i − V t_j) e^{iΩ_k t_j}] for receivers at the local positions
@@ -1616,6 +1772,49 @@ mod kernel_tests {
         }
     }
 
+    /// The kernel's own receptance: a standing contact's convolution (weights G_j dt + s_j, α
+    /// at lag 0) answers a sampled harmonic force e^{iωt_n} with K(ω) = α + Σ_j (G_j dt + s_j)
+    /// e^{−iω t_j}, which must be the periodic track's driving-point receptance H(x, x, ω) (one
+    /// exact frequency-domain solve per ω) across the band. Without the shear-step split the
+    /// band-limited step lost to negative lags left K 1.3e-2 … 2.8e-2 of |H| off at 1 kHz and
+    /// 0.18–0.21 at 2 kHz (at any time step); with it 1.3e-3 … 3.6e-3 and 2.0e-2 … 3.7e-2.
+    #[test]
+    fn a_standing_contacts_kernel_has_the_driving_point_receptance() {
+        let p = Params::default();
+        let pt = p.for_time_domain();
+        for x0 in [0.0, 0.15, 0.3] {
+            let k = moving_kernel(&p, 0.0, x0, 0.15, 2000.0).unwrap();
+            let mut worst = [0.0f64; 3];
+            for f in (1..=40).map(|i| 50.0 * i as f64) {
+                let om = 2.0 * PI * f;
+                let kw: C64 = (1..=k.lags)
+                    .map(|j| {
+                        let w = k.g[0][0][j] * k.dt + k.shear[0][j];
+                        C64::from_polar(w, -om * j as f64 * k.dt)
+                    })
+                    .sum::<C64>()
+                    + k.alpha[0][0];
+                let h = Frequency::new(&pt, f).unwrap().driving_point(x0).unwrap();
+                let e = (kw - h).norm() / h.norm();
+                let band = if f <= 1000.0 {
+                    0
+                } else if f <= 1500.0 {
+                    1
+                } else {
+                    2
+                };
+                for w in &mut worst[band..] {
+                    *w = w.max(e);
+                }
+            }
+            println!("x = {x0}: worst |K − H|/|H| to 1, 1.5, 2 kHz: {worst:?}");
+            assert!(
+                worst[0] < 5e-3 && worst[1] < 2e-2 && worst[2] < 5e-2,
+                "x = {x0}: {worst:?}"
+            );
+        }
+    }
+
     /// Pair kernels (a second contact behind or ahead on the same path) = the direct sum over
     /// lines of H(x_i, x_i − (j + steps)·V dt) e^{iΩ t_j}, for the source behind, ahead for part
     /// of the memory and ahead for all of it; the static correction makes the steady
@@ -1624,7 +1823,7 @@ mod kernel_tests {
     fn pair_kernel_entries_are_the_direct_sum() {
         let p = Params::default();
         let (v, x0) = (80.0, 0.17);
-        let (k, plan) = kernel_and_plan(&p, v, x0, 0.05, 200.0, Some(1.0)).unwrap();
+        let (k, plan) = kernel_and_plan(&p, v, x0, 0.05, 200.0, Some(Steps::default())).unwrap();
         let n = k.x.len();
         let ds = v * k.dt;
         let peak = k.g[0].iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));

@@ -470,6 +470,35 @@ mod tests {
         }
     }
 
+    /// At high frequency only the rail's shear wave carries a point load, so the driving-point
+    /// receptance tends to Y∞/(iω) with Y∞ = 1/(2√(κGS m)) ([`crate::rail::shear_step`], the
+    /// closed form the time-domain kernels take out of their band limit): between sleepers
+    /// iωH averages to Y∞ over 0.25–1 MHz within 2 % (the pads' reflections oscillate about it), and above
+    /// a sleeper the pad's damper c_r acts at the load point itself, Y∞·2Z/(2Z + c_r) with
+    /// Z = √(κGS m) (the pad's spring and the sleeper behind it vanish at these frequencies).
+    #[test]
+    fn high_frequency_receptance_is_the_shear_step() {
+        let p = Params::default();
+        let y = crate::rail::shear_step(&p);
+        let z = (p.kappa * p.G * p.S * p.m).sqrt();
+        for (x, expect) in [(0.15, y), (0.3, y), (0.0, y * 2.0 * z / (2.0 * z + p.cr))] {
+            let n = 1000;
+            let mean = (0..n)
+                .map(|i| {
+                    let f = 2.5e5 + 7.5e5 * i as f64 / n as f64;
+                    let q = Frequency::new(&p, f).unwrap();
+                    q.driving_point(x).unwrap() * C64::new(0.0, 2.0 * std::f64::consts::PI * f)
+                })
+                .sum::<C64>()
+                / n as f64;
+            let err = (mean - expect).norm() / expect;
+            assert!(
+                err < 2.5e-2,
+                "x = {x}: mean iωH = {mean}, expected {expect:.4e} ({err:.1e})"
+            );
+        }
+    }
+
     #[test]
     fn split_positions() {
         assert_eq!(split(0.0, 0.6), (0, 0.0));

@@ -152,6 +152,15 @@ fn exp_coefficients([g1, g2]: [C64; 2], len: f64) -> [C64; 4] {
     }
 }
 
+/// Y∞ = 1/(2√(κGS m)), m/(N s): the rail's answer to a unit impulse at the loading point in
+/// the first instant, before any wave has come back. At high frequency only the Timoshenko
+/// rail's shear wave carries the load: each half of the rail is then a string of tension κGS
+/// and mass m per length (impedance √(κGS m)), so the point receptance tends to Y∞/(iω) and
+/// the Green's function steps from 0 to Y∞ at t = 0.
+pub fn shear_step(p: &Params) -> f64 {
+    0.5 / (p.kappa * p.G * p.S * p.m).sqrt()
+}
+
 /// Lower pinned-pinned frequency (Hz) of the rail: the standing wave w ∝ sin(πx/d) of a
 /// Timoshenko span d between pinned supports, the lower root ω² of
 /// m ρI ω⁴ − ω² (k² (κGS ρI + m EI) + m κGS) + κGS EI k⁴ = 0 with k = π/d (losses ignored).

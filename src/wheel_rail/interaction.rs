@@ -17,7 +17,9 @@ use crate::defects::Defect;
 use crate::error::Error;
 use crate::green::Resolution;
 use crate::impacts::Impact;
-use crate::moving::{kernel_and_plan, moving_receptance, pair_kernels, Kernel, PairKernel};
+use crate::moving::{
+    kernel_and_plan, moving_receptance, pair_kernels, Kernel, PairKernel, Steps, STEP_REFINE,
+};
 use crate::params::Params;
 use crate::roughness::Roughness;
 use crate::vehicle::{Vehicle, VehicleState};
@@ -439,11 +441,17 @@ impl Train {
     }
 }
 
-/// Rows reversed (lag L first, × dt) for a contiguous dot product with a force history padded
-/// with `lags` zeros in front (f = 0 before t = 0).
-fn reversed(g: &[Vec<f64>], lags: usize, dt: f64) -> Vec<Vec<f64>> {
+/// Rows reversed (lag L first, weights G_ij dt + s_j) for a contiguous dot product with a force
+/// history padded with `lags` zeros in front (f = 0 before t = 0); `shear` is s_j
+/// ([`Kernel::shear`]) for the contact's own kernel, none for a pair of contacts.
+fn reversed(g: &[Vec<f64>], lags: usize, dt: f64, shear: Option<&[f64]>) -> Vec<Vec<f64>> {
     g.iter()
-        .map(|row| row[1..=lags].iter().rev().map(|v| v * dt).collect())
+        .map(|row| {
+            (1..=lags)
+                .rev()
+                .map(|j| row[j] * dt + shear.map_or(0.0, |s| s[j]))
+                .collect()
+        })
         .collect()
 }
 
@@ -463,11 +471,11 @@ fn run(
     let dt = k.dt;
     let (alpha, comp) = (&k.alpha[0], &k.compliance[0]);
     let lags = k.lags;
-    let rev = reversed(&k.g[0], lags, dt);
+    let rev = reversed(&k.g[0], lags, dt, Some(&k.shear[0]));
     let pair_rev: Vec<Vec<Vec<f64>>> = train
         .kernels
         .iter()
-        .map(|pk| reversed(&pk.g, lags, dt))
+        .map(|pk| reversed(&pk.g, lags, dt, None))
         .collect();
     // Lag 0 of a pair and its static correction act on the source's previous force: a wave
     // needs longer than a step to cross the distance between two wheels.
@@ -675,14 +683,15 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
     // well as the band's; narrowing the band at the same step missed the first, and
     // under-reported). Natively side by side on two threads (the browser has none).
     let (rolled, coarse) = match res {
-        Resolution::Preview => (roll(p, setup, scale), None),
+        // A preview: half the band at one step per sample of g.
+        Resolution::Preview => (roll(p, setup, scale, 1.0), None),
         Resolution::Full if cfg!(target_arch = "wasm32") => (
-            roll(p, setup, scale),
-            Some(roll(p, setup, crate::green::NARROW)),
+            roll(p, setup, scale, STEP_REFINE),
+            Some(roll(p, setup, crate::green::NARROW, STEP_REFINE)),
         ),
         Resolution::Full => std::thread::scope(|s| {
-            let other = s.spawn(|| roll(p, setup, crate::green::NARROW));
-            let main = roll(p, setup, scale);
+            let other = s.spawn(|| roll(p, setup, crate::green::NARROW, STEP_REFINE));
+            let main = roll(p, setup, scale, STEP_REFINE);
             let coarse = other
                 .join()
                 .unwrap_or_else(|_| Err(Error::param("model", "the error figure's run failed")));
@@ -833,9 +842,14 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
 /// One rolling run with the band (and so the time step) scaled by `scale`: its kernel, the
 /// wheels' pair kernels, the roughness on its steps (from the last wheel's start), the
 /// defects' path, the time stepping.
-fn roll(p: &Params, setup: &Setup, scale: f64) -> Result<Rolled, Error> {
+fn roll(p: &Params, setup: &Setup, scale: f64, refine: f64) -> Result<Rolled, Error> {
     let v = setup.speed;
-    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(scale))?;
+    let steps = Steps {
+        scale,
+        refine,
+        contact: setup.wheel.contact_stiffness(),
+    };
+    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(steps))?;
     let steps = (setup.duration / k.dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
         return Err(Error::input(

@@ -6,7 +6,7 @@
 //! before the run (where the window starts earlier than it) each wheel carries its static
 //! load, and every wheel is switched on far enough before the sleeper (at least 3 m and 0.1 s
 //! of travel) that its start-up has died out when it arrives. The contact force enters as its
-//! samples, linearly interpolated between the run's steps (an amplitude loss of
+//! samples, linearly interpolated between steps of 1/(2 f_stop) (an amplitude loss of
 //! 1 − sinc²(ωΔt/2): 1.3 % at 500 Hz with the default 2 kHz band's 8 kHz steps).
 
 use crate::error::Error;
@@ -70,8 +70,13 @@ pub fn sleeper_loads_as(
     let pos = |a: usize, t: f64| setup.x0 - behind[a] + v * t;
     let sleeper = (pos(first.wheel - 1, first.t_p1) / p.d).round() as i64;
     let xs = sleeper as f64 * p.d;
-    let dt = r.dt;
-    let last_t = (r.t.len() - 1) as f64 * dt;
+    // The force on every m-th step of the run: one sample per sample of the run's band-limited
+    // g (the run steps STEP_REFINE times finer, for the contact's sake; the support history
+    // resolves the samples' Nyquist band, and would resolve twice the run's band for nothing).
+    let f_stop = crate::green::Window::for_load(setup.band, v, p.d, 0.0).f_stop;
+    let m = ((0.5 / (f_stop * r.dt) + 1e-9).floor() as usize).max(1);
+    let dt = r.dt * m as f64;
+    let last_t = ((r.t.len() - 1) / m) as f64 * dt;
     // From the first wheel `run_up` before the sleeper to the last `RUN_OUT` past it, on the
     // run's steps (n < 0: before the run).
     let run_up = RUN_UP.max(0.1 * v);
@@ -87,7 +92,7 @@ pub fn sleeper_loads_as(
     let (mut t, mut rows, mut band_error) = (Vec::new(), Vec::new(), 0.0f64);
     for (a, f) in forces.iter().enumerate() {
         let values: Vec<f64> = (n0..=n1)
-            .map(|n| if n < 0 { f[0] } else { f[n as usize] })
+            .map(|n| if n < 0 { f[0] } else { f[n as usize * m] })
             .collect();
         let h = moving_history_as(
             p,
