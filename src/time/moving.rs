@@ -1044,7 +1044,7 @@ pub struct Kernel {
     pub g: Vec<Vec<Vec<f64>>>,
     /// Per window: the shear step's change of each lag's weight, m/N (`shear_step_taps`; lag 0
     /// is in α): the convolution weights are G_ij dt + `shear[w][j]`.
-    pub shear: Vec<Vec<f64>>,
+    pub shear: [Vec<f64>; 2],
     /// Per window: α_i, m/N.
     pub alpha: Vec<Vec<f64>>,
     /// Per window: Σ_{j≥1} (G_ij dt + shear_j) + α_i = steady moving static compliance at x_i,
@@ -1198,10 +1198,15 @@ pub(crate) fn kernel_and_plan(
     let decay = SHEAR_STEP_DECAY.max(40.0 / memory);
     let y_inf = crate::rail::shear_step(p);
     let cubic = contact * y_inf * dt <= STIFF_CONTACT;
-    let (lag0, shear): (Vec<f64>, Vec<Vec<f64>>) = wins
-        .iter()
-        .map(|win| shear_step_taps(spectrum, win, y_inf, decay, dt, lags, cubic))
-        .unzip();
+    let taps = |win: &Window| shear_step_taps(spectrum, win, y_inf, decay, dt, lags, cubic);
+    let full = taps(&wins[0]);
+    // The interaction's kernels carry one window twice (`alone`).
+    let other = if wins[1] == wins[0] {
+        full.clone()
+    } else {
+        taps(&wins[1])
+    };
+    let (lag0, shear) = ([full.0, other.0], [full.1, other.1]);
     let q0 = Frequency::new(p, 0.0)?;
     let (mut alpha, mut compliance) = (vec![vec![]; 2], vec![vec![]; 2]);
     for w in 0..2 {
