@@ -990,16 +990,31 @@ fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
     let k0 = ((t - half) / dt).ceil().max(0.0) as usize;
     let k1 = (((t + half) / dt).floor() as usize).min(x.len() - 1);
     let (mut sum, mut norm) = (0.0, 0.0);
+    // sin(πu) and sin(πu/Z) by rotation from tap to tap (u falls by 2 fc dt per tap): two
+    // complex products instead of two sines per tap.
+    let z = LOWPASS_ZEROS as f64;
+    let u0 = 2.0 * fc * (t - k0 as f64 * dt);
+    let du = 2.0 * fc * dt;
+    let (mut e1, mut e2) = (
+        C64::from_polar(1.0, PI * u0),
+        C64::from_polar(1.0, PI * u0 / z),
+    );
+    let (r1, r2) = (
+        C64::from_polar(1.0, -PI * du),
+        C64::from_polar(1.0, -PI * du / z),
+    );
     for (k, xk) in x.iter().enumerate().take(k1 + 1).skip(k0) {
-        let u = 2.0 * fc * (t - k as f64 * dt);
+        let u = u0 - (k - k0) as f64 * du;
         let h = if u.abs() < 1e-12 {
             1.0
         } else {
-            let (pu, pw) = (PI * u, PI * u / LOWPASS_ZEROS as f64);
-            (pu.sin() / pu) * (pw.sin() / pw)
+            let (pu, pw) = (PI * u, PI * u / z);
+            (e1.im / pu) * (e2.im / pw)
         };
         sum += xk * h;
         norm += h;
+        e1 *= r1;
+        e2 *= r2;
     }
     sum / norm
 }
