@@ -57,14 +57,7 @@ fn fe_forces(
     let behind: Vec<f64> = std::iter::once(0.0)
         .chain(s.axles.iter().map(|a| (a / ds).round() * ds))
         .collect();
-    let rail = |dist: f64| match s.roughness {
-        Roughness::Harmonic {
-            wavelength,
-            amplitude,
-            phase,
-        } => amplitude * (2.0 * PI * (s.x0 + dist) / wavelength + phase).cos(),
-        _ => 0.0,
-    };
+    let rail = harmonic_profile(s);
     // A new wheel flat on the first wheel ([`new_flat`]).
     let radius = s.wheel.radius;
     let flat = |dist: f64| -> f64 {
@@ -990,14 +983,7 @@ impl NodeReference {
     fn new(p: &Params, s: &Setup) -> Self {
         let dt = p.d / (60.0 * s.speed);
         let n = (s.duration / dt).round() as usize + 1;
-        let rail = |dist: f64| match s.roughness {
-            Roughness::Harmonic {
-                wavelength,
-                amplitude,
-                phase,
-            } => amplitude * (2.0 * PI * (s.x0 + dist) / wavelength + phase).cos(),
-            _ => 0.0,
-        };
+        let rail = harmonic_profile(s);
         let runs: Vec<Vec<f64>> = [2usize, 4, 8]
             .iter()
             .map(|&sub| {
@@ -1125,6 +1111,19 @@ fn contact_force_against_a_node_aligned_fe_reference() {
             diffs.push(diff);
         }
         assert!(diffs.windows(2).all(|w| w[1] < w[0]), "{diffs:?}");
+    }
+}
+
+/// The setup's harmonic roughness at `dist` m along the path from x0 (0 for any other kind: the
+/// FE cases that use it are harmonic or smooth).
+fn harmonic_profile(s: &Setup) -> impl Fn(f64) -> f64 + '_ {
+    move |dist| match s.roughness {
+        Roughness::Harmonic {
+            wavelength,
+            amplitude,
+            phase,
+        } => amplitude * (2.0 * PI * (s.x0 + dist) / wavelength + phase).cos(),
+        _ => 0.0,
     }
 }
 
