@@ -67,8 +67,12 @@ try {
     for (let i = 0; i < 7; i++) {
       const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } }); // cold cache
       const p = await ctx.newPage();
-      await p.goto(url);
-      await p.waitForFunction(() => window.trackvib && window.trackvib.firstPlotMs !== null, null, { timeout: 30_000 });
+      // No script of ours runs in the page until it is done: playwright's first evaluation
+      // compiles its injected script (~25 ms on the main thread), which would fall into the
+      // start-up it measures. The page's own marks carry the times.
+      await p.goto(url, { waitUntil: 'commit' });
+      await p.waitForTimeout(1500);
+      await p.waitForFunction(() => window.trackvib && window.trackvib.firstPlotMs !== null, null, { timeout: 30_000, polling: 100 });
       const [fcp, first] = await p.evaluate(() => [
         performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN, window.trackvib.firstPlotMs]);
       stages.push(await p.evaluate(() => Object.fromEntries(performance.getEntriesByType('mark')

@@ -449,14 +449,32 @@ async function computeView(gen) {
   notice = '';
   history.replaceState(null, '', hashOf(ctx.s));
   $('open-full').href = location.href.replace(/([#&])embed=1&?/, '$1').replace(/[#&]$/, '');
-  // Time to the first plot, from the start of navigation (performance.now()'s origin).
-  if (window.trackvib.firstPlotMs === null) {
-    performance.mark('trackvib:first-plot');
-    window.trackvib.firstPlotMs = performance.now();
-    setTimeout(() => solver.startWorker(), 0);
-    setTimeout(() => solver.warmPool(), 500); // the views that split their work start at once
+  // Time to the first plot, from the start of navigation (performance.now()'s origin): when
+  // the frame that shows it has been painted (uPlot draws in a microtask, the browser lays the
+  // page out and paints after this script), not when the script is done with it.
+  if (window.trackvib.firstPlotMs === null && !firstPainting) {
+    firstPainting = true;
+    performance.mark('trackvib:first-drawn');
+    afterPaint().then(() => {
+      performance.mark('trackvib:first-plot');
+      window.trackvib.firstPlotMs = performance.now();
+      setTimeout(() => solver.startWorker(), 0);
+      setTimeout(() => solver.warmPool(), 500); // the views that split their work start at once
+    });
   }
   window.trackvib.last = last;
+}
+
+let firstPainting = false;
+
+/// Resolves once the next frame has been painted: a task posted from the frame's animation
+/// callback runs after that frame's style, layout and paint.
+function afterPaint() {
+  return new Promise((resolve) => requestAnimationFrame(() => {
+    const ch = new MessageChannel();
+    ch.port1.onmessage = () => resolve();
+    ch.port2.postMessage(null);
+  }));
 }
 
 function showFit(ctx) {
@@ -710,8 +728,16 @@ async function main() {
   window.addEventListener('resize', () => { clearTimeout(resize); resize = setTimeout(draw, 150); });
   matchMedia('(prefers-color-scheme: dark)').addEventListener('change', draw);
   window.addEventListener('hashchange', () => { applyHash(location.hash); showView(view); compute(); });
+  // The parameter list is laid out in the frame after the first plot: on a new renderer its
+  // first layout (fonts, ~40 ms on two cores) would otherwise hold the plot back.
+  $('params').hidden = true;
   document.querySelector('main').classList.remove('booting');
-  await compute();
+  try {
+    await compute();
+  } finally {
+    await afterPaint();
+    $('params').hidden = false;
+  }
   // The offline copy after the first plot: its install fetches every file again, which on a
   // 2-core machine held up the first view.
   if ('serviceWorker' in navigator && /^https?:$/.test(location.protocol) && !$('trackvib-wasm')) {

@@ -92,6 +92,7 @@ function markerPlugin(markers, k = 1) {
 
 // Plots on screen per x-axis label, for the shared zoom.
 const linked = new Map();
+const widths = new Map(); // parent → the plot width measured in this draw
 let zooming = false;
 function linkZoom(u, key) {
   if (zooming) return;
@@ -148,7 +149,15 @@ export function card(parent, spec) {
 
   const colors = palette();
   const big = document.body.classList.contains('big');
-  const width = Math.max(280, box.clientWidth || parent.clientWidth);
+  // One layout per draw, not one per card: reading a size after the previous card went in
+  // lays the whole page out again (13 ms on a cold page). The cards a view draws in one go
+  // share the first one's width (forgotten once that script has run).
+  let width = widths.get(parent);
+  if (width === undefined) {
+    width = Math.max(280, box.clientWidth || parent.clientWidth);
+    widths.set(parent, width);
+    queueMicrotask(() => widths.delete(parent));
+  }
   const height = Math.round(Math.min(360, Math.max(250, width * 0.5)) * (spec.heightScale || 1));
   const data = [spec.x, ...spec.series.map((s) => s.y)];
   // Options at scale k (1 on screen; the print export draws the same plot k times larger).
