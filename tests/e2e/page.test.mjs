@@ -97,6 +97,14 @@ test('the default page is the paper\'s track: numbers equal the native golden va
   assert.match(note, /mid-span:.*resonance 12\d\.\d Hz.*resonance 47\d\.\d Hz.*pinned-pinned 10[78]\d\.\d Hz/);
   const first = await page.evaluate(() => window.trackvib.firstPlotMs);
   console.log(`  first plot ${first.toFixed(0)} ms after navigation start`);
+  // The first plot is timed when it is on screen: after the script handed it to the plots
+  // (first-drawn) and the next frame painted; and the parameter list is shown by then.
+  const marks = await page.evaluate(() => Object.fromEntries(performance.getEntriesByType('mark')
+    .filter((m) => m.name.startsWith('trackvib:')).map((m) => [m.name.slice(9), m.startTime])));
+  const order = ['compiled', 'instantiated', 'first-request', 'first-results', 'first-drawn', 'first-plot'];
+  for (let k = 1; k < order.length; k++) assert.ok(marks[order[k - 1]] <= marks[order[k]], `${order[k - 1]} before ${order[k]}: ${JSON.stringify(marks)}`);
+  assert.ok(Math.abs(marks['first-plot'] - first) < 1e-6);
+  assert.ok(await page.isVisible('#p-kr'), 'the parameter list is shown after the first plot');
   assert.ok(requests.every((u) => u.startsWith(base)), `only the page's own files: ${requests.filter((u) => !u.startsWith(base))}`);
   assert.deepEqual(errors, []);
 });
