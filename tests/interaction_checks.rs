@@ -984,6 +984,12 @@ impl NodeReference {
         let dt = p.d / (60.0 * s.speed);
         let n = (s.duration / dt).round() as usize + 1;
         let rail = harmonic_profile(s);
+        // The FE track starts 20 bays behind the wheel; a track defect keeps its sleeper.
+        let lead = 20;
+        let defect = s
+            .defects
+            .first()
+            .map(|d| (lead + d.sleeper as usize, d.params(p).unwrap()));
         let runs: Vec<Vec<f64>> = [2usize, 4, 8]
             .iter()
             .map(|&sub| {
@@ -998,10 +1004,10 @@ impl NodeReference {
                     80,
                     ne,
                     dt / sub as f64,
-                    20.0 * p.d + s.x0,
+                    lead as f64 * p.d + s.x0,
                     s.duration,
                     1,
-                    None,
+                    defect.as_ref().map(|(b, q)| (*b, q)),
                 );
                 let f: Vec<f64> = r.iter().map(|x| x.2).collect();
                 (0..n)
@@ -1111,6 +1117,46 @@ fn contact_force_against_a_node_aligned_fe_reference() {
             diffs.push(diff);
         }
         assert!(diffs.windows(2).all(|w| w[1] < w[0]), "{diffs:?}");
+    }
+}
+
+/// A track defect against the node-aligned reference: the wheel at 80 m/s from a sleeper
+/// rolls over a hanging sleeper (ballast stiffness and damping × 0.01) 15 m ahead, smooth rail
+/// and 10 µm at 0.2 m; the reference's track gets the same support parameters at that sleeper.
+/// The Green's-matrix force (the defect as per-line running sums of the Woodbury correction)
+/// must lie within its reported bound plus the reference's error, and under 4e-3 of the
+/// dynamic force (28 kN instead of 4.5 kN without the defect).
+#[test]
+fn hanging_sleeper_against_the_node_aligned_fe_reference() {
+    let p = Params::default();
+    println!("hanging sleeper 15 m ahead, node-aligned FE reference, 80 m/s, default band:");
+    for rough in [Roughness::Smooth, harmonic(0.2, 10e-6)] {
+        let s = Setup {
+            x0: 0.0,
+            ..fe_case(
+                rough,
+                vec![trackvib::request::specs::defect("25:kb*0.01,cb*0.01").unwrap()],
+            )
+        };
+        let gf = interaction(&p, &s).unwrap();
+        let r = NodeReference::new(&p, &s);
+        let diff = r.diff(&r.at(&gf));
+        let bound = gf.band_error * s.wheel.load / r.amp;
+        println!(
+            "  {:?}: dynamic force {:.0} N, FE ratio {:.2}, FE finest mesh {:.1e}; GF − FE {diff:.2e}, reported bound {bound:.2e}",
+            s.roughness, r.amp, r.order, r.fe_err
+        );
+        assert!(
+            (3.5..4.5).contains(&r.order),
+            "FE not at second order: {}",
+            r.order
+        );
+        assert!(r.amp > 20e3, "the defect must matter: {}", r.amp);
+        assert!(
+            diff <= bound + r.fe_err && diff < 4e-3,
+            "{diff} vs {bound} + {}",
+            r.fe_err
+        );
     }
 }
 
