@@ -981,59 +981,83 @@ impl NodeReference {
     /// On the grid t_k = k·dt, dt = d/(60 V) (one sample per 1 cm at 80 m/s), over the
     /// setup's duration.
     fn new(p: &Params, s: &Setup) -> Self {
+        Self::wheels(p, s).remove(0)
+    }
+
+    /// One reference per wheel of `s` (the first and `s.axles`, each on a node at every step:
+    /// their distances must be whole elements of every mesh), from the same FE runs.
+    fn wheels(p: &Params, s: &Setup) -> Vec<Self> {
         let dt = p.d / (60.0 * s.speed);
         let n = (s.duration / dt).round() as usize + 1;
         let rail = harmonic_profile(s);
-        // The FE track starts 20 bays behind the wheel; a track defect keeps its sleeper.
-        let lead = 20;
+        let behind: Vec<f64> = std::iter::once(0.0)
+            .chain(s.axles.iter().copied())
+            .collect();
+        // The FE track starts 20 bays behind the last wheel; a track defect keeps its sleeper.
+        let lead = 20 + (behind.iter().cloned().fold(0.0, f64::max) / p.d).ceil() as usize;
         let defect = s
             .defects
             .first()
             .map(|d| (lead + d.sleeper as usize, d.params(p).unwrap()));
-        let runs: Vec<Vec<f64>> = [2usize, 4, 8]
+        // runs[mesh][wheel]: the FE force low-passed at the reference's times.
+        let runs: Vec<Vec<Vec<f64>>> = [2usize, 4, 8]
             .iter()
             .map(|&sub| {
-                let ne = (p.d / (s.speed * dt / sub as f64)).round() as usize;
-                assert!((ne as f64 * s.speed * dt / sub as f64 / p.d - 1.0).abs() < 1e-9);
+                let h = s.speed * dt / sub as f64;
+                let ne = (p.d / h).round() as usize;
+                assert!((ne as f64 * h / p.d - 1.0).abs() < 1e-9);
+                assert!(behind
+                    .iter()
+                    .all(|b| ((b / h).round() * h - b).abs() < 1e-9 * p.d));
                 let w = &s.wheel;
-                let r = ind::fe_wheel_rail(
+                let r = ind::fe_wheels(
                     p,
                     s.speed,
                     (w.mass, w.load, w.c_h),
                     &rail,
-                    80,
+                    &behind,
+                    60 + lead,
                     ne,
                     dt / sub as f64,
                     lead as f64 * p.d + s.x0,
                     s.duration,
                     1,
                     defect.as_ref().map(|(b, q)| (*b, q)),
+                    None,
+                    None,
                 );
-                let f: Vec<f64> = r.iter().map(|x| x.2).collect();
-                (0..n)
-                    .map(|k| lowpass_at(&f, dt / sub as f64, 1900.0, k as f64 * dt))
+                (0..behind.len())
+                    .map(|a| {
+                        let f: Vec<f64> = r.iter().map(|x| x.1[a].1).collect();
+                        (0..n)
+                            .map(|k| lowpass_at(&f, dt / sub as f64, 1900.0, k as f64 * dt))
+                            .collect()
+                    })
                     .collect()
             })
             .collect();
         let s0 = (0.15 / dt).ceil() as usize;
         let end = n - (0.01 / dt).ceil() as usize;
-        let amp = runs[2][s0..end]
-            .iter()
-            .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()));
-        let gap =
-            |x: &[f64], y: &[f64]| (s0..end).fold(0.0f64, |m, k| m.max((x[k] - y[k]).abs())) / amp;
-        let force = (0..n)
-            .map(|k| runs[2][k] + (runs[2][k] - runs[1][k]) / 3.0)
-            .collect();
-        NodeReference {
-            dt,
-            force,
-            s0,
-            end,
-            amp,
-            order: gap(&runs[0], &runs[1]) / gap(&runs[1], &runs[2]),
-            fe_err: gap(&runs[1], &runs[2]) / 3.0,
-        }
+        (0..behind.len())
+            .map(|a| {
+                let [r0, r1, r2] = [&runs[0][a], &runs[1][a], &runs[2][a]];
+                let amp = r2[s0..end]
+                    .iter()
+                    .fold(0.0f64, |m, f| m.max((f - s.wheel.load).abs()));
+                let gap = |x: &[f64], y: &[f64]| {
+                    (s0..end).fold(0.0f64, |m, k| m.max((x[k] - y[k]).abs())) / amp
+                };
+                NodeReference {
+                    dt,
+                    force: (0..n).map(|k| r2[k] + (r2[k] - r1[k]) / 3.0).collect(),
+                    s0,
+                    end,
+                    amp,
+                    order: gap(r0, r1) / gap(r1, r2),
+                    fe_err: gap(r1, r2) / 3.0,
+                }
+            })
+            .collect()
     }
 
     /// max |x − reference| from 0.15 s to 10 ms before the end (where the low-pass holds the
@@ -1157,6 +1181,50 @@ fn hanging_sleeper_against_the_node_aligned_fe_reference() {
             "{diff} vs {bound} + {}",
             r.fe_err
         );
+    }
+}
+
+/// Two wheels 2.5 m apart against the node-aligned reference (both contacts solved together
+/// in the FE, each on a node at every step), 80 m/s from a sleeper, smooth rail and 60 µm at
+/// 0.2 m: each wheel's force (the other's through the pair kernels) must lie within its
+/// reported bound plus the reference's error, and under 1e-2 of its dynamic force (the lone
+/// wheel's cap on the smooth rail, whose 6.5e-3 the band limit sets).
+#[test]
+fn two_wheels_against_the_node_aligned_fe_reference() {
+    let p = Params::default();
+    println!("two wheels 2.5 m apart, node-aligned FE reference, 80 m/s, default band:");
+    for rough in [Roughness::Smooth, harmonic(0.2, 60e-6)] {
+        let s = Setup {
+            x0: 0.0,
+            axles: vec![2.5],
+            ..fe_case(rough, vec![])
+        };
+        let gf = interaction(&p, &s).unwrap();
+        assert!(
+            gf.axles[0].behind == 2.5,
+            "the GF rounds the axle: {}",
+            gf.axles[0].behind
+        );
+        let refs = NodeReference::wheels(&p, &s);
+        let bound = gf.band_error * s.wheel.load;
+        for (a, (r, force)) in refs.iter().zip([&gf.force, &gf.axles[0].force]).enumerate() {
+            let g: Vec<f64> = (0..r.force.len())
+                .map(|k| lowpass_at(force, gf.dt, 1900.0, k as f64 * r.dt))
+                .collect();
+            let diff = r.diff(&g);
+            println!(
+                "  {:?}, wheel {}: dynamic force {:.0} N, FE ratio {:.2}, FE finest mesh {:.1e}; GF − FE {diff:.2e}, reported bound {:.2e}",
+                s.roughness, a + 1, r.amp, r.order, r.fe_err, bound / r.amp
+            );
+            // The trailing wheel's FE converges a little slower (ratio 3.3 per halving, the
+            // lone wheel's 3.8): near second order, its error estimate the less certain.
+            assert!(
+                (3.0..4.5).contains(&r.order),
+                "FE not near second order: {}",
+                r.order
+            );
+            assert!(diff <= bound / r.amp + r.fe_err && diff < 1e-2, "{diff}");
+        }
     }
 }
 
