@@ -1068,15 +1068,15 @@ impl NodeReference {
 
     /// A GF run low-passed like the reference at the reference's times.
     fn at(&self, g: &trackvib::interaction::Interaction) -> Vec<f64> {
-        gf_at(g, self.dt, self.force.len())
+        self.at_force(&g.force, g.dt)
     }
-}
 
-/// A GF force low-passed like the reference at the reference's times.
-fn gf_at(g: &trackvib::interaction::Interaction, dt: f64, n: usize) -> Vec<f64> {
-    (0..n)
-        .map(|k| lowpass_at(&g.force, g.dt, 1900.0, k as f64 * dt))
-        .collect()
+    /// A GF force history (step `dt`; any wheel's) low-passed like the reference at its times.
+    fn at_force(&self, force: &[f64], dt: f64) -> Vec<f64> {
+        (0..self.force.len())
+            .map(|k| lowpass_at(force, dt, 1900.0, k as f64 * self.dt))
+            .collect()
+    }
 }
 
 /// A reference an order finer (issue 14): the FE of [`contact_force_matches_direct_time_stepping`]
@@ -1208,10 +1208,7 @@ fn two_wheels_against_the_node_aligned_fe_reference() {
         let refs = NodeReference::wheels(&p, &s);
         let bound = gf.band_error * s.wheel.load;
         for (a, (r, force)) in refs.iter().zip([&gf.force, &gf.axles[0].force]).enumerate() {
-            let g: Vec<f64> = (0..r.force.len())
-                .map(|k| lowpass_at(force, gf.dt, 1900.0, k as f64 * r.dt))
-                .collect();
-            let diff = r.diff(&g);
+            let diff = r.diff(&r.at_force(force, gf.dt));
             println!(
                 "  {:?}, wheel {}: dynamic force {:.0} N, FE ratio {:.2}, FE finest mesh {:.1e}; GF − FE {diff:.2e}, reported bound {:.2e}",
                 s.roughness, a + 1, r.amp, r.order, r.fe_err, bound / r.amp
