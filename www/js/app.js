@@ -456,8 +456,8 @@ async function computeView(gen) {
     firstPainting = true;
     performance.mark('trackvib:first-drawn');
     afterPaint().then(() => {
-      performance.mark('trackvib:first-plot');
-      window.trackvib.firstPlotMs = performance.now();
+      // The mark's own time (performance.now() a moment later may be one timer tick on).
+      window.trackvib.firstPlotMs = performance.mark('trackvib:first-plot').startTime;
       setTimeout(() => solver.startWorker(), 0);
       setTimeout(() => solver.warmPool(), 500); // the views that split their work start at once
     });
