@@ -271,7 +271,7 @@ struct InteractionArgs {
     #[arg(long, value_name = "F", default_value_t = 2000.0)]
     band: f64,
     /// Memory of the track's Green's function in s (lags kept in the convolution)
-    #[arg(long, value_name = "S", default_value_t = 0.15)]
+    #[arg(long, value_name = "S", default_value_t = crate::interaction::DEFAULT_MEMORY)]
     memory: f64,
     /// Start of the analysis window (extremes, spectra, harmonics) in s [default: 0.1]
     #[arg(long, value_name = "S")]

@@ -219,17 +219,7 @@ impl HighBand {
             Resolution::Preview => 2.0,
         };
         let mut f_stop = reach * low.f_stop;
-        while f_stop > low.f_stop * 1.2 {
-            let om = C64::new(2.0 * PI * f_stop, 0.0);
-            let rail = crate::rail::Rail::new(p, om, 1.0);
-            let g = rail
-                .gamma2
-                .iter()
-                .map(|g| g.sqrt().re.abs())
-                .fold(0.0, f64::max);
-            if g * p.d <= 15.0 && f_stop <= crate::grid::F_MAX {
-                break;
-            }
+        while f_stop > low.f_stop * 1.2 && !rail_transfer_exact(p, f_stop) {
             f_stop *= 0.85;
         }
         if f_stop <= low.f_stop * 1.2 {
@@ -257,6 +247,18 @@ impl HighBand {
             steps,
         }))
     }
+}
+
+/// Whether the rail's transfer over a bay is computed to full precision at f Hz (its
+/// evanescent wave grows by e^{|γ|d}: |γ|d ≤ 15), within the frequency grid's range.
+fn rail_transfer_exact(p: &Params, f: f64) -> bool {
+    let rail = crate::rail::Rail::new(p, C64::new(2.0 * PI * f, 0.0), 1.0);
+    let g = rail
+        .gamma2
+        .iter()
+        .map(|g| g.sqrt().re.abs())
+        .fold(0.0, f64::max);
+    g * p.d <= 15.0 && f <= crate::grid::F_MAX
 }
 
 /// ∫₀ D(t) e^{−iωt} dt on a frequency list: on a uniform grid f_i = f0 + i·df by the chirp-z
@@ -1053,6 +1055,10 @@ pub struct Kernel {
     /// max |G| over the last 10 % of the memory relative to max |G|.
     pub tail: f64,
     pub window: Window,
+    /// The window before the widening ([`Steps::widen`]; the same without): the pair kernels
+    /// and the defects' path carry this band, as the contact's own kernel does after its
+    /// first [`wide_cycles`].
+    pub base: Window,
 }
 
 /// How a contact's kernel is discretised ([`kernel_and_plan`]).
@@ -1062,6 +1068,9 @@ pub(crate) struct Steps {
     pub(crate) scale: f64,
     /// Steps per sample of the band-limited g ([`STEP_REFINE`], 1 for a preview).
     pub(crate) refine: f64,
+    /// The kernel's window widened by this (≥ 1, [`WINDOW_WIDEN`]; 1 for a preview) at the
+    /// same step, up to [`WIDEN_NYQUIST`] of the step's Nyquist frequency.
+    pub(crate) widen: f64,
     /// Stiffness of the contact the kernel carries, N/m (0 if none): the shear step's last
     /// interval ([`STIFF_CONTACT`]).
     pub(crate) contact: f64,
@@ -1072,6 +1081,7 @@ impl Default for Steps {
         Steps {
             scale: 1.0,
             refine: STEP_REFINE,
+            widen: 1.0,
             contact: 0.0,
         }
     }
@@ -1081,11 +1091,36 @@ impl Default for Steps {
 pub const MAX_KERNEL_WORK: f64 = 6e8;
 
 /// Kernel steps per sample of the band-limited g (dt = 1/(2 f_stop · r)), where the work
-/// allows. Against the node-aligned FE reference (docs/validation.md) the wheel–rail force at
-/// 2 kHz was 2.4e-2 … 7.6e-3 of the dynamic force off with r = 1 (no shear-step split),
-/// 1.5e-2 … 3.5e-3 with the split alone, 6.5e-3 … 1.7e-3 with both at r = 2, 5.6e-3 … 1.6e-3
-/// at r = 2.5.
-pub const STEP_REFINE: f64 = 2.0;
+/// allows. Against the node-aligned FE reference (docs/validation.md) the smooth-rail force at
+/// 80 m/s, 2 kHz, was 2.4e-2 of the dynamic force off with r = 1 (no shear-step split),
+/// 6.5e-3 with the split at r = 2, and with the window widened ([`WINDOW_WIDEN`]) 2.24e-3 …
+/// 1.87e-3 at r = 3 and 1.40e-3 at r = 4 (the step's part).
+pub const STEP_REFINE: f64 = 3.0;
+
+/// The interaction kernel's window (pass and stop band) widened by this at its step, for the
+/// kernel's first [`wide_cycles`] only (see [`Steps::widen`]): the part of the receptance
+/// above the band that a band-limited kernel leaves out and that the sleeper-passing sidebands
+/// carry back into the band (Hill). Smooth rail at r = 3 against the reference: 5.1e-3 at 1,
+/// 1.87e-3 at 2; at most where the rail's transfer is exact (|γ|d ≤ 15, ~8 kHz here).
+pub const WINDOW_WIDEN: f64 = 2.0;
+
+/// The widened window's stop frequency at most this fraction of the step's Nyquist frequency.
+const WIDEN_NYQUIST: f64 = 0.7;
+
+/// Lags that carry the widened window's part above the base band, s (at least; see
+/// [`wide_cycles`]).
+pub const WIDE_LAGS: f64 = 0.01;
+
+/// Bay cycles of each receiver's kernel row with the widened window (the rest has the base
+/// band): [`WIDE_LAGS`], plus one for the receivers late in their bay. The high band is the
+/// sharp early part of g — the shear-wave front and its reflections from the nearest pads —
+/// which has died out by then: against the node-aligned FE reference the smooth-rail force was
+/// 1.87e-3 of the dynamic force off with the widened window over all lags, 1.86e-3 over 30 ms
+/// and 1.83e-3 over 10 ms (80 m/s). The pair kernels carry the base band (low-passed at
+/// 1.9 kHz, a coach's four forces moved by 3e-5 … 5e-5 with the widened one).
+fn wide_cycles(receivers: usize, dt: f64) -> usize {
+    (WIDE_LAGS / (receivers as f64 * dt)).ceil() as usize + 1
+}
 
 /// Decay rate a of the shear step s(τ) = Y∞ e^{−aτ} taken out of the band limit, 1/s (at
 /// least 40/memory, so that s has decayed within the memory). Slower is smoother: the rest
@@ -1129,7 +1164,10 @@ pub(crate) fn kernel_and_plan(
     alone: Option<Steps>,
 ) -> Result<(Kernel, Plan), Error> {
     let Steps {
-        refine, contact, ..
+        refine,
+        widen,
+        contact,
+        ..
     } = alone.unwrap_or_default();
     let alone = alone.map(|s| s.scale);
     // Loss factors in causal form (the hysteretic one has no impulse response).
@@ -1150,25 +1188,44 @@ pub(crate) fn kernel_and_plan(
         df: 1.0 / (1.5 * memory),
         ..base
     };
+    // The widening, from the full band (the same for the error figure's narrowed run): at most
+    // where the rail's transfer is exact, and at most 0.7 of the step's Nyquist frequency.
+    let mut reach = widen.max(1.0);
+    while reach > 1.0 && !rail_transfer_exact(p, reach * window.f_stop) {
+        reach = (reach * 0.95).max(1.0);
+    }
+    let full = window;
     let window = alone.map_or(window, |s| window.narrowed(s));
     // Steps of 1/(2 f_stop · r), r = STEP_REFINE where the work allows (at least 1): a force
     // linear over a step and the cubic quadrature of the shear step (`shear_step_taps`) carry
-    // O((ω dt)²) and O((ω dt)⁴) errors, 1.6 rad at 2 kHz with r = 1.
-    let plan_steps = |r: f64| {
+    // O((ω dt)²) and O((ω dt)⁴) errors, 1.6 rad at 2 kHz with r = 1. The work (receivers ×
+    // lags × lines) is that of the full band, so that both runs have the same r and widening.
+    let plan_steps = |r: f64, win: &Window| {
+        let x = reach.min(WIDEN_NYQUIST * r).max(1.0);
         // Force a periodic partition (per_bay) for every V > 0, however slow.
-        let part = Partition::new(window.dt_max() / r, v, p.d, usize::MAX / 4);
+        let part = Partition::new(win.dt_max() / r, v, p.d, usize::MAX / 4);
         let lags = (memory / part.dt).floor() as usize;
         let receivers = part.per_bay.unwrap_or(1);
-        let work = receivers as f64 * (lags + 1) as f64 * (window.f_stop / window.df).ceil();
-        (part, lags, receivers, work)
+        let cycles = wide_cycles(receivers, part.dt);
+        // Receivers × lags × lines: the base band over the memory, the widening's part over
+        // its cycles.
+        let base = (win.f_stop / win.df).ceil();
+        let extra = ((x - 1.0) * win.f_stop / win.df).ceil();
+        let wide_lags = (cycles * receivers).min(lags + 1);
+        let work = receivers as f64 * ((lags + 1) as f64 * base + wide_lags as f64 * extra);
+        (part, lags, receivers, work, x, cycles)
     };
-    let mut steps = plan_steps(refine);
-    if steps.3 > MAX_KERNEL_WORK {
-        // The work grows as r²: the finest refinement within the limit.
-        steps = plan_steps((refine * (MAX_KERNEL_WORK / steps.3).sqrt() * 0.98).max(1.0));
+    let mut r = refine;
+    for _ in 0..8 {
+        let work = plan_steps(r, &full).3;
+        if work <= MAX_KERNEL_WORK || r <= 1.0 {
+            break;
+        }
+        // The work grows as r².
+        r = (r * (MAX_KERNEL_WORK / work).sqrt() * 0.98).max(1.0);
     }
-    let (part, lags, receivers, work) = steps;
-    if work > MAX_KERNEL_WORK {
+    let (part, lags, receivers, work, x, cycles) = plan_steps(r, &window);
+    if plan_steps(r, &full).3 > MAX_KERNEL_WORK {
         return Err(Error::input(
             "speed",
             format!(
@@ -1177,6 +1234,9 @@ pub(crate) fn kernel_and_plan(
             ),
         ));
     }
+    let base = window;
+    let window = window.narrowed(x);
+    let short = (x > 1.0).then_some(Short { base, cycles });
     let plan = Plan::new(p, window)?;
     let (spectrum, narrow) = (&plan.spectrum, plan.narrow);
     let dt = part.dt;
@@ -1193,7 +1253,7 @@ pub(crate) fn kernel_and_plan(
     let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
     let narrow = if alone.is_some() { window } else { narrow };
     let wins = [window, narrow];
-    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, lags, v > 0.0);
+    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, lags, v > 0.0, short);
     // The shear step taken out of the band limit and put back exactly (`shear_step_taps`).
     let decay = SHEAR_STEP_DECAY.max(40.0 / memory);
     let y_inf = crate::rail::shear_step(p);
@@ -1246,6 +1306,7 @@ pub(crate) fn kernel_and_plan(
         compliance,
         tail: if peak > 0.0 { last / peak } else { 0.0 },
         window,
+        base: short.map_or(window, |sh| sh.base),
     };
     Ok((kernel, plan))
 }
@@ -1345,13 +1406,15 @@ fn kernel_matrix(
     part: Partition,
     lags: usize,
     moving: bool,
+    short: Option<Short>,
 ) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>) {
     let n = locals.len();
     let own = Target {
         range: (0, lags),
         shift: 0,
     };
-    let (gm, hsum) = path_sums(spectrum, wins, locals, part, &[own], moving, 1.0);
+    let weights = Weights { wins: *wins, short };
+    let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0);
     let g = gm[0]
         .iter()
         .map(|gw| {
@@ -1398,7 +1461,7 @@ pub(crate) fn pair_kernels(
     let p = &p.for_time_domain();
     let n = k.x.len();
     let lags = k.lags;
-    let wins = [k.window, k.window];
+    let wins = [k.base, k.base];
     let part = Partition {
         dt: k.dt,
         per_bay: Some(n),
@@ -1428,7 +1491,8 @@ pub(crate) fn pair_kernels(
             continue;
         }
         let targets: Vec<Target> = parts.iter().map(|(_, t)| *t).collect();
-        let (gm, _) = path_sums(spectrum, &wins, &k.x, part, &targets, true, sigma);
+        let weights = Weights { wins, short: None };
+        let (gm, _) = path_sums(spectrum, weights, &k.x, part, &targets, true, sigma);
         for ((pair, t), gt) in parts.iter().zip(&gm) {
             let (st, gp) = (steps[*pair], &mut g[*pair]);
             let a = (-st).max(0) as usize;
@@ -1482,7 +1546,7 @@ pub(crate) fn pair_kernels(
     let mut sums = vec![vec![0.0; n]; steps.len()];
     for line in &spectrum.lines {
         let waves = local_waves(&line.q, &k.x, ds);
-        let ks = trapezoid_phasor_sum(line.om, k.dt, lags as f64) * k.window.w(line.k);
+        let ks = trapezoid_phasor_sum(line.om, k.dt, lags as f64) * k.base.w(line.k);
         for (sum, &st) in sums.iter_mut().zip(steps) {
             for (acc, h) in sum.iter_mut().zip(transfer(st, &line.q, &waves)) {
                 *acc += (h * ks).re;
@@ -1555,6 +1619,22 @@ struct Target {
     shift: i64,
 }
 
+/// The line weights of [`path_sums`]: two windows, and the first one's widening for early
+/// lags only.
+#[derive(Clone, Copy, Debug)]
+struct Weights {
+    wins: [Window; 2],
+    short: Option<Short>,
+}
+
+/// A widened window's part above its base for early lags only: the wide weights for the first
+/// `cycles` bay cycles of each receiver, the `base` window's after.
+#[derive(Clone, Copy, Debug)]
+struct Short {
+    base: Window,
+    cycles: usize,
+}
+
 /// The sums behind [`kernel_matrix`] and [`pair_kernels`], per target (sources J ∈ its range
 /// steps back along the path, its shift):
 /// Σ_k w_k Re[H_k(l_i, l_i − J·ds) e^{iσΩ_k J dt} e^{−iΩ_k shift dt}] per window, as blocks
@@ -1569,7 +1649,7 @@ struct Target {
 #[allow(clippy::needless_range_loop)]
 fn path_sums(
     spectrum: &Spectrum,
-    wins: &[Window; 2],
+    weights: Weights,
     locals: &[f64],
     part: Partition,
     targets: &[Target],
@@ -1577,6 +1657,7 @@ fn path_sums(
     sigma: f64,
 ) -> (Vec<Blocks>, Vec<Vec<f64>>) {
     use nalgebra::DMatrix;
+    let Weights { wins, short } = weights;
     const BLOCK: usize = 128;
     let n = locals.len();
     let dt = part.dt;
@@ -1610,12 +1691,26 @@ fn path_sums(
     for block in lines.chunks(BLOCK) {
         let nb = block.len();
         let wf: Vec<f64> = block.iter().map(|l| wins[0].w(l.k)).collect();
+        // The weights from cycle `short.cycles` on (the base window's; all of them without).
+        let wl: Vec<f64> = match short {
+            Some(sh) => block.iter().map(|l| sh.base.w(l.k)).collect(),
+            None => wf.clone(),
+        };
+        let m_wide = short.map_or(usize::MAX, |sh| sh.cycles);
+        let m_stop = if wl.iter().all(|w| *w == 0.0) {
+            m_end.min(m_wide)
+        } else {
+            m_end
+        };
         let dw: Vec<f64> = block
             .iter()
             .zip(&wf)
             .map(|(l, w)| wins[1].w(l.k) - w)
             .collect();
         let narrow_differs = dw.iter().any(|w| *w != 0.0);
+        if !narrow_differs && wf.iter().all(|w| *w == 0.0) {
+            continue; // a block beyond the windows (a pair kernel's base band)
+        }
         // U: sources × [Re | Im] of the 2 components per line; state of the amplitudes.
         let mut um = DMatrix::<f64>::zeros(n, 4 * nb);
         let mut amp = vec![[C64::new(0.0, 0.0); 2]; n * nb];
@@ -1624,9 +1719,19 @@ fn path_sums(
             let (om, q) = (line.om, &line.q);
             let ks = trapezoid_phasor_sum(om, dt, hsum_lags);
             for (s, &(ro, a)) in local_waves(q, locals, ds).iter().enumerate() {
-                let h = (ro[0] * a[0] + ro[1] * a[1]) * ks;
-                hsum[0][s] += wf[kk] * h.re;
-                hsum[1][s] += (wf[kk] + dw[kk]) * h.re;
+                let h0 = ro[0] * a[0] + ro[1] * a[1];
+                let h = h0 * ks;
+                // Receiver s has the wide weights up to lag s + (cycles − 1)·n.
+                let wide = match short {
+                    Some(sh) => {
+                        let last = (s + (sh.cycles.max(1) - 1) * n) as f64;
+                        (h0 * trapezoid_phasor_sum(om, dt, last.min(hsum_lags))).re
+                            * (wf[kk] - wl[kk])
+                    }
+                    None => 0.0,
+                };
+                hsum[0][s] += wl[kk] * h.re + wide;
+                hsum[1][s] += (wl[kk] + dw[kk]) * h.re + wide;
                 let ph = C64::from_polar(1.0, sigma * om * s as f64 * dt);
                 for c in 0..2 {
                     let u = ro[c] * ph.conj();
@@ -1680,7 +1785,7 @@ fn path_sums(
         }
         let mut bm = DMatrix::<f64>::zeros(4 * nb, n);
         let mut m = m_first;
-        while m < m_end {
+        while m < m_stop {
             if !active(m) {
                 let next = (m..m_end).find(|&k| active(k)).unwrap_or(m_end);
                 jump(&mut amp, next - m);
@@ -1691,7 +1796,11 @@ fn path_sums(
                 if which == 1 && !narrow_differs {
                     continue;
                 }
-                let wts = if which == 0 { &wf } else { &dw };
+                let wts = match which {
+                    0 if m < m_wide => &wf,
+                    0 => &wl,
+                    _ => &dw,
+                };
                 for i in 0..n {
                     for kk in 0..nb {
                         let a = amp[i * nb + kk];
@@ -1777,6 +1886,44 @@ mod kernel_tests {
         }
     }
 
+    /// With the window widened ([`Steps::widen`]) the entries are the direct sum with the wide
+    /// window for lags up to i + (cycles − 1)·N of receiver i and with the base window after,
+    /// and the pair kernels' weights are the base window's.
+    #[test]
+    fn widened_kernel_entries_are_the_direct_sum() {
+        let p = Params::default();
+        for (v, x0) in [(80.0, 0.17), (0.0, 0.2)] {
+            let steps = Steps {
+                widen: 2.0,
+                ..Steps::default()
+            };
+            let (k, _) = kernel_and_plan(&p, v, x0, 0.05, 200.0, Some(steps)).unwrap();
+            assert!(k.window.f_stop > 1.9 * k.base.f_stop, "{:?}", k.window);
+            let n = k.x.len();
+            let cycles = wide_cycles(n, k.dt);
+            let peak = k.g[0].iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+            let (mut worst, mut wide, mut base) = (0.0f64, 0, 0);
+            for i in [0, n / 3, n - 1] {
+                let last = i + (cycles - 1) * n;
+                for j in [0, 1, last, last + 1, k.lags / 2, k.lags] {
+                    let j = j.min(k.lags);
+                    let t = j as f64 * k.dt;
+                    let win = if j <= last { k.window } else { k.base };
+                    if j <= last {
+                        wide += 1
+                    } else {
+                        base += 1
+                    }
+                    let g = green_at(&p, k.x[i], k.x[i] - v * t, &[t], win).unwrap()[0];
+                    worst = worst.max((g - k.g[0][i][j]).abs() / peak);
+                }
+            }
+            println!("V = {v}: N = {n}, cycles {cycles}, worst {worst:.2e}");
+            assert!(wide > 0 && base > 0);
+            assert!(worst < 1e-10, "V = {v}: {worst}");
+        }
+    }
+
     /// The kernel's own receptance: a standing contact's convolution (weights G_j dt + s_j, α
     /// at lag 0) answers a sampled harmonic force e^{iωt_n} with K(ω) = α + Σ_j (G_j dt + s_j)
     /// e^{−iω t_j}, which must be the periodic track's driving-point receptance H(x, x, ω) (one
@@ -1843,7 +1990,7 @@ mod kernel_tests {
                 for j in [0, 1, 24, 25, 26, k.lags / 2, k.lags] {
                     let t = j as f64 * k.dt;
                     let src = k.x[i] - (j as f64 + steps as f64) * ds;
-                    let g = green_at(&p, k.x[i], src, &[t], k.window).unwrap()[0];
+                    let g = green_at(&p, k.x[i], src, &[t], k.base).unwrap()[0];
                     worst = worst.max((g - pk.g[i][j]).abs() / peak);
                 }
             }
@@ -1857,7 +2004,7 @@ mod kernel_tests {
                 for line in &plan.spectrum.lines {
                     let h = line.q.receptance(k.x[i], src).unwrap();
                     let ks = trapezoid_phasor_sum(line.om, k.dt, k.lags as f64);
-                    sum += k.window.w(line.k) * (h * ks).re;
+                    sum += k.base.w(line.k) * (h * ks).re;
                 }
                 let c = q0.receptance(k.x[i], src).unwrap().re - sum;
                 let h0 = q0.driving_point(k.x[i]).unwrap().re;

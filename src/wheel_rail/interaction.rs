@@ -19,6 +19,7 @@ use crate::green::Resolution;
 use crate::impacts::Impact;
 use crate::moving::{
     kernel_and_plan, moving_receptance, pair_kernels, Kernel, PairKernel, Steps, STEP_REFINE,
+    WINDOW_WIDEN,
 };
 use crate::params::Params;
 use crate::roughness::Roughness;
@@ -75,8 +76,13 @@ fn default_band() -> f64 {
     2000.0
 }
 fn default_memory() -> f64 {
-    0.15
+    DEFAULT_MEMORY
 }
+
+/// Default memory of the kernel, s: against the node-aligned FE reference 0.12 s was no
+/// further off than 0.15 s at a fifth less work, 0.1 s left the rough cases 3.1e-3 and 3.4e-3
+/// of the dynamic force off (docs/validation.md); what it leaves out is reported (`tail`).
+pub const DEFAULT_MEMORY: f64 = 0.12;
 fn smooth() -> Roughness {
     Roughness::Smooth
 }
@@ -847,6 +853,7 @@ fn roll(p: &Params, setup: &Setup, scale: f64, refine: f64) -> Result<Rolled, Er
     let steps = Steps {
         scale,
         refine,
+        widen: if refine > 1.0 { WINDOW_WIDEN } else { 1.0 },
         contact: setup.wheel.contact_stiffness(),
     };
     let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(steps))?;
@@ -926,12 +933,7 @@ fn defect_path(
     if setup.defects.is_empty() {
         return Ok(None);
     }
-    let weights: Vec<f64> = plan
-        .spectrum
-        .lines
-        .iter()
-        .map(|l| k.window.w(l.k))
-        .collect();
+    let weights: Vec<f64> = plan.spectrum.lines.iter().map(|l| k.base.w(l.k)).collect();
     DefectPath::new(
         p,
         &setup.defects,
