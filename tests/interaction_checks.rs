@@ -944,8 +944,8 @@ fn contact_force_against_a_node_aligned_fe_reference() {
 /// rolls over a hanging sleeper (ballast stiffness and damping × 0.01) 15 m ahead, smooth rail
 /// and 10 µm at 0.2 m; the reference's track gets the same support parameters at that sleeper.
 /// The Green's-matrix force (the defect as per-line running sums of the Woodbury correction)
-/// must lie within its reported bound plus the reference's error, and under 4e-3 of the
-/// dynamic force (28 kN instead of 4.5 kN without the defect).
+/// must lie within its reported bound plus the reference's error, and within issue 14's 2e-3
+/// of the dynamic force (28 kN instead of 4.5 kN without the defect).
 #[test]
 fn hanging_sleeper_against_the_node_aligned_fe_reference() {
     let p = Params::default();
@@ -973,7 +973,7 @@ fn hanging_sleeper_against_the_node_aligned_fe_reference() {
         );
         assert!(r.amp > 20e3, "the defect must matter: {}", r.amp);
         assert!(
-            diff <= bound + r.fe_err && diff < 4e-3,
+            diff <= bound + r.fe_err && diff < 2e-3,
             "{diff} vs {bound} + {}",
             r.fe_err
         );
@@ -985,8 +985,7 @@ fn hanging_sleeper_against_the_node_aligned_fe_reference() {
 /// in the FE, each on a node at every step), 80 m/s from a sleeper, smooth rail and 60 µm at
 /// 0.2 m: each wheel's force (the other's through the pair kernels) must lie within its
 /// reported bound plus the reference's error, and within issue 14's 2e-3 of its dynamic force
-/// plus the reference's own error (up to 1.1e-3 here: the trailing wheel's FE converges a
-/// little slower).
+/// plus the reference's own error (up to 1.1e-3 here, the first wheel's on the smooth rail).
 #[test]
 fn two_wheels_against_the_node_aligned_fe_reference() {
     let p = Params::default();
