@@ -234,12 +234,12 @@ fn static_limit_is_hertz_plus_static_deflection() {
 /// At 500 Hz the carrier and the first sidebands must agree within 0.5 % of the carrier for a
 /// rigid wheel. With a wheel mode at 540 Hz the wheel's own receptance dominates, and the time
 /// stepping (the force linear between samples, the wheel's dofs integrated exactly for that)
-/// carries an O((ωΔt)²) error there: a convergence study, the difference must shrink as the
-/// band (so 1/Δt) grows, below 1 % at 3 kHz. At
-/// the pinned-pinned frequency (1067 Hz at 80 m/s) the time stepping converges only
-/// algebraically in its band (the sleepers kink the moving load's influence line, as for H_V
-/// itself), so there the check is a convergence study: the difference must shrink as the
-/// band grows (1.5, 2, 3 kHz) and be below 1 % at 3 kHz. The first sidebands also carry the
+/// carries an O((ωΔt)²) error there; at the pinned-pinned frequency (1067 Hz at 80 m/s) the
+/// time stepping converges only algebraically in its band (the sleepers kink the moving
+/// load's influence line, as for H_V itself). Both at 1.5, 2 and 3 kHz: within 2e-3 of the
+/// carrier at every band (measured 1.5e-3, 1.1e-3, 1.6e-3 and 6.1e-4, 5.4e-4, 5.9e-4; with two
+/// steps per sample and the base window, December 2026, they fell with the band from 3.5e-3
+/// and 2.5e-3, which this check would not pass). The first sidebands also carry the
 /// modulation of k_H by the parametric force variation (±2.7 % of P at V/d, ±0.9 % of k_H),
 /// which the linear model with a constant k_H leaves out.
 #[test]
@@ -327,8 +327,10 @@ fn small_roughness_gives_the_frequency_domain_force() {
         }
         if carrier_err.len() > 1 {
             println!("  carrier difference by band: {carrier_err:?}");
-            assert!(carrier_err.windows(2).all(|w| w[1] < w[0]));
-            assert!(carrier_err[carrier_err.len() - 1] < 1e-2);
+            // Converged with the step: within 2e-3 of the carrier at every band (with two
+            // steps per sample and the base window it fell with the band from 3.5e-3 and
+            // 2.5e-3 at 1.5 kHz).
+            assert!(carrier_err.iter().all(|e| *e < 2e-3), "{carrier_err:?}");
         }
     }
     // The wheel mode near the excitation changes the force (else its check shows nothing).

@@ -22,9 +22,10 @@ before(async () => {
 });
 after(async () => { await browser?.close(); server?.close(); });
 
-/// The CLI's CSV for the same request: rows of numbers (header dropped).
+/// The CLI's CSV for the same request: rows of numbers (header dropped). A train's history
+/// runs to several MB (the default 1 MB buffer overflowed with three steps per sample).
 function cli(...args) {
-  const out = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--', ...args], { cwd: root, encoding: 'utf8' });
+  const out = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
   const [header, ...rows] = out.trim().split('\n');
   return { header, rows: rows.map((r) => r.split(',').map(Number)) };
 }
