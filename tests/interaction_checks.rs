@@ -432,13 +432,12 @@ fn wheel_flat_matches_direct_time_stepping() {
 /// together, each on a node at every step. The coach's wheelbase and bogie spacing rounded to
 /// whole bays here (2.4 m, 17.4 m: the Green's matrix rolls each wheel at whole steps behind the
 /// first, the reference at whole elements of every mesh). A 60 µm, 0.2 m roughness at 80 m/s
-/// from a sleeper: per wheel within 5e-3 of the dynamic force plus the reference's error (the
-/// element-based FE this replaces allowed 1.5e-2). Measured (December 2026): 2.5e-3 on the
-/// first wheel, beyond its reported bound (1.6e-3) plus the reference's 5e-4, while the
-/// Green's-matrix force itself moved by 2e-4 from three to six steps per sample and by 4e-4
-/// from a 0.12 s to a 0.3 s memory: a difference between the two car models that neither's
-/// convergence shows, left open (printed, not asserted against the bound). The static wheel
-/// load follows from gravity on the car.
+/// from a sleeper: per wheel within its reported bound plus the reference's error, and within
+/// issue 14's 2e-3 of its dynamic force plus the reference's error. Measured (December 2026):
+/// 6.1e-4 … 6.3e-4, within the bound 7.8e-4 (see docs/validation.md). The leading wheel had been 2.5e-3 off while the
+/// reference's track had a fixed 20 bays beyond it: the car's wheel spread lengthened the track
+/// and with it the absorbing zone (0.2 of the length), which the leading wheel entered in the
+/// last 20 ms. The static wheel load follows from gravity on the car.
 #[test]
 fn coach_against_the_node_aligned_fe_reference() {
     let p = Params::default();
@@ -481,27 +480,30 @@ fn coach_against_the_node_aligned_fe_reference() {
     assert!((gf.force[0] - load).abs() < 1e-9 * load);
     let forces = std::iter::once(&gf.force).chain(gf.axles.iter().map(|a| &a.force));
     let bound = gf.band_error * load;
-    let diffs: Vec<(f64, f64, f64)> = refs
+    let diffs: Vec<(f64, f64, f64, f64)> = refs
         .iter()
         .zip(forces)
         .enumerate()
         .map(|(a, (r, force))| {
             let diff = r.diff(&r.at_force(force, gf.dt));
             println!(
-                "  wheel {}: dynamic force {:.0} N, FE ratio {:.2}, FE finest mesh {:.1e}; GF − FE {diff:.2e}, reported bound {:.2e}{}",
-                a + 1, r.amp, r.order, r.fe_err, bound / r.amp,
-                if diff > bound / r.amp + r.fe_err { " (beyond the bound)" } else { "" }
+                "  wheel {}: dynamic force {:.0} N, FE ratio {:.2}, FE finest mesh {:.1e}; GF − FE {diff:.2e}, reported bound {:.2e}",
+                a + 1, r.amp, r.order, r.fe_err, bound / r.amp
             );
-            (r.order, diff, r.fe_err)
+            (r.order, diff, r.fe_err, bound / r.amp)
         })
         .collect();
-    for (a, &(order, diff, fe_err)) in diffs.iter().enumerate() {
+    for (a, &(order, diff, fe_err, bound)) in diffs.iter().enumerate() {
         assert!(
             (3.0..4.5).contains(&order),
             "wheel {}: FE ratio {order}",
             a + 1
         );
-        assert!(diff < 5e-3 + fe_err, "wheel {}: {diff}", a + 1);
+        assert!(
+            diff <= bound + fe_err && diff < 2e-3 + fe_err,
+            "wheel {}: {diff}",
+            a + 1
+        );
     }
 }
 
@@ -789,10 +791,17 @@ impl NodeReference {
         let behind: Vec<f64> = std::iter::once(0.0)
             .chain(s.axles.iter().copied())
             .collect();
-        // The FE track starts 20 bays behind the last wheel; a track defect keeps its sleeper.
-        let lead = 20 + (behind.iter().cloned().fold(0.0, f64::max) / p.d).ceil() as usize;
-        // And 20 bays beyond where the first wheel ends.
-        let nb = lead + (s.speed * s.duration / p.d).ceil() as usize + 20;
+        // The FE track reaches g bays behind the last wheel's start and beyond the first
+        // wheel's end, its absorbing zones (0.2 of its length at each end) at least 4 bays
+        // from every wheel throughout: g ≥ 0.2 (2g + span) + 4 (a coach's wheels rode into
+        // the zone ahead with a fixed 20 bays: 2.4e-3 off its leading wheel in the last 20 ms).
+        let spread = (behind.iter().cloned().fold(0.0, f64::max) / p.d).ceil() as usize;
+        let span = spread + (s.speed * s.duration / p.d).ceil() as usize;
+        let g = 20.max((span + 20).div_ceil(3));
+        // A track defect keeps its sleeper (counted from the first wheel's start).
+        let lead = g + spread;
+        let nb = lead + span - spread + g;
+        assert!(g as f64 >= 0.2 * nb as f64 + 4.0);
         let defect = s
             .defects
             .first()

@@ -85,6 +85,16 @@ pub fn fe_wheels(
     let (a0, a1) = (4.0 / (dt * dt), 2.0 / dt);
     let (ke, me) = rail_element(p, h);
     let el_alpha = absorbing_zones(nel, h);
+    // Every wheel stays at least a bay clear of the absorbing zones (0.2 of the length at
+    // each end): inside one, its damping changes the force the reference stands for.
+    let (len, zone) = (nel as f64 * h, 0.2 * nel as f64 * h);
+    for b in behind {
+        let (first, last) = (x_start - b, x_start - b + v * t_end);
+        assert!(
+            first >= zone + p.d && last <= len - zone - p.d,
+            "a wheel rolls within a bay of an absorbing zone: {first:.2} … {last:.2} m on {len:.2} m"
+        );
+    }
     // Support matrices on [w, θ, x, z, α, u, v], per support (one may be a defect).
     struct Sup {
         ks: [[f64; 7]; 7],
