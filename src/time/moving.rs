@@ -1183,9 +1183,14 @@ pub(crate) fn kernel_and_plan(
     }
     crate::grid::check_positions(&[x0], "x0")?;
     let base = Window::for_load(f_band, v, p.d, memory);
-    // Period of the sampled g: 1.5 × the memory (aliasing from g(t + period), decayed).
+    // Period P of the sampled g: T + max(T/4, 30 ms), T the memory. The lines alias g(t + P)
+    // onto the lags t ≤ T; that part of g lies at least 30 ms beyond the memory's own cut,
+    // so it is smaller than what the truncation leaves out (reported as `tail`; the standard
+    // track's g halves every ~20 ms there: tail 6.7e-3, 2.5e-3, 1.2e-3, 5.8e-4, 2.8e-4 at
+    // T = 0.04 … 0.12 s at 80 m/s). At the default 0.12 s that is 0.15 s, 17 % fewer lines
+    // than the 1.5 T before.
     let window = Window {
-        df: 1.0 / (1.5 * memory),
+        df: 1.0 / (memory + (0.25 * memory).max(0.03)),
         ..base
     };
     // The widening, from the full band (the same for the error figure's narrowed run): at most
@@ -1671,191 +1676,254 @@ fn path_sums(
     let cycles: Vec<usize> = targets.iter().map(|t| t.range.1.div_ceil(n) + 1).collect();
     let m_first = first.iter().copied().min().unwrap_or(0);
     let m_end = cycles.iter().copied().max().unwrap_or(0);
-    let mut gm: Vec<Blocks> = cycles
-        .iter()
-        .enumerate()
-        .map(|(t, &c)| {
-            (0..2)
-                .map(|_| {
-                    // None before the target's first cycle (a far pair's would be most).
-                    (0..c)
-                        .map(|m| DMatrix::zeros(if m < first[t] { 0 } else { n }, n))
-                        .collect()
-                })
-                .collect()
-        })
-        .collect();
-    let mut hsum = vec![vec![0.0; n]; 2];
+    let zeros = || -> (Vec<Blocks>, Vec<Vec<f64>>) {
+        let gm = cycles
+            .iter()
+            .enumerate()
+            .map(|(t, &c)| {
+                (0..2)
+                    .map(|_| {
+                        // None before the target's first cycle (a far pair's would be most).
+                        (0..c)
+                            .map(|m| DMatrix::zeros(if m < first[t] { 0 } else { n }, n))
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect();
+        (gm, vec![vec![0.0; n]; 2])
+    };
     let hsum_lags = targets.first().map_or(0, |t| t.range.1) as f64;
     let lines: Vec<&Line> = spectrum.lines.iter().collect();
-    for block in lines.chunks(BLOCK) {
-        let nb = block.len();
-        let wf: Vec<f64> = block.iter().map(|l| wins[0].w(l.k)).collect();
-        // The weights from cycle `short.cycles` on (the base window's; all of them without).
-        let wl: Vec<f64> = match short {
-            Some(sh) => block.iter().map(|l| sh.base.w(l.k)).collect(),
-            None => wf.clone(),
-        };
-        let m_wide = short.map_or(usize::MAX, |sh| sh.cycles);
-        let m_stop = if wl.iter().all(|w| *w == 0.0) {
+    let blocks: Vec<&[&Line]> = lines.chunks(BLOCK).collect();
+    // Cycles a block runs: all, or only the widened ones where the base window is zero.
+    let m_wide = short.map_or(usize::MAX, |sh| sh.cycles);
+    let block_cycles = |block: &[&Line]| -> usize {
+        let base_zero = block.iter().all(|l| match short {
+            Some(sh) => sh.base.w(l.k) == 0.0,
+            None => wins[0].w(l.k) == 0.0,
+        });
+        if base_zero {
             m_end.min(m_wide)
         } else {
             m_end
-        };
-        let dw: Vec<f64> = block
-            .iter()
-            .zip(&wf)
-            .map(|(l, w)| wins[1].w(l.k) - w)
-            .collect();
-        let narrow_differs = dw.iter().any(|w| *w != 0.0);
-        if !narrow_differs && wf.iter().all(|w| *w == 0.0) {
-            continue; // a block beyond the windows (a pair kernel's base band)
         }
-        // U: sources × [Re | Im] of the 2 components per line; state of the amplitudes.
-        let mut um = DMatrix::<f64>::zeros(n, 4 * nb);
-        let mut amp = vec![[C64::new(0.0, 0.0); 2]; n * nb];
-        let mut steps = Vec::with_capacity(nb);
-        for (kk, line) in block.iter().enumerate() {
-            let (om, q) = (line.om, &line.q);
-            let ks = trapezoid_phasor_sum(om, dt, hsum_lags);
-            for (s, &(ro, a)) in local_waves(q, locals, ds).iter().enumerate() {
-                let h0 = ro[0] * a[0] + ro[1] * a[1];
-                let h = h0 * ks;
-                // Receiver s has the wide weights up to lag s + (cycles − 1)·n.
-                let wide = match short {
-                    Some(sh) => {
-                        let last = (s + (sh.cycles.max(1) - 1) * n) as f64;
-                        (h0 * trapezoid_phasor_sum(om, dt, last.min(hsum_lags))).re
-                            * (wf[kk] - wl[kk])
-                    }
-                    None => 0.0,
-                };
-                hsum[0][s] += wl[kk] * h.re + wide;
-                hsum[1][s] += (wl[kk] + dw[kk]) * h.re + wide;
-                let ph = C64::from_polar(1.0, sigma * om * s as f64 * dt);
-                for c in 0..2 {
-                    let u = ro[c] * ph.conj();
-                    um[(s, 2 * kk + c)] = u.re;
-                    um[(s, 2 * nb + 2 * kk + c)] = u.im;
-                }
-                amp[s * nb + kk] = [a[0] * ph, a[1] * ph];
-            }
-            let cyc = C64::from_polar(1.0, sigma * om * n as f64 * dt);
-            let step = if moving {
-                q.left_step() * cyc
-            } else {
-                crate::rail::M2::identity() * cyc
+    };
+    // The sums over the blocks of one group of blocks.
+    let sum_group = |group: &[usize]| -> (Vec<Blocks>, Vec<Vec<f64>>) {
+        let (mut gm, mut hsum) = zeros();
+        for block in group.iter().map(|&b| blocks[b]) {
+            let nb = block.len();
+            let wf: Vec<f64> = block.iter().map(|l| wins[0].w(l.k)).collect();
+            // The weights from cycle `short.cycles` on (the base window's; all of them without).
+            let wl: Vec<f64> = match short {
+                Some(sh) => block.iter().map(|l| sh.base.w(l.k)).collect(),
+                None => wf.clone(),
             };
-            steps.push(step);
-        }
-        // Each target's rows: U with its shift's phase per line (the same U for shift 0).
-        let ut: Vec<DMatrix<f64>> = targets
-            .iter()
-            .map(|t| {
-                let mut u = um.clone();
-                if t.shift != 0 {
-                    for (kk, line) in block.iter().enumerate() {
-                        let ph = C64::from_polar(1.0, -line.om * t.shift as f64 * dt);
-                        for c in 0..2 {
-                            let (re, im) = (2 * kk + c, 2 * nb + 2 * kk + c);
-                            for s in 0..n {
-                                let v = C64::new(um[(s, re)], um[(s, im)]) * ph;
-                                u[(s, re)] = v.re;
-                                u[(s, im)] = v.im;
+            let m_stop = block_cycles(block);
+            let dw: Vec<f64> = block
+                .iter()
+                .zip(&wf)
+                .map(|(l, w)| wins[1].w(l.k) - w)
+                .collect();
+            let narrow_differs = dw.iter().any(|w| *w != 0.0);
+            if !narrow_differs && wf.iter().all(|w| *w == 0.0) {
+                continue; // a block beyond the windows (a pair kernel's base band)
+            }
+            // U: sources × [Re | Im] of the 2 components per line; state of the amplitudes.
+            let mut um = DMatrix::<f64>::zeros(n, 4 * nb);
+            let mut amp = vec![[C64::new(0.0, 0.0); 2]; n * nb];
+            let mut steps = Vec::with_capacity(nb);
+            for (kk, line) in block.iter().enumerate() {
+                let (om, q) = (line.om, &line.q);
+                let ks = trapezoid_phasor_sum(om, dt, hsum_lags);
+                for (s, &(ro, a)) in local_waves(q, locals, ds).iter().enumerate() {
+                    let h0 = ro[0] * a[0] + ro[1] * a[1];
+                    let h = h0 * ks;
+                    // Receiver s has the wide weights up to lag s + (cycles − 1)·n.
+                    let wide = match short {
+                        Some(sh) => {
+                            let last = (s + (sh.cycles.max(1) - 1) * n) as f64;
+                            (h0 * trapezoid_phasor_sum(om, dt, last.min(hsum_lags))).re
+                                * (wf[kk] - wl[kk])
+                        }
+                        None => 0.0,
+                    };
+                    hsum[0][s] += wl[kk] * h.re + wide;
+                    hsum[1][s] += (wl[kk] + dw[kk]) * h.re + wide;
+                    let ph = C64::from_polar(1.0, sigma * om * s as f64 * dt);
+                    for c in 0..2 {
+                        let u = ro[c] * ph.conj();
+                        um[(s, 2 * kk + c)] = u.re;
+                        um[(s, 2 * nb + 2 * kk + c)] = u.im;
+                    }
+                    amp[s * nb + kk] = [a[0] * ph, a[1] * ph];
+                }
+                let cyc = C64::from_polar(1.0, sigma * om * n as f64 * dt);
+                let step = if moving {
+                    q.left_step() * cyc
+                } else {
+                    crate::rail::M2::identity() * cyc
+                };
+                steps.push(step);
+            }
+            // Each target's rows: U with its shift's phase per line (the same U for shift 0).
+            let ut: Vec<DMatrix<f64>> = targets
+                .iter()
+                .map(|t| {
+                    let mut u = um.clone();
+                    if t.shift != 0 {
+                        for (kk, line) in block.iter().enumerate() {
+                            let ph = C64::from_polar(1.0, -line.om * t.shift as f64 * dt);
+                            for c in 0..2 {
+                                let (re, im) = (2 * kk + c, 2 * nb + 2 * kk + c);
+                                for s in 0..n {
+                                    let v = C64::new(um[(s, re)], um[(s, im)]) * ph;
+                                    u[(s, re)] = v.re;
+                                    u[(s, im)] = v.im;
+                                }
                             }
                         }
                     }
+                    u
+                })
+                .collect();
+            // Cycles where no target has a source add nothing (before the first one's, and
+            // between far pairs): the amplitudes jump over them.
+            let jump = |amp: &mut [[C64; 2]], by: usize| {
+                for (kk, step) in steps.iter().enumerate() {
+                    let power = crate::periodic::mat_pow(step, by as u64);
+                    for i in 0..n {
+                        amp[i * nb + kk] = mul_col(&power, amp[i * nb + kk]);
+                    }
                 }
-                u
-            })
-            .collect();
-        // Cycles where no target has a source add nothing (before the first one's, and
-        // between far pairs): the amplitudes jump over them.
-        let jump = |amp: &mut [[C64; 2]], by: usize| {
-            for (kk, step) in steps.iter().enumerate() {
-                let power = crate::periodic::mat_pow(step, by as u64);
-                for i in 0..n {
-                    amp[i * nb + kk] = mul_col(&power, amp[i * nb + kk]);
-                }
+            };
+            let active = |m: usize| (0..targets.len()).any(|t| first[t] <= m && m < cycles[t]);
+            if m_first > 0 {
+                jump(&mut amp, m_first);
             }
-        };
-        let active = |m: usize| (0..targets.len()).any(|t| first[t] <= m && m < cycles[t]);
-        if m_first > 0 {
-            jump(&mut amp, m_first);
-        }
-        let mut bm = DMatrix::<f64>::zeros(4 * nb, n);
-        let mut m = m_first;
-        while m < m_stop {
-            if !active(m) {
-                let next = (m..m_end).find(|&k| active(k)).unwrap_or(m_end);
-                jump(&mut amp, next - m);
-                m = next;
-                continue;
-            }
-            for which in 0..2 {
-                if which == 1 && !narrow_differs {
+            let mut bm = DMatrix::<f64>::zeros(4 * nb, n);
+            let mut m = m_first;
+            while m < m_stop {
+                if !active(m) {
+                    let next = (m..m_end).find(|&k| active(k)).unwrap_or(m_end);
+                    jump(&mut amp, next - m);
+                    m = next;
                     continue;
                 }
-                let wts = match which {
-                    0 if m < m_wide => &wf,
-                    0 => &wl,
-                    _ => &dw,
-                };
-                for i in 0..n {
-                    for kk in 0..nb {
-                        let a = amp[i * nb + kk];
-                        for c in 0..2 {
-                            let v = a[c] * wts[kk];
-                            bm[(2 * kk + c, i)] = v.re;
-                            bm[(2 * nb + 2 * kk + c, i)] = -v.im;
-                        }
-                    }
-                }
-                for (t, target) in targets.iter().enumerate() {
-                    if m < first[t] || m >= cycles[t] {
+                for which in 0..2 {
+                    if which == 1 && !narrow_differs {
                         continue;
                     }
-                    let (jlo, jhi) = target.range;
-                    // Only the pairs with J = i − s + m·n in [jlo, jhi]: receivers in chunks,
-                    // sources s ∈ [i + m·n − jhi, i + m·n − jlo] (banded when n > lags, slow
-                    // loads).
-                    const CHUNK: usize = 64;
-                    for i0 in (0..n).step_by(CHUNK) {
-                        let i1 = (i0 + CHUNK).min(n);
-                        let lo = (i0 + m * n).saturating_sub(jhi);
-                        if i1 - 1 + m * n < jlo {
+                    let wts = match which {
+                        0 if m < m_wide => &wf,
+                        0 => &wl,
+                        _ => &dw,
+                    };
+                    for i in 0..n {
+                        for kk in 0..nb {
+                            let a = amp[i * nb + kk];
+                            for c in 0..2 {
+                                let v = a[c] * wts[kk];
+                                bm[(2 * kk + c, i)] = v.re;
+                                bm[(2 * nb + 2 * kk + c, i)] = -v.im;
+                            }
+                        }
+                    }
+                    for (t, target) in targets.iter().enumerate() {
+                        if m < first[t] || m >= cycles[t] {
                             continue;
                         }
-                        let hi = (i1 - 1 + m * n - jlo).min(n - 1);
-                        if lo > hi {
-                            continue;
+                        let (jlo, jhi) = target.range;
+                        // Only the pairs with J = i − s + m·n in [jlo, jhi]: receivers in chunks,
+                        // sources s ∈ [i + m·n − jhi, i + m·n − jlo] (banded when n > lags, slow
+                        // loads).
+                        const CHUNK: usize = 64;
+                        for i0 in (0..n).step_by(CHUNK) {
+                            let i1 = (i0 + CHUNK).min(n);
+                            let lo = (i0 + m * n).saturating_sub(jhi);
+                            if i1 - 1 + m * n < jlo {
+                                continue;
+                            }
+                            let hi = (i1 - 1 + m * n - jlo).min(n - 1);
+                            if lo > hi {
+                                continue;
+                            }
+                            super::matmul::add_product(
+                                &mut gm[t][which][m],
+                                &ut[t],
+                                &bm,
+                                lo..hi + 1,
+                                i0..i1,
+                            );
                         }
-                        super::matmul::add_product(
-                            &mut gm[t][which][m],
-                            &ut[t],
-                            &bm,
-                            lo..hi + 1,
-                            i0..i1,
-                        );
                     }
                 }
-            }
-            for i in 0..n {
-                for kk in 0..nb {
-                    amp[i * nb + kk] = mul_col(&steps[kk], amp[i * nb + kk]);
+                for i in 0..n {
+                    for kk in 0..nb {
+                        amp[i * nb + kk] = mul_col(&steps[kk], amp[i * nb + kk]);
+                    }
                 }
+                m += 1;
             }
-            m += 1;
+        }
+        (gm, hsum)
+    };
+    // Natively two fixed groups of blocks of about equal work (lines × cycles; the heaviest
+    // first to the lighter group) summed on two threads and added (the error figure's run
+    // takes its own two). In wasm (no threads, and no second copy of the blocks: a coach's
+    // pair kernels take tens of MB) all blocks in order; the two orders of the sums agree
+    // to round-off.
+    if cfg!(target_arch = "wasm32") {
+        let all: Vec<usize> = (0..blocks.len()).collect();
+        let (mut gm, hsum) = sum_group(&all);
+        narrow_from_full(&mut gm);
+        return (gm, hsum);
+    }
+    let mut order: Vec<usize> = (0..blocks.len()).collect();
+    let cost = |b: usize| blocks[b].len() * block_cycles(blocks[b]).saturating_sub(m_first);
+    order.sort_by_key(|&b| (std::cmp::Reverse(cost(b)), b));
+    let (mut groups, mut load) = ([Vec::new(), Vec::new()], [0usize; 2]);
+    for b in order {
+        let g = usize::from(load[1] < load[0]);
+        groups[g].push(b);
+        load[g] += cost(b);
+    }
+    for g in groups.iter_mut() {
+        g.sort_unstable();
+    }
+    let ((mut gm, mut hsum), (gm1, hsum1)) = std::thread::scope(|sc| {
+        let other = sc.spawn(|| sum_group(&groups[1]));
+        let mine = sum_group(&groups[0]);
+        let other = other
+            .join()
+            .unwrap_or_else(|e| std::panic::resume_unwind(e));
+        (mine, other)
+    });
+    for (g, g1) in gm.iter_mut().zip(gm1) {
+        for (w, w1) in g.iter_mut().zip(g1) {
+            for (b, b1) in w.iter_mut().zip(w1) {
+                *b += b1;
+            }
         }
     }
-    // The narrow window is the full one plus its difference.
+    for (h, h1) in hsum.iter_mut().zip(hsum1) {
+        for (x, x1) in h.iter_mut().zip(h1) {
+            *x += x1;
+        }
+    }
+    narrow_from_full(&mut gm);
+    (gm, hsum)
+}
+
+/// The narrow window's blocks of [`path_sums`] are the full one's plus their difference.
+fn narrow_from_full(gm: &mut [Blocks]) {
     for g in gm.iter_mut() {
         let (full, narrow) = g.split_at_mut(1);
         for (nw, fw) in narrow[0].iter_mut().zip(&full[0]) {
             *nw += fw;
         }
     }
-    (gm, hsum)
 }
 
 #[cfg(test)]
