@@ -434,7 +434,7 @@ fn wheel_flat_matches_direct_time_stepping() {
 /// first, the reference at whole elements of every mesh). A 60 µm, 0.2 m roughness at 80 m/s
 /// from a sleeper: per wheel within its reported bound plus the reference's error, and within
 /// issue 14's 2e-3 of its dynamic force plus the reference's error. Measured (December 2026):
-/// 6.1e-4 … 6.3e-4, within the bound 7.8e-4 (see docs/validation.md). The leading wheel had been 2.5e-3 off while the
+/// 5.9e-4 … 6.0e-4, within the bound 7.8e-4 (see docs/validation.md). The leading wheel had been 2.5e-3 off while the
 /// reference's track had a fixed 20 bays beyond it: the car's wheel spread lengthened the track
 /// and with it the absorbing zone (0.2 of the length), which the leading wheel entered in the
 /// last 20 ms. The static wheel load follows from gravity on the car.
