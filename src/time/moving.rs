@@ -1743,7 +1743,7 @@ fn path_sums(
                     // Receiver s has the wide weights up to lag s + (cycles − 1)·n.
                     let wide = match short {
                         Some(sh) => {
-                            let last = (s + (sh.cycles.max(1) - 1) * n) as f64;
+                            let last = (s + (sh.cycles - 1) * n) as f64;
                             (h0 * trapezoid_phasor_sum(om, dt, last.min(hsum_lags))).re
                                 * (wf[kk] - wl[kk])
                         }

@@ -72,17 +72,17 @@ pub struct Setup {
     pub vehicle: Option<Vehicle>,
 }
 
+/// Default memory of the kernel, s: against the node-aligned FE reference 0.12 s was no
+/// further off than 0.15 s at a fifth less work, 0.1 s left the rough cases 3.1e-3 and 3.4e-3
+/// of the dynamic force off (docs/validation.md); what it leaves out is reported (`tail`).
+pub const DEFAULT_MEMORY: f64 = 0.12;
+
 fn default_band() -> f64 {
     2000.0
 }
 fn default_memory() -> f64 {
     DEFAULT_MEMORY
 }
-
-/// Default memory of the kernel, s: against the node-aligned FE reference 0.12 s was no
-/// further off than 0.15 s at a fifth less work, 0.1 s left the rough cases 3.1e-3 and 3.4e-3
-/// of the dynamic force off (docs/validation.md); what it leaves out is reported (`tail`).
-pub const DEFAULT_MEMORY: f64 = 0.12;
 fn smooth() -> Roughness {
     Roughness::Smooth
 }
@@ -690,14 +690,14 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
     // under-reported). Natively side by side on two threads (the browser has none).
     let (rolled, coarse) = match res {
         // A preview: half the band at one step per sample of g.
-        Resolution::Preview => (roll(p, setup, scale, 1.0), None),
+        Resolution::Preview => (roll(p, setup, scale, res), None),
         Resolution::Full if cfg!(target_arch = "wasm32") => (
-            roll(p, setup, scale, STEP_REFINE),
-            Some(roll(p, setup, crate::green::NARROW, STEP_REFINE)),
+            roll(p, setup, scale, res),
+            Some(roll(p, setup, crate::green::NARROW, res)),
         ),
         Resolution::Full => std::thread::scope(|s| {
-            let other = s.spawn(|| roll(p, setup, crate::green::NARROW, STEP_REFINE));
-            let main = roll(p, setup, scale, STEP_REFINE);
+            let other = s.spawn(|| roll(p, setup, crate::green::NARROW, res));
+            let main = roll(p, setup, scale, res);
             let coarse = other
                 .join()
                 .unwrap_or_else(|_| Err(Error::param("model", "the error figure's run failed")));
@@ -847,13 +847,18 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
 
 /// One rolling run with the band (and so the time step) scaled by `scale`: its kernel, the
 /// wheels' pair kernels, the roughness on its steps (from the last wheel's start), the
-/// defects' path, the time stepping.
-fn roll(p: &Params, setup: &Setup, scale: f64, refine: f64) -> Result<Rolled, Error> {
+/// defects' path, the time stepping. A preview takes one step per sample of g and the base
+/// window; a full run [`STEP_REFINE`] steps and the window widened for early lags.
+fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled, Error> {
     let v = setup.speed;
+    let (refine, widen) = match res {
+        Resolution::Preview => (1.0, 1.0),
+        Resolution::Full => (STEP_REFINE, WINDOW_WIDEN),
+    };
     let steps = Steps {
         scale,
         refine,
-        widen: if refine > 1.0 { WINDOW_WIDEN } else { 1.0 },
+        widen,
         contact: setup.wheel.contact_stiffness(),
     };
     let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(steps))?;
