@@ -341,6 +341,191 @@ fn small_roughness_gives_the_frequency_domain_force() {
     assert!((carriers[1] / carriers[0] - 1.0).abs() > 0.1);
 }
 
+/// Issue 15 (e): the linear limit of two wheels 2.4 m (four bays) apart. For a small harmonic
+/// roughness (0.05 µm) each wheel's roughness-driven force must be the frequency-domain
+/// solution in which the rail under wheel a answers wheel b's force through the moving
+/// transfer receptance at their offset: Hill's method over the sleeper-passing harmonics of
+/// both wheels at once, (1/k_H − 1/(Mω_l²)) F_{a,l} + Σ_b Σ_n ĥ^{ab}_{l−n}(f_n) e^{2πi(l−n)x₀/d}
+/// F_{b,n} = r_a δ_{l0}. The bay harmonics ĥ come from the wavenumber integral
+/// ([`ind::moving_bay_harmonics`]: Floquet–Bloch, exact in the bay's Fourier index, no time
+/// domain, no transfer matrices, no Green's functions): this shares no code with the
+/// Green's-matrix route, the wheel receptance and the linearised contact stiffness
+/// 1.5 C_H^{2/3} P^{1/3} are written out here. Per wheel, the carrier and the first sidebands
+/// within 2e-3 of the carrier (the lone wheel's figure at this band), every line within 5e-3
+/// (measured 2026-12-22: carriers 9.7e-5, 1.0e-4; first sidebands 1.7e-3, 1.2e-3, which carry
+/// the modulation of k_H by the parametric force that the linear model leaves out, as for one
+/// wheel; every line 3.8e-3, 3.4e-3). The coupling matters: without the cross receptances the
+/// frequency-domain solution moves by 1.4e-1 and 6.8e-2 of the carrier. Seven sidebands: with
+/// four, the outermost (1033 Hz, next to the pinned-pinned peak) was 1e-2 off, a truncation.
+#[test]
+fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_receptances() {
+    use nalgebra::{DMatrix, DVector};
+    use num_complex::Complex64 as C;
+    use trackvib::interaction::linear_harmonic;
+    let p = Params::default();
+    let (v, x0, lambda, amp, phase) = (80.0, 0.1, 0.16, 5e-8, 0.3);
+    let spacing = 4.0 * p.d;
+    let s = Setup {
+        speed: v,
+        x0,
+        duration: 1.0,
+        band: 2000.0,
+        memory: DEFAULT_MEMORY,
+        settle: Some(0.1),
+        wheel: Wheel::default(),
+        roughness: Roughness::Harmonic {
+            wavelength: lambda,
+            amplitude: amp,
+            phase,
+        },
+        defects: vec![],
+        axles: vec![spacing],
+        impacts: vec![],
+        vehicle: None,
+    };
+    let rough = interaction(&p, &s).unwrap();
+    let smooth = interaction(
+        &p,
+        &Setup {
+            roughness: Roughness::Smooth,
+            ..s.clone()
+        },
+    )
+    .unwrap();
+    assert!((rough.axles[0].behind - spacing).abs() < 1e-12);
+    assert!(rough.pair_kernels > 0, "the wheels are coupled");
+    // Hill's method with the cross receptances (wheel a at s_a behind the first).
+    let (f0, fp) = (v / lambda, v / p.d);
+    let ls: Vec<i64> = (-7..=7).filter(|&l| f0 + l as f64 * fp > 0.0).collect();
+    let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
+    let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap();
+    let at = [0.0, spacing];
+    // Offsets receiver − source: (0, 0), (0, 1), (1, 0).
+    let offsets = [0.0, spacing, -spacing];
+    let started = std::time::Instant::now();
+    let mut ref_err = 0.0f64;
+    let bay: Vec<Vec<Vec<C>>> = freqs
+        .iter()
+        .map(|&f| {
+            let (h, e) = ind::moving_bay_harmonics(&p, v, f, &offsets, orders);
+            ref_err = ref_err.max(e);
+            h
+        })
+        .collect();
+    println!(
+        "wavenumber bay harmonics: {} lines × {} orders × 3 offsets in {:.1} s, error {ref_err:.1e}",
+        freqs.len(),
+        2 * orders + 1,
+        started.elapsed().as_secs_f64()
+    );
+    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * s.wheel.load.powf(1.0 / 3.0);
+    let nl = ls.len();
+    let solve = |coupled: bool| -> Vec<C> {
+        let mut m = DMatrix::<C>::zeros(2 * nl, 2 * nl);
+        let mut rhs = DVector::<C>::zeros(2 * nl);
+        for a in 0..2 {
+            for (row, &l) in ls.iter().enumerate() {
+                for b in 0..2 {
+                    if a != b && !coupled {
+                        continue;
+                    }
+                    let k = if a == b {
+                        0
+                    } else if a == 0 {
+                        1
+                    } else {
+                        2
+                    };
+                    for (col, &n) in ls.iter().enumerate() {
+                        let j = l - n;
+                        m[(a * nl + row, b * nl + col)] += bay[col][k][(j + orders) as usize]
+                            * C::from_polar(1.0, 2.0 * PI * j as f64 * (x0 - at[a]) / p.d);
+                    }
+                }
+                let om = 2.0 * PI * freqs[row];
+                m[(a * nl + row, a * nl + row)] += -1.0 / (s.wheel.mass * om * om) + 1.0 / kh;
+                if l == 0 {
+                    rhs[a * nl + row] =
+                        C::from_polar(amp, 2.0 * PI * (x0 - at[a]) / lambda + phase);
+                }
+            }
+        }
+        m.lu().solve(&rhs).unwrap().iter().cloned().collect()
+    };
+    let (hill, lone) = (solve(true), solve(false));
+    // The reference itself, on one wheel: its self terms against the library's Hill solution
+    // (H_V from the Green's functions, its bay harmonics from 96 positions), two routes that
+    // share nothing but the parameters. With 24, 48, 96 positions they differ by 1.0e-3,
+    // 2.3e-4, 4.0e-5 of the carrier: the library's sampled harmonics alias (orders to ±14).
+    let one = linear_harmonic(
+        &p,
+        &Setup {
+            axles: vec![],
+            ..s.clone()
+        },
+        7,
+        96,
+    )
+    .unwrap();
+    let lone_carrier = lone[..nl].iter().fold(0.0f64, |m, x| m.max(x.norm()));
+    let lone_diff = one
+        .iter()
+        .zip(&lone[..nl])
+        .fold(0.0f64, |m, ((_, a), b)| m.max((a - b).norm()))
+        / lone_carrier;
+    println!("one wheel: wavenumber Hill vs the library's Hill {lone_diff:.1e} of the carrier");
+
+    assert!(lone_diff < 2e-4, "{lone_diff}");
+    let rows: Vec<usize> = (0..rough.t.len()).filter(|&n| rough.t[n] >= 0.1).collect();
+    let mut basis = DMatrix::<f64>::zeros(rows.len(), 2 * nl);
+    for (r, &n) in rows.iter().enumerate() {
+        let t = rough.t[n];
+        for (c, f) in freqs.iter().enumerate() {
+            basis[(r, 2 * c)] = (2.0 * PI * f * t).cos();
+            basis[(r, 2 * c + 1)] = -(2.0 * PI * f * t).sin();
+        }
+    }
+    let svd = basis.svd(true, true);
+    let forces = [
+        (&rough.force, &smooth.force),
+        (&rough.axles[0].force, &smooth.axles[0].force),
+    ];
+    println!("two wheels {spacing} m apart, λ = {lambda} m ({f0:.0} Hz) at {v} m/s:");
+    for (a, (fr, fs)) in forces.iter().enumerate() {
+        let b = DVector::from_iterator(rows.len(), rows.iter().map(|&n| fr[n] - fs[n]));
+        let sol = svd.solve(&b, 1e-12).unwrap();
+        let carrier = (0..nl).map(|c| hill[a * nl + c].norm()).fold(0.0, f64::max);
+        let (mut worst, mut every, mut coupling) = (0.0f64, 0.0f64, 0.0f64);
+        for (c, &l) in ls.iter().enumerate() {
+            let fit = C::new(sol[2 * c], sol[2 * c + 1]);
+            let (h, h1) = (hill[a * nl + c], lone[a * nl + c]);
+            let err = (fit - h).norm() / carrier;
+            println!(
+                "  wheel {} {:8.2} Hz: time stepping {:8.4} N ∠{:+.4}, frequency domain {:8.4} N ∠{:+.4} (diff {err:.1e} of the carrier); uncoupled {:8.4} N",
+                a + 1,
+                freqs[c],
+                fit.norm(),
+                fit.arg(),
+                h.norm(),
+                h.arg(),
+                h1.norm()
+            );
+            if l.abs() <= 1 {
+                worst = worst.max(err);
+            }
+            every = every.max(err);
+            coupling = coupling.max((h1 - h).norm() / carrier);
+        }
+        println!("  wheel {}: carrier and first sidebands {worst:.1e}, every line {every:.1e}; the cross receptances move the solution by {coupling:.1e} of the carrier", a + 1);
+        assert!(worst < 2e-3 + ref_err, "wheel {}: {worst}", a + 1);
+        assert!(every < 5e-3 + ref_err, "wheel {}: {every}", a + 1);
+        assert!(
+            coupling > 20.0 * 2e-3,
+            "the coupling is too weak to test: {coupling}"
+        );
+    }
+}
+
 /// Issue 15 (d): two wheels 200 m apart do not feel each other (the pair kernel at 200 m is
 /// below the cut and left out): each rolls as a lone wheel from its own start.
 #[test]

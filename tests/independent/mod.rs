@@ -6,7 +6,8 @@
 //! One file per reference: `supports` (support energies), `beam_fe` (beam elements, static
 //! and harmonic), `textbook` (free-beam Green's function + Levinson), `moving_fe` (moving
 //! harmonic load in time), `wavenumber` (moving harmonic load, steady state, by the
-//! wavenumber integral), `wheel_rail_fe` (rolling wheel with Hertz contact in time).
+//! wavenumber integral; also the bay harmonics of the moving transfer receptance for Hill's
+//! method with several wheels), `wheel_rail_fe` (rolling wheel with Hertz contact in time).
 #![allow(dead_code, clippy::needless_range_loop)]
 
 mod beam_fe;

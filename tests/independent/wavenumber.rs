@@ -257,3 +257,201 @@ pub fn moving_receptance_exact(p: &Params, v: f64, f: f64, x: f64) -> (C, f64) {
     let (h2, _) = wavenumber_hv(p, v, f, x, zones / 2);
     (h, e + rel(h2, h))
 }
+
+/// The bay's Fourier coefficients p̂_j(κ, ω), j = −`orders`..=`orders`, of p(x; κ, ω) =
+/// e^{−iκx} w(x) for the unit wave load e^{iκx} (the module's formula): with κ = κ_r + (2π/d)n₀
+/// and the reactions' wave numbers κ_n − κ = (2π/d)(n − n₀),
+///
+/// ```text
+///   p̂_j = δ_{j0} D(κ)⁻¹₀₀ − (1/d) [D(κ + 2πj/d)⁻¹ K_s u₀]₀,
+/// ```
+///
+/// exact in j (no sampling over the bay, so no slowly converging series at a general x).
+fn wave_harmonics(p: &Params, kappa: f64, om: f64, orders: i64) -> Vec<C> {
+    // A real track: the load e^{−iκx}e^{−iωt} gets the conjugate response, p̂_j ↔ p̂_{−j}.
+    if om < 0.0 {
+        let mut h = wave_harmonics(p, -kappa, -om, orders);
+        h.reverse();
+        return h.into_iter().map(|x| x.conj()).collect();
+    }
+    let f = om / (2.0 * PI);
+    let s = section(p, f);
+    let [kww, kwt, ktt] = support_stiffness(p, f);
+    let ks = [[kww, kwt], [kwt, ktt]];
+    let (sum, _) = lattice(&s, p.d, kappa, om, 0.0, 120);
+    let load = inv2(&rail_operator(&s, kappa, om));
+    let mut a = [[c(0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            a[i][j] = if i == j { c(1.0) } else { c(0.0) };
+            for k in 0..2 {
+                a[i][j] += sum[i][k] * ks[k][j];
+            }
+        }
+    }
+    let ai = inv2(&a);
+    let u0 = [
+        ai[0][0] * load[0][0] + ai[0][1] * load[1][0],
+        ai[1][0] * load[0][0] + ai[1][1] * load[1][0],
+    ];
+    let r = [
+        ks[0][0] * u0[0] + ks[0][1] * u0[1],
+        ks[1][0] * u0[0] + ks[1][1] * u0[1],
+    ];
+    let g = 2.0 * PI / p.d;
+    (-orders..=orders)
+        .map(|j| {
+            let dj = inv2(&rail_operator(&s, kappa + g * j as f64, om));
+            let reaction = (dj[0][0] * r[0] + dj[0][1] * r[1]) / p.d;
+            if j == 0 {
+                load[0][0] - reaction
+            } else {
+                -reaction
+            }
+        })
+        .collect()
+}
+
+/// Gauss–Kronrod 7–15 of a vector integrand on [a, b]: (integral, largest |Kronrod − Gauss|).
+fn gk15_vec(f: &dyn Fn(f64) -> Vec<C>, a: f64, b: f64) -> (Vec<C>, f64) {
+    let (mid, half) = (0.5 * (a + b), 0.5 * (b - a));
+    let fc = f(mid);
+    let mut k: Vec<C> = fc.iter().map(|x| x * GK_W[7]).collect();
+    let mut g: Vec<C> = fc.iter().map(|x| x * G_W[3]).collect();
+    for i in 0..7 {
+        let dx = half * GK_X[i];
+        let (f1, f2) = (f(mid - dx), f(mid + dx));
+        for q in 0..k.len() {
+            let s = f1[q] + f2[q];
+            k[q] += s * GK_W[i];
+            if i % 2 == 1 {
+                g[q] += s * G_W[i / 2];
+            }
+        }
+    }
+    let err = k
+        .iter()
+        .zip(&g)
+        .fold(0.0f64, |m, (x, y)| m.max(((x - y) * half).norm()));
+    (k.into_iter().map(|x| x * half).collect(), err)
+}
+
+/// ∫ f over [a, b] adaptively (the piece of largest error halved) until the summed error is
+/// below `rtol` of the largest component.
+fn integrate_vec(
+    f: &dyn Fn(f64) -> Vec<C>,
+    a: f64,
+    b: f64,
+    pieces: usize,
+    rtol: f64,
+) -> (Vec<C>, f64) {
+    let h = (b - a) / pieces as f64;
+    let mut parts: Vec<(f64, f64, Vec<C>, f64)> = (0..pieces)
+        .map(|i| {
+            let (lo, hi) = (a + i as f64 * h, a + (i + 1) as f64 * h);
+            let (v, e) = gk15_vec(f, lo, hi);
+            (lo, hi, v, e)
+        })
+        .collect();
+    let total = |parts: &[(f64, f64, Vec<C>, f64)]| -> (Vec<C>, f64) {
+        let mut t = vec![c(0.0); parts[0].2.len()];
+        for q in parts {
+            for (x, y) in t.iter_mut().zip(&q.2) {
+                *x += y;
+            }
+        }
+        (t, parts.iter().map(|q| q.3).sum())
+    };
+    for _ in 0..20000 {
+        let (t, err) = total(&parts);
+        let scale = t.iter().fold(0.0f64, |m, x| m.max(x.norm()));
+        if err <= rtol * scale {
+            return (t, err / scale);
+        }
+        // Halve the 16 worst pieces at once (the totals are summed once per round).
+        parts.sort_by(|x, y| y.3.total_cmp(&x.3));
+        let worst: Vec<_> = parts.drain(..16.min(parts.len())).collect();
+        for (lo, hi, _, _) in worst {
+            let m = 0.5 * (lo + hi);
+            for (l, r) in [(lo, m), (m, hi)] {
+                let (v, e) = gk15_vec(f, l, r);
+                parts.push((l, r, v, e));
+            }
+        }
+    }
+    let (t, err) = total(&parts);
+    let scale = t.iter().fold(0.0f64, |m, x| m.max(x.norm()));
+    (t, err / scale)
+}
+
+/// The moving transfer receptances' bay harmonics: for a harmonic load e^{iΩt} moving at V
+/// and a receiver moving with it `offsets[k]` ahead of it (whole bays; negative behind),
+/// the receiver's displacement is e^{iΩt} Σ_j ĥ_{k,j} e^{2πij x/d}, x the receiver's position
+/// from a support:
+///
+/// ```text
+///   ĥ_{k,j}(Ω) = (1/2π) ∫ e^{iκ D_k} p̂_j(κ, Ω − κV) dκ,
+/// ```
+///
+/// (the load δ(x − Vt) = (1/2π) ∫ e^{iκ(x − Vt)} dκ, each wave answered at ω = Ω − κV).
+/// Returns `h[k][j + orders]` and the quadrature's error relative to the largest ĥ (the zones
+/// beyond |κ| ≤ (M + ½)2π/d as in [`wavenumber_hv`], plus the change from half the zones).
+/// Whole-bay offsets keep e^{iκD} the same in every zone, so the zones' tail is as for H_V.
+pub fn moving_bay_harmonics(
+    p: &Params,
+    v: f64,
+    f: f64,
+    offsets: &[f64],
+    orders: i64,
+) -> (Vec<Vec<C>>, f64) {
+    for d in offsets {
+        let bays = d / p.d;
+        assert!((bays - bays.round()).abs() < 1e-9, "offsets in whole bays");
+    }
+    let om = 2.0 * PI * f;
+    let g = 2.0 * PI / p.d;
+    let nj = (2 * orders + 1) as usize;
+    let integrand = |kappa: f64| -> Vec<C> {
+        let h = wave_harmonics(p, kappa, om - kappa * v, orders);
+        offsets
+            .iter()
+            .flat_map(|d| {
+                let ph = C::from_polar(1.0 / (2.0 * PI), kappa * d);
+                h.iter().map(move |x| x * ph).collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let zones_for = |m: usize| -> (Vec<C>, f64) {
+        let mf = m as f64;
+        let (mut val, err) =
+            integrate_vec(&integrand, -(mf + 0.5) * g, (mf + 0.5) * g, 4 * m + 2, 1e-7);
+        let zone = |z: f64| {
+            integrate_vec(&integrand, (z - 0.5) * g, (z + 0.5) * g, 4, 1e-9)
+                .0
+                .into_iter()
+                .map(move |x| x * (z * z))
+                .collect::<Vec<C>>()
+        };
+        let tail_sum =
+            1.0 / mf - 0.5 / (mf * mf) + 1.0 / (6.0 * mf.powi(3)) - 1.0 / (30.0 * mf.powi(5));
+        let (a, b, c_, d_) = (zone(mf), zone(mf - 1.0), zone(-mf), zone(1.0 - mf));
+        for q in 0..val.len() {
+            val[q] += 0.5 * (a[q] + b[q] + c_[q] + d_[q]) * tail_sum;
+        }
+        (val, err)
+    };
+    let zones = if v > 0.0 {
+        ((2.0 * PI * 1e4 / (g * v)).ceil() as usize).max(100)
+    } else {
+        100
+    };
+    let (full, err) = zones_for(zones);
+    let (half, _) = zones_for(zones / 2);
+    let scale = full.iter().fold(0.0f64, |m, x| m.max(x.norm()));
+    let change = full
+        .iter()
+        .zip(&half)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).norm()));
+    let h = full.chunks(nj).map(|c| c.to_vec()).collect();
+    (h, err + change / scale)
+}
