@@ -1176,6 +1176,58 @@ fn hanging_sleeper_against_the_node_aligned_fe_reference() {
     }
 }
 
+/// Several wheels over a track defect: two wheels 2.4 m apart roll over the hanging sleeper of
+/// [`hanging_sleeper_against_the_node_aligned_fe_reference`] (both wheels' forces in one
+/// sliding sum per line of the defect's correction, each wheel reading it at its own place; the
+/// other wheel's force of the same step through it one step late, as for the pair kernels).
+/// The reference's track has the same support at that sleeper and both contacts on nodes.
+/// Each wheel within its reported bound plus the reference's error and within 2e-3 of its
+/// dynamic force plus the reference's error (measured 2026-12-22: 4.2e-4 and 5.4e-4 of 27 and
+/// 33 kN on both rails; the trailing wheel's dynamic force is 1.23–1.26 × the leading one's).
+/// With the trailing wheel's forces left out of the shared sums it was 6.3e-2 off.
+#[test]
+fn two_wheels_over_a_hanging_sleeper_against_the_node_aligned_fe_reference() {
+    let p = Params::default();
+    println!("two wheels 2.4 m apart over a hanging sleeper 15 m ahead, node-aligned FE, 80 m/s:");
+    for rough in [Roughness::Smooth, harmonic(0.2, 10e-6)] {
+        let s = Setup {
+            x0: 0.0,
+            axles: vec![2.4],
+            ..fe_case(
+                rough,
+                vec![trackvib::request::specs::defect("25:kb*0.01,cb*0.01").unwrap()],
+            )
+        };
+        let gf = interaction(&p, &s).unwrap();
+        assert!((gf.axles[0].behind - 2.4).abs() < 1e-12);
+        let refs = NodeReference::wheels(&p, &s);
+        let bound = gf.band_error * s.wheel.load;
+        let mut amps = Vec::new();
+        for (a, (r, force)) in refs.iter().zip([&gf.force, &gf.axles[0].force]).enumerate() {
+            let diff = r.diff(&r.at_force(force, gf.dt));
+            println!(
+                "  {:?}, wheel {}: dynamic force {:.0} N, FE ratio {:.2}, FE finest mesh {:.1e}; GF − FE {diff:.2e}, reported bound {:.2e}",
+                s.roughness, a + 1, r.amp, r.order, r.fe_err, bound / r.amp
+            );
+            assert!(
+                (3.0..4.5).contains(&r.order),
+                "FE not near second order: {}",
+                r.order
+            );
+            assert!(r.amp > 20e3, "the defect must matter: {}", r.amp);
+            assert!(
+                diff <= bound / r.amp + r.fe_err && diff < 2e-3 + r.fe_err,
+                "{diff}"
+            );
+            amps.push(r.amp);
+        }
+        println!(
+            "  trailing / leading dynamic force: {:.3}",
+            amps[1] / amps[0]
+        );
+    }
+}
+
 /// Two wheels 2.4 m apart (four bays: whole steps of the Green's matrix and whole elements of
 /// every mesh) against the node-aligned reference (both contacts solved together
 /// in the FE, each on a node at every step), 80 m/s from a sleeper, smooth rail and 60 µm at

@@ -1,6 +1,9 @@
-//! The defects' part of the rail displacement under a moving contact, in the time domain:
-//! the per-line Woodbury correction of [`crate::defects`] along the contact's path as sliding
-//! sums on top of the periodic Green's matrix (the wheel–rail interaction uses it).
+//! The defects' part of the rail displacement under moving contacts, in the time domain:
+//! the per-line Woodbury correction of [`crate::defects`] along the contacts' path as sliding
+//! sums on top of the periodic Green's matrix (the wheel–rail interaction uses it). Several
+//! contacts on one path (a train's wheels, each a whole number of steps behind the first)
+//! share the sums: the correction ΔH = Φ(x) M Φ(ξ)ᵀ separates receiver from source, so every
+//! wheel's force enters one sum per line and every wheel reads it at its own place.
 
 use crate::defects::{bilinear, check, Defect, DefectFrequency};
 use crate::error::Error;
@@ -100,11 +103,12 @@ impl PathLine {
     }
 }
 
-/// The defects' part of the rail displacement under a moving contact: with the correction
-/// ΔH = Φ(x) M Φ(ξ)ᵀ per line, Σ_j Δg(x_n, x_j, t_n − t_j) F_j dt over the kernel's memory is
-/// Re Σ_k w_k e^{iΩ_k t_n} Φ_k(x_n) M_k S_k(n) with S_k a sliding sum over the last `lags`
-/// steps (the total force F = P before t = 0: the steady state of the moving static load);
-/// the lag-0 term carries the same static correction as the periodic kernel.
+/// The defects' part of the rail displacement under moving contacts: with the correction
+/// ΔH = Φ(x) M Φ(ξ)ᵀ per line, Σ_b Σ_j Δg(x_{a,n}, x_{b,j}, t_n − t_j) F_{b,j} dt over the
+/// kernel's memory is Re Σ_k w_k e^{iΩ_k t_n} Φ_k(x_{a,n}) M_k S_k(n) with S_k a sliding sum
+/// over the last `lags` steps of every wheel b (the total force F = P before t = 0: the
+/// steady state of the moving static loads); the lag-0 term carries the same static
+/// correction as the periodic kernel.
 pub(crate) struct DefectPath {
     lines: Vec<PathLine>,
     /// ΔH(x, x, 0) line (exact static correction), weight unused.
@@ -117,11 +121,22 @@ pub(crate) struct DefectPath {
     lags: usize,
     dt: f64,
     moving: bool,
+    /// Steps each contact is behind the first (`[0]` for a lone wheel).
+    behind: Vec<usize>,
+}
+
+/// What [`DefectPath::predict`] gives at a step: per contact a, the displacement from the
+/// forces already known, and `inst[a][b]`, the displacement under a per unit force of b at
+/// this step (the diagonal: a's instantaneous compliance).
+pub(crate) struct Prediction {
+    pub known: Vec<f64>,
+    pub inst: Vec<Vec<f64>>,
 }
 
 impl DefectPath {
     /// For the path of a kernel (`locals` from the sleeper of x0's bay `bay0`, step n at local
-    /// index (first + n) mod N), `steps` steps, `weights` per line of `spectrum`.
+    /// index (first + n) mod N), `steps` steps, `weights` per line of `spectrum`, contacts
+    /// `behind` steps behind the first.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn new(
         p: &Params,
@@ -136,6 +151,7 @@ impl DefectPath {
         steps: usize,
         load: f64,
         moving: bool,
+        behind: &[usize],
     ) -> Result<Self, Error> {
         let supports = check(p, defects)?;
         let n_local = locals.len();
@@ -146,7 +162,8 @@ impl DefectPath {
                 bay0
             }
         };
-        let bay_min = bay_of(-(lags as i64));
+        let last = behind.iter().copied().max().unwrap_or(0) as i64;
+        let bay_min = bay_of(-(lags as i64) - last);
         let bay_max = bay_of(steps as i64);
         let nbays = (bay_max - bay_min + 1) as usize;
         let cells = (spectrum.lines.len() + 1) * defects.len() * nbays * 4;
@@ -186,9 +203,12 @@ impl DefectPath {
             lags,
             dt,
             moving,
+            behind: behind.to_vec(),
         };
         for j in -(lags as i64)..0 {
-            path.add(j, load, 1.0, None);
+            for b in 0..behind.len() {
+                path.add(j, b, load, 1.0, None);
+            }
         }
         Ok(path)
     }
@@ -218,12 +238,13 @@ impl DefectPath {
         }
     }
 
-    /// Adds sign·Φ(x_j)ᵀ e^{−iΩ t_j} F_j dt to every line's sliding sum; e^{−iΩ t_j} from
-    /// `phase(line)` (the running phasors of [`DefectPath::push`]) or computed.
-    fn add(&mut self, j: i64, force: f64, sign: f64, cached: Option<bool>) {
+    /// Adds sign·Φ(x_{b,j})ᵀ e^{−iΩ t_j} F_j dt of contact b to every line's sliding sum;
+    /// e^{−iΩ t_j} from the running phasors of [`DefectPath::push`] (`cached`: at the entering
+    /// or the leaving step) or computed.
+    fn add(&mut self, j: i64, b: usize, force: f64, sign: f64, cached: Option<bool>) {
         let mut ph = vec![C64::new(0.0, 0.0); 2 * self.defect_bays.len()];
         let t = j as f64 * self.dt;
-        let at = self.at(j);
+        let at = self.at(j - self.behind[b] as i64);
         for k in 0..self.lines.len() {
             self.phi(&self.lines[k], at, &mut ph);
             let line = &mut self.lines[k];
@@ -239,28 +260,48 @@ impl DefectPath {
         }
     }
 
-    /// At step n before the force is known: (the defects' displacement from the past forces,
-    /// their instantaneous compliance).
-    pub(crate) fn predict(&self, n: usize) -> (f64, f64) {
-        let nd = 2 * self.defect_bays.len();
-        let mut ph = vec![C64::new(0.0, 0.0); nd];
-        let (mut known, mut inst) = (0.0, 0.0);
-        let at = self.at(n as i64);
+    /// At step n before the forces are known: the defects' displacement under each contact
+    /// from the past forces, and the compliances of this step's forces ([`Prediction`]).
+    pub(crate) fn predict(&self, n: usize) -> Prediction {
+        let (nd, w) = (2 * self.defect_bays.len(), self.behind.len());
+        let mut ph = vec![vec![C64::new(0.0, 0.0); nd]; w];
+        let mut known = vec![0.0; w];
+        let mut inst = vec![vec![0.0; w]; w];
+        let at: Vec<(usize, i64)> = self
+            .behind
+            .iter()
+            .map(|&b| self.at(n as i64 - b as i64))
+            .collect();
         for line in &self.lines {
-            self.phi(line, at, &mut ph);
-            let v = bilinear(&line.m, &line.sum, &ph);
-            known += line.weight * (line.ph_new.conj() * v).re;
-            inst += (bilinear(&line.m, &ph, &ph) * line.inst).re;
+            for a in 0..w {
+                self.phi(line, at[a], &mut ph[a]);
+                let v = bilinear(&line.m, &line.sum, &ph[a]);
+                known[a] += line.weight * (line.ph_new.conj() * v).re;
+            }
+            for a in 0..w {
+                for b in 0..w {
+                    inst[a][b] += (bilinear(&line.m, &ph[b], &ph[a]) * line.inst).re;
+                }
+            }
         }
-        self.phi(&self.zero, at, &mut ph);
-        inst += bilinear(&self.zero.m, &ph, &ph).re;
-        (known, inst)
+        for a in 0..w {
+            self.phi(&self.zero, at[a], &mut ph[a]);
+        }
+        for a in 0..w {
+            for b in 0..w {
+                inst[a][b] += bilinear(&self.zero.m, &ph[b], &ph[a]).re;
+            }
+        }
+        Prediction { known, inst }
     }
 
-    /// Records the force at step n: it enters the sums, the one `lags` steps back leaves.
-    pub(crate) fn push(&mut self, n: usize, force: f64, old: f64) {
-        self.add(n as i64, force, 1.0, Some(true));
-        self.add(n as i64 - self.lags as i64, old, -1.0, Some(false));
+    /// Records the contacts' forces at step n: they enter the sums, the ones `lags` steps
+    /// back (`old`) leave.
+    pub(crate) fn push(&mut self, n: usize, force: &[f64], old: &[f64]) {
+        for b in 0..self.behind.len() {
+            self.add(n as i64, b, force[b], 1.0, Some(true));
+            self.add(n as i64 - self.lags as i64, b, old[b], -1.0, Some(false));
+        }
         // Advance the phasors to step n + 1 (exact every 256 steps, else by rotation).
         let (next, back) = (
             (n + 1) as f64 * self.dt,

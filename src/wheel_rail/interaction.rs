@@ -169,12 +169,6 @@ impl Setup {
                     "several wheels need a speed V > 0 (they roll on one path)",
                 ));
             }
-            if !self.defects.is_empty() {
-                return Err(Error::input(
-                    "axles",
-                    "several wheels over track defects are not supported yet: leave out --defect or --axles",
-                ));
-            }
         }
         if self.impacts.len() > 100 {
             return Err(Error::input("impact", "at most 100 impacts"));
@@ -510,15 +504,17 @@ fn run(
         }
         p * c
     };
-    // The defects' part of the steady state at the start (F = P so far).
-    let d0 = defects.as_ref().map_or(0.0, |d| {
-        let (known, inst) = d.predict(0);
-        known + inst * p
-    });
+    // The defects' part of the steady state at the start under each wheel (F = P so far).
+    let d0: Vec<f64> = match defects.as_ref().map(|d| d.predict(0)) {
+        Some(d) => (0..w)
+            .map(|a| d.known[a] + d.inst[a].iter().sum::<f64>() * p)
+            .collect(),
+        None => vec![0.0; w],
+    };
     let mut out = Vec::with_capacity(w);
     let mut v0 = Vec::with_capacity(w);
     let mut z_static = Vec::with_capacity(w);
-    for a in 0..w {
+    for (a, &d0) in d0.iter().enumerate() {
         let zs = wh.static_compression() + track_static(a, 0) + d0 - rough(a, 0);
         // Start at rest relative to the contact: the wheel follows the steady rail and roughness.
         v0.push(if steps > 1 {
@@ -547,7 +543,7 @@ fn run(
         Carriage::Wheels(_) => Vec::new(),
     };
     if let Some(d) = defects.as_mut() {
-        d.push(0, p, p);
+        d.push(0, &vec![p; w], &vec![p; w]);
     }
     for n in 1..steps {
         // The other wheels' part, from their past forces (before any wheel's step n).
@@ -568,12 +564,22 @@ fn run(
         let mut w_star = Vec::with_capacity(w);
         // Per wheel: the rail's instantaneous compliance α_i and the defects' part.
         let mut parts = Vec::with_capacity(w);
+        let pred = defects.as_ref().map(|d| d.predict(n));
         for a in 0..w {
             let i = at(a, n);
             // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L).
             let conv = dot(&rev[i], &hist[a][n..n + lags]);
-            // Defects: displacement from the past total forces, their instantaneous compliance.
-            let (dk, da) = defects.as_ref().map_or((0.0, 0.0), |d| d.predict(n));
+            // Defects: displacement from the past total forces, the instantaneous compliance;
+            // the other wheels' forces of this step act through it with their previous ones
+            // (as the pair kernels' lag 0; a wave needs longer than a step between wheels, and
+            // dropping these terms moved two wheels 2.4 m apart by 1.2e-5 of their force).
+            let (dk, da) = pred.as_ref().map_or((0.0, 0.0), |d| {
+                let others: f64 = (0..w)
+                    .filter(|&b| b != a)
+                    .map(|b| d.inst[a][b] * (p + hist[b][lags + n - 1]))
+                    .sum();
+                (d.known[a] + others, d.inst[a][a])
+            });
             w_star.push(track_static(a, n) + conv + dk + da * p + cross[a]);
             parts.push((alpha[i], da));
         }
@@ -620,14 +626,15 @@ fn run(
                 f.iter().map(|x| x + p).collect()
             }
         };
+        if let Some(d) = defects.as_mut() {
+            // The forces leaving the defects' window: f_{n−L} at hist[n] (0 before t = 0).
+            let old: Vec<f64> = (0..w).map(|a| p + hist[a][n]).collect();
+            d.push(n, &forces, &old);
+        }
         for a in 0..w {
             let force = forces[a];
             let f = force - p;
             hist[a][lags + n] = f;
-            if let Some(d) = defects.as_mut() {
-                // The force leaving the defects' window: f_{n−L} at hist[n] (0 before t = 0).
-                d.push(n, force, p + hist[a][n]);
-            }
             out[a].force.push(force);
             out[a].wheel.push(z_static[a] + carriage.displacement(a));
             out[a].rail.push(w_star[a] + (parts[a].0 + parts[a].1) * f);
@@ -871,7 +878,7 @@ fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled
     }
     let train = Train::new(p, setup, &k, &plan)?;
     let r = wheel_roughness(setup, &train, v * k.dt, steps)?;
-    let defects = defect_path(p, setup, &k, &plan, steps)?;
+    let defects = defect_path(p, setup, &k, &plan, steps, &train.behind)?;
     let (runs, bodies) = run(&k, setup, &train, &r, steps, defects);
     Ok(Rolled {
         runs,
@@ -934,6 +941,7 @@ fn defect_path(
     k: &Kernel,
     plan: &crate::green::Plan,
     steps: usize,
+    behind: &[usize],
 ) -> Result<Option<DefectPath>, Error> {
     if setup.defects.is_empty() {
         return Ok(None);
@@ -952,6 +960,7 @@ fn defect_path(
         steps,
         setup.wheel.load,
         setup.speed > 0.0,
+        behind,
     )
     .map(Some)
 }
