@@ -32,6 +32,9 @@ struct ModelArgs {
     set: Vec<String>,
 }
 
+// Parsed once per run: the interaction's many options make its variant large, which costs
+// nothing here.
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand)]
 enum Command {
     /// Driving-point receptance H(x, x, f) as CSV: f_hz, then re and im per position (m/N)
@@ -327,9 +330,13 @@ struct InteractionArgs {
     /// A vehicle's JSON (the fields of the coach preset, see docs/usage.md)
     #[arg(long = "vehicle-file", value_name = "FILE.json")]
     vehicle_file: Option<String>,
-    /// Cars of the vehicle, one after another (uncoupled)
+    /// Cars of the vehicle, one after another (coupled if coupler_k or coupler_c > 0)
     #[arg(long, value_name = "N")]
     cars: Option<usize>,
+    /// Changes to the vehicle preset: NAME=VALUE or NAME*FACTOR, comma-separated, SI (e.g.
+    /// coupler_k=2e6,coupler_c=2e4,c2*2; the names in docs/usage.md)
+    #[arg(long = "vehicle-set", value_name = "SPEC")]
+    vehicle_set: Option<String>,
 }
 
 /// The options of `trackvib sweep`.
@@ -732,9 +739,19 @@ fn interaction(a: InteractionArgs) -> Result<String, Error> {
         vehicle,
         vehicle_file,
         cars,
+        vehicle_set,
     } = a;
+    if vehicle_set.is_some() && vehicle.is_none() {
+        return Err(Error::input(
+            "vehicle-set",
+            "--vehicle-set changes a --vehicle preset",
+        ));
+    }
     let mut vehicle = match (&vehicle, &vehicle_file) {
-        (Some(name), None) => Some(crate::vehicle::Vehicle::preset(name)?),
+        (Some(name), None) => Some(crate::request::specs::vehicle(
+            name,
+            vehicle_set.as_deref().unwrap_or(""),
+        )?),
         (None, Some(path)) => {
             let text = read_file(path, "vehicle-file", api::MAX_MODEL_BYTES)?;
             Some(

@@ -380,6 +380,21 @@ pub fn vehicle_preset(name: String) -> Result<JsValue, JsValue> {
     to_js(&crate::vehicle::Vehicle::preset(&name).map_err(js_err)?)
 }
 
+/// `vehicleFrom(preset, changes)`: a vehicle preset with the CLI's --vehicle-set changes
+/// ("coupler_k=2e6, c2*2"), checked, as the object `setup.vehicle` takes.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = vehicleFrom)]
+pub fn vehicle_from(preset: String, changes: String) -> Result<JsValue, JsValue> {
+    to_js(&crate::request::specs::vehicle(&preset, &changes).map_err(js_err)?)
+}
+
+/// `vehicleFields()`: the vehicle's parameters (name, SI unit, lo, hi, description).
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = vehicleFields)]
+pub fn vehicle_fields() -> Result<JsValue, JsValue> {
+    to_js(&crate::vehicle::FIELDS)
+}
+
 /// `parseImpacts("flat:0.05:new:1; joint:10:0.01")`: the CLI's --impact specs, separated by
 /// semicolons → the JSON array `interaction` takes in `setup.impacts`.
 #[cfg(feature = "full")]

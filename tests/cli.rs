@@ -427,7 +427,23 @@ fn bad_trains_are_refused_by_name() {
         (vec!["--cars", "3"], vec!["--cars", "needs --vehicle"]),
         (
             vec!["--vehicle", "coach", "--cars", "20"],
-            vec!["--vehicle", "1 to 8 cars"],
+            vec!["--vehicle", "cars = 20 must be in [1, 8]"],
+        ),
+        (
+            vec!["--vehicle-set", "k1=2e6"],
+            vec!["--vehicle-set", "changes a --vehicle preset"],
+        ),
+        (
+            vec!["--vehicle", "coach", "--vehicle-set", "wings=2"],
+            vec!["--vehicle", "'wings' is not a vehicle parameter"],
+        ),
+        (
+            vec!["--vehicle", "coach", "--vehicle-set", "k1"],
+            vec!["--vehicle-set", "NAME=VALUE or NAME*FACTOR"],
+        ),
+        (
+            vec!["--vehicle", "coach", "--vehicle-set", "coupler_k=-1"],
+            vec!["--vehicle", "coupler_k = -1 N/m must be in [0, 1e10] N/m"],
         ),
         (
             vec!["--vehicle", "coach", "--speed", "0"],

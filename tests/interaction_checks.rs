@@ -345,21 +345,18 @@ fn small_roughness_gives_the_frequency_domain_force() {
 /// roughness (0.05 µm) each wheel's roughness-driven force must be the frequency-domain
 /// solution in which the rail under wheel a answers wheel b's force through the moving
 /// transfer receptance at their offset: Hill's method over the sleeper-passing harmonics of
-/// both wheels at once, (1/k_H − 1/(Mω_l²)) F_{a,l} + Σ_b Σ_n ĥ^{ab}_{l−n}(f_n) e^{2πi(l−n)x₀/d}
-/// F_{b,n} = r_a δ_{l0}. The bay harmonics ĥ come from the wavenumber integral
+/// both wheels at once ([`hill_wheels`]), the bay harmonics ĥ from the wavenumber integral
 /// ([`ind::moving_bay_harmonics`]: Floquet–Bloch, exact in the bay's Fourier index, no time
-/// domain, no transfer matrices, no Green's functions): this shares no code with the
-/// Green's-matrix route, the wheel receptance and the linearised contact stiffness
-/// 1.5 C_H^{2/3} P^{1/3} are written out here. Per wheel, the carrier and the first sidebands
-/// within 2e-3 of the carrier (the lone wheel's figure at this band), every line within 5e-3
-/// (measured 2026-12-22: carriers 9.7e-5, 1.0e-4; first sidebands 1.7e-3, 1.2e-3, which carry
-/// the modulation of k_H by the parametric force that the linear model leaves out, as for one
-/// wheel; every line 3.8e-3, 3.4e-3). The coupling matters: without the cross receptances the
-/// frequency-domain solution moves by 1.4e-1 and 6.8e-2 of the carrier. Seven sidebands: with
+/// domain, no transfer matrices, no Green's functions), the wheel receptance −1/(Mω²) and the
+/// contact compliance 1/k_H = 1/(1.5 C_H^{2/3} F^{1/3}) written out here, along each wheel's
+/// smooth-rail force (the sleeper passing modulates it by 1.3 %). Every line within 5e-4 of
+/// the carrier (measured 2026-12-22: 1.3e-4 and 1.5e-4; with a constant k_H 3.8e-3 and 3.4e-3,
+/// the first sidebands carrying the modulation). The coupling matters: without the cross
+/// receptances the solution moves by 1.4e-1 and 6.8e-2 of the carrier. Seven sidebands: with
 /// four, the outermost (1033 Hz, next to the pinned-pinned peak) was 1e-2 off, a truncation.
 #[test]
 fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_receptances() {
-    use nalgebra::{DMatrix, DVector};
+    use nalgebra::DMatrix;
     use num_complex::Complex64 as C;
     use trackvib::interaction::linear_harmonic;
     let p = Params::default();
@@ -394,69 +391,56 @@ fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_recepta
     .unwrap();
     assert!((rough.axles[0].behind - spacing).abs() < 1e-12);
     assert!(rough.pair_kernels > 0, "the wheels are coupled");
-    // Hill's method with the cross receptances (wheel a at s_a behind the first).
+    // Positive lines only: the one below (−33 Hz) carries next to nothing.
     let (f0, fp) = (v / lambda, v / p.d);
     let ls: Vec<i64> = (-7..=7).filter(|&l| f0 + l as f64 * fp > 0.0).collect();
     let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
     let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap();
-    let at = [0.0, spacing];
-    // Offsets receiver − source: (0, 0), (0, 1), (1, 0).
-    let offsets = [0.0, spacing, -spacing];
-    let started = std::time::Instant::now();
-    let mut ref_err = 0.0f64;
-    let bay: Vec<Vec<Vec<C>>> = freqs
-        .iter()
-        .map(|&f| {
-            let (h, e) = ind::moving_bay_harmonics(&p, v, f, &offsets, orders);
-            ref_err = ref_err.max(e);
-            h
+    let (nl, carrier) = (ls.len(), ls.iter().position(|&l| l == 0).unwrap());
+    let mass = s.wheel.mass;
+    let lone = move |f: f64| {
+        let om = 2.0 * PI * f;
+        DMatrix::from_fn(2, 2, |a, b| {
+            C::new(if a == b { -1.0 / (mass * om * om) } else { 0.0 }, 0.0)
+        })
+    };
+    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * s.wheel.load.powf(1.0 / 3.0);
+    let constant: Vec<Vec<C>> = (0..2)
+        .map(|_| {
+            (-orders..=orders)
+                .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
+                .collect()
         })
         .collect();
+    let per_bay = (p.d / (v * rough.dt)).round() as usize;
+    let from = rough.t.iter().position(|&t| t >= 0.1).unwrap();
+    let modulated: Vec<Vec<C>> = [&smooth.force, &smooth.axles[0].force]
+        .iter()
+        .map(|f| contact_compliance(f, per_bay, from, orders, s.wheel.c_h))
+        .collect();
+    let started = std::time::Instant::now();
+    let (hill, ref_err) = hill_wheels(
+        &p,
+        v,
+        x0,
+        &[0.0, spacing],
+        (lambda, amp, phase),
+        &ls,
+        &[
+            (&lone, true, &modulated),
+            (&lone, false, &modulated),
+            (&lone, true, &constant),
+            (&lone, false, &constant),
+        ],
+    );
     println!(
-        "wavenumber bay harmonics: {} lines × {} orders × 3 offsets in {:.1} s, error {ref_err:.1e}",
-        freqs.len(),
-        2 * orders + 1,
+        "wavenumber bay harmonics and Hill: {nl} lines, {:.1} s, error {ref_err:.1e}",
         started.elapsed().as_secs_f64()
     );
-    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * s.wheel.load.powf(1.0 / 3.0);
-    let nl = ls.len();
-    let solve = |coupled: bool| -> Vec<C> {
-        let mut m = DMatrix::<C>::zeros(2 * nl, 2 * nl);
-        let mut rhs = DVector::<C>::zeros(2 * nl);
-        for a in 0..2 {
-            for (row, &l) in ls.iter().enumerate() {
-                for b in 0..2 {
-                    if a != b && !coupled {
-                        continue;
-                    }
-                    let k = if a == b {
-                        0
-                    } else if a == 0 {
-                        1
-                    } else {
-                        2
-                    };
-                    for (col, &n) in ls.iter().enumerate() {
-                        let j = l - n;
-                        m[(a * nl + row, b * nl + col)] += bay[col][k][(j + orders) as usize]
-                            * C::from_polar(1.0, 2.0 * PI * j as f64 * (x0 - at[a]) / p.d);
-                    }
-                }
-                let om = 2.0 * PI * freqs[row];
-                m[(a * nl + row, a * nl + row)] += -1.0 / (s.wheel.mass * om * om) + 1.0 / kh;
-                if l == 0 {
-                    rhs[a * nl + row] =
-                        C::from_polar(amp, 2.0 * PI * (x0 - at[a]) / lambda + phase);
-                }
-            }
-        }
-        m.lu().solve(&rhs).unwrap().iter().cloned().collect()
-    };
-    let (hill, lone) = (solve(true), solve(false));
     // The reference itself, on one wheel: its self terms against the library's Hill solution
-    // (H_V from the Green's functions, its bay harmonics from 96 positions), two routes that
-    // share nothing but the parameters. With 24, 48, 96 positions they differ by 1.0e-3,
-    // 2.3e-4, 4.0e-5 of the carrier: the library's sampled harmonics alias (orders to ±14).
+    // (H_V from the Green's functions, its bay harmonics from 96 positions, constant k_H), two
+    // routes that share nothing but the parameters. With 24, 48, 96 positions they differ by
+    // 1.0e-3, 2.3e-4, 4.0e-5 of the carrier: the library's sampled harmonics alias.
     let one = linear_harmonic(
         &p,
         &Setup {
@@ -467,61 +451,432 @@ fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_recepta
         96,
     )
     .unwrap();
-    let lone_carrier = lone[..nl].iter().fold(0.0f64, |m, x| m.max(x.norm()));
+    let alone = &hill[3][0];
     let lone_diff = one
         .iter()
-        .zip(&lone[..nl])
+        .zip(alone)
         .fold(0.0f64, |m, ((_, a), b)| m.max((a - b).norm()))
-        / lone_carrier;
+        / alone[carrier].norm();
     println!("one wheel: wavenumber Hill vs the library's Hill {lone_diff:.1e} of the carrier");
-
     assert!(lone_diff < 2e-4, "{lone_diff}");
-    let rows: Vec<usize> = (0..rough.t.len()).filter(|&n| rough.t[n] >= 0.1).collect();
-    let mut basis = DMatrix::<f64>::zeros(rows.len(), 2 * nl);
-    for (r, &n) in rows.iter().enumerate() {
-        let t = rough.t[n];
-        for (c, f) in freqs.iter().enumerate() {
-            basis[(r, 2 * c)] = (2.0 * PI * f * t).cos();
-            basis[(r, 2 * c + 1)] = -(2.0 * PI * f * t).sin();
-        }
-    }
-    let svd = basis.svd(true, true);
+    println!("two wheels {spacing} m apart, λ = {lambda} m ({f0:.0} Hz) at {v} m/s:");
     let forces = [
         (&rough.force, &smooth.force),
         (&rough.axles[0].force, &smooth.axles[0].force),
     ];
-    println!("two wheels {spacing} m apart, λ = {lambda} m ({f0:.0} Hz) at {v} m/s:");
     for (a, (fr, fs)) in forces.iter().enumerate() {
-        let b = DVector::from_iterator(rows.len(), rows.iter().map(|&n| fr[n] - fs[n]));
-        let sol = svd.solve(&b, 1e-12).unwrap();
-        let carrier = (0..nl).map(|c| hill[a * nl + c].norm()).fold(0.0, f64::max);
-        let (mut worst, mut every, mut coupling) = (0.0f64, 0.0f64, 0.0f64);
-        for (c, &l) in ls.iter().enumerate() {
-            let fit = C::new(sol[2 * c], sol[2 * c + 1]);
-            let (h, h1) = (hill[a * nl + c], lone[a * nl + c]);
-            let err = (fit - h).norm() / carrier;
+        let x: Vec<f64> = fr.iter().zip(fs.iter()).map(|(r, s)| r - s).collect();
+        let fit = fit_lines(&rough.t, &x, &freqs, 0.1);
+        let h = &hill[0][a];
+        let big = h[carrier].norm();
+        let gap = |y: &[C], only_near: bool| {
+            y.iter()
+                .zip(h)
+                .zip(&ls)
+                .filter(|(_, l)| !only_near || l.abs() <= 1)
+                .fold(0.0f64, |m, ((u, h), _)| m.max((u - h).norm()))
+                / big
+        };
+        for (c, &f) in freqs.iter().enumerate() {
             println!(
-                "  wheel {} {:8.2} Hz: time stepping {:8.4} N ∠{:+.4}, frequency domain {:8.4} N ∠{:+.4} (diff {err:.1e} of the carrier); uncoupled {:8.4} N",
+                "  wheel {} {f:8.2} Hz: time stepping {:8.4} N ∠{:+.4}, frequency domain {:8.4} N ∠{:+.4} (diff {:.1e} of the carrier)",
                 a + 1,
-                freqs[c],
-                fit.norm(),
-                fit.arg(),
-                h.norm(),
-                h.arg(),
-                h1.norm()
+                fit[c].norm(),
+                fit[c].arg(),
+                h[c].norm(),
+                h[c].arg(),
+                (fit[c] - h[c]).norm() / big
             );
-            if l.abs() <= 1 {
-                worst = worst.max(err);
-            }
-            every = every.max(err);
-            coupling = coupling.max((h1 - h).norm() / carrier);
         }
-        println!("  wheel {}: carrier and first sidebands {worst:.1e}, every line {every:.1e}; the cross receptances move the solution by {coupling:.1e} of the carrier", a + 1);
-        assert!(worst < 2e-3 + ref_err, "wheel {}: {worst}", a + 1);
-        assert!(every < 5e-3 + ref_err, "wheel {}: {every}", a + 1);
+        let (near, every) = (gap(&fit, true), gap(&fit, false));
+        let (coupling, fixed) = (gap(&hill[1][a], false), gap(&hill[2][a], false));
+        let with_fixed = fit
+            .iter()
+            .zip(&hill[2][a])
+            .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
+            / big;
+        println!(
+            "  wheel {}: carrier and first sidebands {near:.1e}, every line {every:.1e} (with a constant k_H {with_fixed:.1e}); the cross receptances move the solution by {coupling:.1e} of the carrier, the k_H modulation by {fixed:.1e}",
+            a + 1
+        );
+        assert!(near < 5e-4 + ref_err, "wheel {}: {near}", a + 1);
+        assert!(every < 5e-4 + ref_err, "wheel {}: {every}", a + 1);
         assert!(
             coupling > 20.0 * 2e-3,
             "the coupling is too weak to test: {coupling}"
+        );
+    }
+}
+
+/// One solution of [`hill_wheels`]: the wheels' receptance matrix at f, whether the rail's
+/// cross terms are kept, each wheel's contact compliance harmonics.
+type HillCase<'a> = (
+    &'a dyn Fn(f64) -> nalgebra::DMatrix<num_complex::Complex64>,
+    bool,
+    &'a [Vec<num_complex::Complex64>],
+);
+
+/// Hill's method for wheels on the rail (issue 15 (e)), from the wavenumber integral's moving
+/// transfer receptances ([`ind::moving_bay_harmonics`]): wheel a at `at[a]` m behind the first
+/// (whole bays), lines f_l = f₀ + l·V/d for `ls`, the wheels' own receptance matrix `wheels(f)`
+/// (wheel displacement, down, per unit upward force deviation on each wheel), each wheel's
+/// linearised contact compliance 1/k_H(t) = Σ_m c_{a,m} e^{2πimVt/d} (`contact[a][m + 2L]`:
+/// constant, or modulated by the parametric force, see [`contact_compliance`]), a harmonic
+/// roughness (wavelength, amplitude, phase) from x₀:
+/// Σ_n c_{a,l−n} F_{a,n} + Σ_b W_ab(f_l) F_{b,l} + Σ_b Σ_n ĥ^{ab}_{l−n}(f_n) e^{2πi(l−n)x₀/d} F_{b,n}
+/// = r_a δ_{l0}, r_a = a e^{i(2π(x₀ − s_a)/λ + φ)}, solved for each of `cases` (the wheels'
+/// receptance, and whether the rail's cross terms are kept) on the same bay harmonics.
+/// Returns F[case][a][l] and the reference's quadrature error (relative).
+#[allow(clippy::too_many_arguments)]
+fn hill_wheels(
+    p: &Params,
+    v: f64,
+    x0: f64,
+    at: &[f64],
+    (lambda, amp, phase): (f64, f64, f64),
+    ls: &[i64],
+    cases: &[HillCase],
+) -> (Vec<Vec<Vec<num_complex::Complex64>>>, f64) {
+    use nalgebra::{DMatrix, DVector};
+    use num_complex::Complex64 as C;
+    let (nw, nl) = (at.len(), ls.len());
+    let f0 = v / lambda;
+    let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * v / p.d).collect();
+    let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap_or(0);
+    // Distinct offsets receiver − source (whole bays: integers of d).
+    let bays = |x: f64| (x / p.d).round() as i64;
+    let mut offsets: Vec<i64> = Vec::new();
+    for a in 0..nw {
+        for b in 0..nw {
+            let d = bays(at[b]) - bays(at[a]);
+            if !offsets.contains(&d) {
+                offsets.push(d);
+            }
+        }
+    }
+    let metres: Vec<f64> = offsets.iter().map(|&d| d as f64 * p.d).collect();
+    let mut ref_err = 0.0f64;
+    let bay: Vec<Vec<Vec<C>>> = freqs
+        .iter()
+        .map(|&f| {
+            let (h, e) = ind::moving_bay_harmonics(p, v, f, &metres, orders);
+            ref_err = ref_err.max(e);
+            h
+        })
+        .collect();
+    let solve = |&(wheels, coupled, contact): &HillCase| -> Vec<Vec<C>> {
+        let wheel_rec: Vec<DMatrix<C>> = freqs.iter().map(|&f| wheels(f)).collect();
+        let mut m = DMatrix::<C>::zeros(nw * nl, nw * nl);
+        let mut rhs = DVector::<C>::zeros(nw * nl);
+        for a in 0..nw {
+            for (row, &l) in ls.iter().enumerate() {
+                for b in 0..nw {
+                    if a != b && !coupled {
+                        continue;
+                    }
+                    let d = bays(at[b]) - bays(at[a]);
+                    let k = offsets.iter().position(|&x| x == d).unwrap();
+                    for (col, &n) in ls.iter().enumerate() {
+                        let j = l - n;
+                        m[(a * nl + row, b * nl + col)] += bay[col][k][(j + orders) as usize]
+                            * C::from_polar(1.0, 2.0 * PI * j as f64 * (x0 - at[a]) / p.d);
+                    }
+                    m[(a * nl + row, b * nl + row)] += wheel_rec[row][(a, b)];
+                }
+                for (col, &n) in ls.iter().enumerate() {
+                    m[(a * nl + row, a * nl + col)] += contact[a][(l - n + orders) as usize];
+                }
+                if l == 0 {
+                    rhs[a * nl + row] =
+                        C::from_polar(amp, 2.0 * PI * (x0 - at[a]) / lambda + phase);
+                }
+            }
+        }
+        let sol = m.lu().solve(&rhs).unwrap();
+        (0..nw)
+            .map(|a| (0..nl).map(|c| sol[a * nl + c]).collect())
+            .collect()
+    };
+    (cases.iter().map(solve).collect(), ref_err)
+}
+
+/// The bay harmonics c_m, |m| ≤ `orders`, of the linearised contact compliance 1/k_H(F(t)) =
+/// 1/(1.5 C_H^{2/3} F^{1/3}) along the smooth run's force `force` (periodic over a bay: `per_bay`
+/// steps), averaged over the whole bays from step `from`: the sleeper passing modulates k_H
+/// (±1 % of P moves it by ±0.3 %), which a constant k_H leaves out.
+fn contact_compliance(
+    force: &[f64],
+    per_bay: usize,
+    from: usize,
+    orders: i64,
+    c_h: f64,
+) -> Vec<num_complex::Complex64> {
+    let bays = (force.len() - from) / per_bay;
+    let n = bays * per_bay;
+    (-orders..=orders)
+        .map(|m| {
+            (from..from + n)
+                .map(|k| {
+                    let comp = 1.0 / (1.5 * c_h.powf(2.0 / 3.0) * force[k].powf(1.0 / 3.0));
+                    num_complex::Complex64::from_polar(
+                        comp,
+                        -2.0 * PI * m as f64 * k as f64 / per_bay as f64,
+                    )
+                })
+                .sum::<num_complex::Complex64>()
+                / n as f64
+        })
+        .collect()
+}
+
+/// Least-squares components of `x` at the lines `freqs` (negative ones fitted at |f|, their
+/// amplitude conjugated: Re F e^{iωt} with ω < 0) over the samples t ≥ `from`.
+fn fit_lines(t: &[f64], x: &[f64], freqs: &[f64], from: f64) -> Vec<num_complex::Complex64> {
+    use nalgebra::{DMatrix, DVector};
+    let rows: Vec<usize> = (0..t.len()).filter(|&n| t[n] >= from).collect();
+    let mut basis = DMatrix::<f64>::zeros(rows.len(), 2 * freqs.len());
+    for (r, &n) in rows.iter().enumerate() {
+        for (c, f) in freqs.iter().enumerate() {
+            let w = 2.0 * PI * f.abs() * t[n];
+            basis[(r, 2 * c)] = w.cos();
+            basis[(r, 2 * c + 1)] = -w.sin();
+        }
+    }
+    let b = DVector::from_iterator(rows.len(), rows.iter().map(|&n| x[n]));
+    let sol = basis.svd(true, true).solve(&b, 1e-12).unwrap();
+    freqs
+        .iter()
+        .enumerate()
+        .map(|(c, f)| {
+            let a = num_complex::Complex64::new(sol[2 * c], sol[2 * c + 1]);
+            if *f < 0.0 {
+                a.conj()
+            } else {
+                a
+            }
+        })
+        .collect()
+}
+
+/// Issue 15 (e) with a vehicle: two coaches joined by a vertical coupling (2 MN/m, 20 kN s/m),
+/// eight wheels on the rail, at 40 m/s over a 1 µm roughness 8 m long (5 Hz: the bodies and
+/// bogies move, and the coupling between the bodies acts). The linear limit: each wheel's
+/// roughness-driven force against [`hill_wheels`] with the train's receptance matrix at the
+/// wheels, W(f) = Eᵀ(K + iωC − ω²M)⁻¹E, from the independently assembled car matrices
+/// ([`ind::fe_car`]: Hessians of the spring energies) and the coupling's energy written out
+/// here, the rail's cross receptances between all eight wheels, and each wheel's contact
+/// compliance modulated by its smooth-rail force ([`contact_compliance`]). The secondary
+/// dampers are raised to 73 kN s/m (body bounce ζ ≈ 0.5) so that the start from rest has died
+/// out (fit over 1.5–2.5 s; from 1 s the carrier of one wheel was still 3.5e-3 off, from
+/// 1.5 s 3.7e-5). Per wheel, every line within 1e-3 of the wheel's largest (measured
+/// 2026-12-22: 1.5e-4 … 4.5e-4; with a constant k_H 3.6e-3 … 4.6e-3); the coupling and the
+/// rail's cross terms must each move the solution by more (leaving the coupling out of the
+/// reference moves the wheels' forces by 1.4e-2 … 9.8e-2, the rail's cross terms 0.14 … 1.7).
+#[test]
+fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
+    use nalgebra::DMatrix;
+    use num_complex::Complex64 as C;
+    let p = Params::default();
+    let (v, x0, lambda, amp, phase) = (40.0, 0.1, 8.0, 1e-6, 0.3);
+    let (dur, fit_from) = (2.5, 1.5);
+    let car = trackvib::vehicle::Vehicle {
+        bogie_half: 8.7,
+        axle_half: 1.2,
+        c2: 7.3e4,
+        cars: 2,
+        car_length: Some(25.2),
+        coupler_k: 2e6,
+        coupler_c: 2e4,
+        ..trackvib::vehicle::Vehicle::coach()
+    };
+    let s = Setup {
+        speed: v,
+        x0,
+        duration: dur,
+        band: 2000.0,
+        memory: DEFAULT_MEMORY,
+        settle: Some(fit_from),
+        wheel: Wheel::default(),
+        roughness: Roughness::Harmonic {
+            wavelength: lambda,
+            amplitude: amp,
+            phase,
+        },
+        defects: vec![],
+        axles: vec![],
+        impacts: vec![],
+        vehicle: Some(car.clone()),
+    };
+    let started = std::time::Instant::now();
+    let rough = interaction(&p, &s).unwrap();
+    let smooth = interaction(
+        &p,
+        &Setup {
+            roughness: Roughness::Smooth,
+            ..s.clone()
+        },
+    )
+    .unwrap();
+    println!("two GF runs: {:.1} s", started.elapsed().as_secs_f64());
+    let at: Vec<f64> = std::iter::once(0.0)
+        .chain(rough.axles.iter().map(|a| a.behind))
+        .collect();
+    for (x, want) in at
+        .iter()
+        .zip([0.0, 2.4, 17.4, 19.8, 25.2, 27.6, 42.6, 45.0])
+    {
+        assert!((x - want).abs() < 1e-9, "{x} vs {want}");
+    }
+    // The train's matrices, independently: two cars of ind::fe_car and the coupling's energy
+    // ½ (k_c/2) e², e = (z₁ + (L/2) β₁) − (z₂ − (L/2) β₂) (body pitch about its centre).
+    let one = ind::fe_car(
+        (car.body_mass, car.body_pitch),
+        (car.bogie_mass, car.bogie_pitch),
+        car.wheelset_mass,
+        (car.k1, car.c1),
+        (car.k2, car.c2),
+        car.bogie_half,
+        car.axle_half,
+    );
+    let train = |with_coupler: bool| {
+        let (mut m, mut c, mut k) = (
+            DMatrix::<f64>::zeros(20, 20),
+            DMatrix::<f64>::zeros(20, 20),
+            DMatrix::<f64>::zeros(20, 20),
+        );
+        for o in [0, 10] {
+            for i in 0..10 {
+                m[(o + i, o + i)] = one.m[i];
+                for j in 0..10 {
+                    c[(o + i, o + j)] = one.c[i][j];
+                    k[(o + i, o + j)] = one.k[i][j];
+                }
+            }
+        }
+        if with_coupler {
+            let half_l = 0.5 * 25.2;
+            let mut e = [0.0; 20];
+            (e[0], e[1], e[10], e[11]) = (1.0, half_l, -1.0, half_l);
+            for i in 0..20 {
+                for j in 0..20 {
+                    k[(i, j)] += 0.5 * car.coupler_k * e[i] * e[j];
+                    c[(i, j)] += 0.5 * car.coupler_c * e[i] * e[j];
+                }
+            }
+        }
+        (m, c, k)
+    };
+    let wheel_dofs = [6, 7, 8, 9, 16, 17, 18, 19];
+    let receptance = |with_coupler: bool| {
+        let (m, c, k) = train(with_coupler);
+        move |f: f64| -> DMatrix<C> {
+            let om = 2.0 * PI * f;
+            let d = DMatrix::from_fn(20, 20, |i, j| {
+                C::new(k[(i, j)] - om * om * m[(i, j)], om * c[(i, j)])
+            });
+            let inv = d.try_inverse().unwrap();
+            DMatrix::from_fn(8, 8, |a, b| inv[(wheel_dofs[a], wheel_dofs[b])])
+        }
+    };
+    let load = rough.force[0];
+    assert!((load - car.wheel_load()).abs() < 1e-6 * load);
+    let ls: Vec<i64> = (-4..=4).collect();
+    let orders = 8;
+    // The contact compliance: constant (1/k_H at P), and modulated by each wheel's force on
+    // the smooth rail (from the smooth run, settled: the parametric excitation's force).
+    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * load.powf(1.0 / 3.0);
+    let constant: Vec<Vec<C>> = (0..8)
+        .map(|_| {
+            (-orders..=orders)
+                .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
+                .collect()
+        })
+        .collect();
+    let per_bay = (p.d / (v * rough.dt)).round() as usize;
+    let from = rough.t.iter().position(|&t| t >= fit_from).unwrap();
+    let smooth_forces: Vec<&Vec<f64>> = std::iter::once(&smooth.force)
+        .chain(smooth.axles.iter().map(|a| &a.force))
+        .collect();
+    let modulated: Vec<Vec<C>> = smooth_forces
+        .iter()
+        .map(|f| contact_compliance(f, per_bay, from, orders, s.wheel.c_h))
+        .collect();
+    println!(
+        "contact compliance modulation, first wheel: |c₁|/c₀ = {:.2e}",
+        modulated[0][orders as usize + 1].norm() / modulated[0][orders as usize].norm()
+    );
+    let started = std::time::Instant::now();
+    let (coupled, uncoupled) = (receptance(true), receptance(false));
+    let (hill, ref_err) = hill_wheels(
+        &p,
+        v,
+        x0,
+        &at,
+        (lambda, amp, phase),
+        &ls,
+        &[
+            (&coupled, true, &modulated),
+            (&coupled, false, &modulated),
+            (&uncoupled, true, &modulated),
+            (&coupled, true, &constant),
+        ],
+    );
+    println!(
+        "Hill, 8 wheels × {} lines: {:.1} s, reference error {ref_err:.1e}",
+        ls.len(),
+        started.elapsed().as_secs_f64()
+    );
+    let freqs: Vec<f64> = ls
+        .iter()
+        .map(|&l| v / lambda + l as f64 * v / p.d)
+        .collect();
+    let forces: Vec<(&Vec<f64>, &Vec<f64>)> = std::iter::once((&rough.force, &smooth.force))
+        .chain(
+            rough
+                .axles
+                .iter()
+                .zip(&smooth.axles)
+                .map(|(r, s)| (&r.force, &s.force)),
+        )
+        .collect();
+    println!(
+        "two coupled coaches at {v} m/s, λ = {lambda:.2} m ({:.0} Hz):",
+        v / lambda
+    );
+    for (a, (fr, fs)) in forces.iter().enumerate() {
+        let x: Vec<f64> = fr.iter().zip(fs.iter()).map(|(r, s)| r - s).collect();
+        let fit = fit_lines(&rough.t, &x, &freqs, fit_from);
+        let hill0 = &hill[0][a];
+        let big = hill0.iter().fold(0.0f64, |m, h| m.max(h.norm()));
+        let gap = |y: &[C]| {
+            y.iter()
+                .zip(hill0)
+                .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
+                / big
+        };
+        let (diff, rail, coupler) = (gap(&fit), gap(&hill[1][a]), gap(&hill[2][a]));
+        let fixed = gap(&hill[3][a]);
+        println!(
+            "    constant k_H: GF − Hill {:.1e}, the modulation {fixed:.1e}",
+            {
+                let h3 = &hill[3][a];
+                fit.iter()
+                    .zip(h3)
+                    .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
+                    / big
+            }
+        );
+        println!(
+            "  wheel {}: carrier {:.3} N (time stepping {:.3} N); GF − Hill {diff:.1e} of the largest line; the rail's cross terms move it by {rail:.1e}, the coupling by {coupler:.1e}",
+            a + 1,
+            hill0[4].norm(),
+            fit[4].norm()
+        );
+        assert!(diff < 1e-3 + ref_err, "wheel {}: {diff}", a + 1);
+        assert!(
+            rail > 1e-2 && coupler > 5e-3,
+            "wheel {}: {rail}, {coupler}",
+            a + 1
         );
     }
 }

@@ -268,6 +268,11 @@ proptest! {
             let key = ["k1", "body_mass", "bogie_half", "c2"][cars];
             v[key] = json!(v[key].as_f64().unwrap() * scale);
             v["cars"] = json!(cars);
+            if cars >= 2 {
+                // Coupled cars (one system), the coupling scaled too.
+                v["coupler_k"] = json!(2e6 * scale);
+                v["coupler_c"] = json!(2e4 * scale);
+            }
             v
         });
         if let Some(v) = vehicle {

@@ -8,6 +8,7 @@ use crate::error::Error;
 use crate::fit::{Free, Quantity};
 use crate::impacts::{FlatShape, Impact};
 use crate::roughness::{parse_columns, Roughness, RoughnessSpectrum};
+use crate::vehicle::Vehicle;
 use crate::wheel::Mode;
 
 /// The CLI's spec: `smooth`, `harmonic:λ:a[:φ]` (m, m, rad), `fra:CLASS[:SEED]`, or with a
@@ -117,6 +118,39 @@ pub fn defects(text: &str) -> Result<Vec<Defect>, Error> {
         .filter(|s| !s.trim().is_empty())
         .map(defect)
         .collect()
+}
+
+/// A vehicle preset with changes `NAME=VALUE,NAME*FACTOR,…` (SI; the names of
+/// [`crate::vehicle::FIELDS`]; the CLI's --vehicle-set, the page's field), checked.
+pub fn vehicle(preset: &str, changes: &str) -> Result<Vehicle, Error> {
+    let mut v = Vehicle::preset(preset)?;
+    let bad = |c: &str| {
+        Error::input(
+            "vehicle-set",
+            format!("'{c}' is not NAME=VALUE or NAME*FACTOR (e.g. coupler_k=2e6, c2*2)"),
+        )
+    };
+    for c in changes.split(',').map(str::trim).filter(|c| !c.is_empty()) {
+        let (name, value) = if let Some((name, x)) = c.split_once('=') {
+            let x: f64 = x.trim().parse().map_err(|_| bad(c))?;
+            (name.trim(), x)
+        } else if let Some((name, f)) = c.split_once('*') {
+            let f: f64 = f.trim().parse().map_err(|_| bad(c))?;
+            let name = name.trim();
+            let now = v.get(name).ok_or_else(|| {
+                Error::input(
+                    "vehicle-set",
+                    format!("'{name}' is not a vehicle parameter"),
+                )
+            })?;
+            (name, now * f)
+        } else {
+            return Err(bad(c));
+        };
+        v.set(name, value)?;
+    }
+    v.validate()?;
+    Ok(v)
 }
 
 /// `F:MASS:ZETA` (Hz, kg, –): one wheel mode (the CLI's --wheel-mode).

@@ -598,20 +598,22 @@ fn run(
                 })
                 .collect(),
             Carriage::Cars(cars) => {
-                // The car's wheels pull on each other within a step through its suspension
-                // (c_ab, tiny but kept): Gauss–Seidel sweeps until no force moves by 1e-12 P.
-                let pred: Vec<(f64, [f64; 4])> = (0..w).map(|a| cars.predict(a)).collect();
+                // A car's wheels (coupled cars: the train's) pull on each other within a step
+                // through the suspension (c_ab, tiny but kept): Gauss–Seidel sweeps until no
+                // force moves by 1e-12 P.
+                let pred: Vec<(f64, Vec<f64>)> = (0..w).map(|a| cars.predict(a)).collect();
+                let group = cars.group_size();
                 let mut f: Vec<f64> = (0..w).map(|a| hist[a][lags + n - 1]).collect();
                 for _ in 0..20 {
                     let mut change = 0.0f64;
                     for a in 0..w {
-                        let (z0, c) = pred[a];
-                        let car = 4 * (a / 4);
-                        let others: f64 = (0..4)
-                            .filter(|b| car + b != a)
-                            .map(|b| c[b] * f[car + b])
+                        let (z0, c) = &pred[a];
+                        let first = group * (a / group);
+                        let others: f64 = (0..group)
+                            .filter(|b| first + b != a)
+                            .map(|b| c[b] * f[first + b])
                             .sum();
-                        let new = contact(a, z0 - others, c[a % 4]) - p;
+                        let new = contact(a, z0 - others, c[a % group]) - p;
                         change = change.max((new - f[a]).abs());
                         f[a] = new;
                     }

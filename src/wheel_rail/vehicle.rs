@@ -1,7 +1,10 @@
 //! The standard vertical model of a railway car above its wheels (one rail: half the car):
 //! car body (bounce, pitch) on two secondary suspensions, two bogie frames (bounce, pitch)
 //! each on two primary suspensions, four wheelsets (bounce) on the rail through the Hertz
-//! contacts — ten degrees of freedom per car; several cars roll one after another, uncoupled.
+//! contacts — ten degrees of freedom per car; several cars roll one after another, uncoupled
+//! or joined by vertical couplings between neighbouring bodies (a spring and a damper at the
+//! midpoint between one car's last wheel and the next car's first, ±car_length/2 from the two
+//! body centres).
 //!
 //! Conventions: displacements down positive from the static equilibrium on a rigid rail,
 //! positions ξ measured backwards from the car's first wheel, a body's point ξ moving by
@@ -9,10 +12,12 @@
 //! the whole car's, halved for one rail; k₁, c₁ per axle box, k₂, c₂ per bogie side (one each
 //! per rail). Static wheel load P = g (m_c/8 + m_b/4 + m_w/2) for this symmetric car.
 //!
-//! Each car is integrated exactly for contact forces linear over a time step (as the lone
-//! wheel, [`crate::wheel`]): x_{n+1} = Φ x_n + Γ₀ f_n + Γ₁ f_{n+1} on the 20 states, Φ and Γ
-//! from RK4 on the linear ODE with 50 substeps per step (the fastest vehicle mode, a
-//! wheelset on its primary springs, has ω dt ≈ 5e-3: far below RK4's error scale).
+//! Each car (coupled cars: the whole train) is integrated exactly for contact forces linear
+//! over a time step (as the lone wheel, [`crate::wheel`]): x_{n+1} = Φ x_n + Γ₀ f_n + Γ₁ f_{n+1}
+//! on its 20 states per car, Φ and Γ from RK4 on the linear ODE with 50 substeps per step (the
+//! fastest vehicle mode, a wheelset on its primary springs, has ω dt ≈ 5e-3: far below RK4's
+//! error scale). RK4 on a linear ODE with forces linear in time is one matrix R per substep on
+//! the states augmented by the force and its slope, so Φ̃ = R⁵⁰ by repeated squaring.
 
 use crate::error::Error;
 use nalgebra::{DMatrix, DVector};
@@ -50,11 +55,132 @@ pub struct Vehicle {
     /// wheel spread plus 5 m).
     #[serde(default)]
     pub car_length: Option<f64>,
+    /// Vertical coupling between neighbouring car bodies (the whole coupling, halved for one
+    /// rail): N/m, N s/m; 0 and 0 leave the cars uncoupled.
+    #[serde(default)]
+    pub coupler_k: f64,
+    #[serde(default)]
+    pub coupler_c: f64,
 }
 
 fn one_car() -> usize {
     1
 }
+
+/// One parameter of [`Vehicle`]: its name (the JSON field), SI unit, range and meaning (the
+/// page's form and the validation come from this table).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Field {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub lo: f64,
+    pub hi: f64,
+    pub description: &'static str,
+}
+
+const fn field(
+    name: &'static str,
+    unit: &'static str,
+    lo: f64,
+    hi: f64,
+    description: &'static str,
+) -> Field {
+    Field {
+        name,
+        unit,
+        lo,
+        hi,
+        description,
+    }
+}
+
+/// The vehicle's parameters (the whole car's masses and inertias; springs per axle box, per
+/// bogie side and per coupling). Ranges: physical at the bottom, generous at the top; two
+/// lower bounds depend on others (bogie_half > axle_half + 0.05 m, car_length > the wheel
+/// spread + 0.5 m).
+pub const FIELDS: [Field; 15] = [
+    field("body_mass", "kg", 1.0, 1e6, "car body mass"),
+    field("body_pitch", "kg m²", 1.0, 1e9, "car body pitch inertia"),
+    field("bogie_mass", "kg", 1.0, 1e5, "one bogie frame's mass"),
+    field(
+        "bogie_pitch",
+        "kg m²",
+        1.0,
+        1e7,
+        "one bogie frame's pitch inertia",
+    ),
+    field(
+        "wheelset_mass",
+        "kg",
+        1.0,
+        1e5,
+        "one wheelset's mass (half of it on each rail)",
+    ),
+    field(
+        "k1",
+        "N/m",
+        1e3,
+        1e10,
+        "primary suspension stiffness per axle box",
+    ),
+    field(
+        "c1",
+        "N s/m",
+        0.0,
+        1e8,
+        "primary suspension damping per axle box",
+    ),
+    field(
+        "k2",
+        "N/m",
+        1e3,
+        1e10,
+        "secondary suspension stiffness per bogie side",
+    ),
+    field(
+        "c2",
+        "N s/m",
+        0.0,
+        1e8,
+        "secondary suspension damping per bogie side",
+    ),
+    field(
+        "bogie_half",
+        "m",
+        0.15,
+        50.0,
+        "half the distance between the bogie centres",
+    ),
+    field("axle_half", "m", 0.1, 10.0, "half the bogie wheelbase"),
+    field(
+        "cars",
+        "–",
+        1.0,
+        8.0,
+        "cars in the train, one after another",
+    ),
+    field(
+        "car_length",
+        "m",
+        1.0,
+        100.0,
+        "first wheel of one car to the next car's (default: the wheel spread + 5 m)",
+    ),
+    field(
+        "coupler_k",
+        "N/m",
+        0.0,
+        1e10,
+        "vertical stiffness of the coupling between neighbouring bodies (0: uncoupled)",
+    ),
+    field(
+        "coupler_c",
+        "N s/m",
+        0.0,
+        1e8,
+        "vertical damping of the coupling between neighbouring bodies",
+    ),
+];
 
 impl Vehicle {
     /// A passenger coach: the parameters of Table 1 of F. Huo and H. Dai, "Formulation of a
@@ -77,6 +203,8 @@ impl Vehicle {
             axle_half: 1.25,
             cars: 1,
             car_length: None,
+            coupler_k: 0.0,
+            coupler_c: 0.0,
         }
     }
 
@@ -91,43 +219,108 @@ impl Vehicle {
         }
     }
 
-    pub fn validate(&self) -> Result<(), Error> {
-        let check = |v: f64, name: &str, lo: f64, hi: f64, unit: &str| -> Result<(), Error> {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(Error::input(
+    /// The field `name`'s value (the numbers of [`FIELDS`]; `car_length` as rolled).
+    pub fn get(&self, name: &str) -> Option<f64> {
+        Some(match name {
+            "body_mass" => self.body_mass,
+            "body_pitch" => self.body_pitch,
+            "bogie_mass" => self.bogie_mass,
+            "bogie_pitch" => self.bogie_pitch,
+            "wheelset_mass" => self.wheelset_mass,
+            "k1" => self.k1,
+            "c1" => self.c1,
+            "k2" => self.k2,
+            "c2" => self.c2,
+            "bogie_half" => self.bogie_half,
+            "axle_half" => self.axle_half,
+            "cars" => self.cars as f64,
+            "car_length" => self.car_length(),
+            "coupler_k" => self.coupler_k,
+            "coupler_c" => self.coupler_c,
+            _ => return None,
+        })
+    }
+
+    /// Sets the field `name` (checked by [`Vehicle::validate`], not here).
+    pub fn set(&mut self, name: &str, v: f64) -> Result<(), Error> {
+        let slot = match name {
+            "body_mass" => &mut self.body_mass,
+            "body_pitch" => &mut self.body_pitch,
+            "bogie_mass" => &mut self.bogie_mass,
+            "bogie_pitch" => &mut self.bogie_pitch,
+            "wheelset_mass" => &mut self.wheelset_mass,
+            "k1" => &mut self.k1,
+            "c1" => &mut self.c1,
+            "k2" => &mut self.k2,
+            "c2" => &mut self.c2,
+            "bogie_half" => &mut self.bogie_half,
+            "axle_half" => &mut self.axle_half,
+            "coupler_k" => &mut self.coupler_k,
+            "coupler_c" => &mut self.coupler_c,
+            "cars" => {
+                if !(v.is_finite() && v.fract() == 0.0 && v >= 0.0) {
+                    return Err(Error::input(
+                        "vehicle",
+                        format!("cars = {v}: a whole number"),
+                    ));
+                }
+                self.cars = v as usize;
+                return Ok(());
+            }
+            "car_length" => {
+                self.car_length = Some(v);
+                return Ok(());
+            }
+            other => {
+                let names: Vec<&str> = FIELDS.iter().map(|f| f.name).collect();
+                return Err(Error::input(
                     "vehicle",
-                    format!("{name} = {v} {unit} must be in [{lo:e}, {hi:e}] {unit}"),
-                ))
+                    format!(
+                        "'{other}' is not a vehicle parameter ({})",
+                        names.join(", ")
+                    ),
+                ));
             }
         };
-        check(self.body_mass, "body_mass", 1.0, 1e6, "kg")?;
-        check(self.body_pitch, "body_pitch", 1.0, 1e9, "kg m²")?;
-        check(self.bogie_mass, "bogie_mass", 1.0, 1e5, "kg")?;
-        check(self.bogie_pitch, "bogie_pitch", 1.0, 1e7, "kg m²")?;
-        check(self.wheelset_mass, "wheelset_mass", 1.0, 1e5, "kg")?;
-        check(self.k1, "k1", 1e3, 1e10, "N/m")?;
-        check(self.c1, "c1", 0.0, 1e8, "N s/m")?;
-        check(self.k2, "k2", 1e3, 1e10, "N/m")?;
-        check(self.c2, "c2", 0.0, 1e8, "N s/m")?;
-        check(self.axle_half, "axle_half", 0.1, 10.0, "m")?;
-        check(
-            self.bogie_half,
-            "bogie_half",
-            self.axle_half + 0.05,
-            50.0,
-            "m",
-        )?;
-        if !(1..=8).contains(&self.cars) {
-            return Err(Error::input(
-                "vehicle",
-                format!("cars = {}: 1 to 8 cars", self.cars),
-            ));
-        }
-        if let Some(l) = self.car_length {
-            let spread = 2.0 * (self.bogie_half + self.axle_half);
-            check(l, "car_length", spread + 0.5, 100.0, "m")?;
+        *slot = v;
+        Ok(())
+    }
+
+    pub fn validate(&self) -> Result<(), Error> {
+        let spread = 2.0 * (self.bogie_half + self.axle_half);
+        for f in FIELDS {
+            let v = self.get(f.name).unwrap_or(f64::NAN);
+            // Two ranges follow from others: the bogies outside the axles, the cars apart.
+            let lo = match f.name {
+                "bogie_half" => self.axle_half + 0.05,
+                "car_length" => spread + 0.5,
+                _ => f.lo,
+            };
+            if !(v.is_finite() && v >= lo && v <= f.hi) {
+                // Plain numbers where short (cars, metres), else exponents.
+                let num = |x: f64| {
+                    if x == x.round() && x.abs() < 1e5 {
+                        format!("{x}")
+                    } else {
+                        format!("{x:e}")
+                    }
+                };
+                let unit = if f.unit == "–" {
+                    String::new()
+                } else {
+                    format!(" {}", f.unit)
+                };
+                return Err(Error::input(
+                    "vehicle",
+                    format!(
+                        "{} = {v}{unit} must be in [{}, {}]{unit} ({})",
+                        f.name,
+                        num(lo),
+                        num(f.hi),
+                        f.description
+                    ),
+                ));
+            }
         }
         Ok(())
     }
@@ -140,6 +333,11 @@ impl Vehicle {
     /// The car's unsprung mass on one rail (half a wheelset), kg.
     pub fn unsprung(&self) -> f64 {
         0.5 * self.wheelset_mass
+    }
+
+    /// Whether the cars are joined (then they move as one system).
+    fn coupled(&self) -> bool {
+        self.cars > 1 && (self.coupler_k > 0.0 || self.coupler_c > 0.0)
     }
 
     fn car_length(&self) -> f64 {
@@ -158,8 +356,40 @@ impl Vehicle {
             .collect()
     }
 
+    /// M, C, K of `cars` cars joined by the couplings (10 dofs per car, car by car).
+    fn train_matrices(&self, cars: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let n1 = 10;
+        let n = n1 * cars;
+        let (mut m, mut c, mut k) = (
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+        );
+        let (m1, c1, k1) = self.car_matrices();
+        for car in 0..cars {
+            let o = n1 * car;
+            m.view_mut((o, o), (n1, n1)).copy_from(&m1);
+            c.view_mut((o, o), (n1, n1)).copy_from(&c1);
+            k.view_mut((o, o), (n1, n1)).copy_from(&k1);
+        }
+        // A coupling: body `car` at +L/2 from its centre (behind) to body `car + 1` at −L/2.
+        let half_l = 0.5 * self.car_length();
+        for car in 1..cars {
+            let (a, b) = (n1 * (car - 1), n1 * car);
+            let mut e = DVector::zeros(n);
+            e[a] = 1.0;
+            e[a + 1] = half_l;
+            e[b] = -1.0;
+            e[b + 1] = half_l;
+            let ee = &e * e.transpose();
+            k += 0.5 * self.coupler_k * &ee;
+            c += 0.5 * self.coupler_c * ee;
+        }
+        (m, c, k)
+    }
+
     /// One car's M, C, K (10 dofs: body z, β; bogie 1 z, β; bogie 2 z, β; wheelsets 1–4).
-    fn matrices(&self) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+    fn car_matrices(&self) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
         let (lb, lt) = (self.bogie_half, self.axle_half);
         let n = 10;
         let mut m = DMatrix::zeros(n, n);
@@ -217,79 +447,78 @@ impl Vehicle {
     }
 }
 
-/// The cars' states and exact steps.
+/// The cars' states and exact steps: one group per car, or one for the whole train when the
+/// cars are coupled (every group has the same matrices).
 pub(crate) struct VehicleState {
     phi: DMatrix<f64>,
     g0: DMatrix<f64>,
     g1: DMatrix<f64>,
-    /// Per car: 20 states (10 displacements, 10 velocities).
+    /// Wheels per group (4 per car).
+    wheels: usize,
+    /// Per group: 20 states per car (10 displacements, 10 velocities).
     x: Vec<DVector<f64>>,
-    /// Per car: its four wheels' force deviations at the last step.
-    f: Vec<[f64; 4]>,
+    /// Per group: its wheels' force deviations at the last step.
+    f: Vec<Vec<f64>>,
 }
 
 impl VehicleState {
     /// At rest in static equilibrium but for the wheelsets moving at `v0[a]` m/s.
     pub(crate) fn new(vehicle: &Vehicle, dt: f64, v0: &[f64]) -> Self {
-        let (m, c, k) = vehicle.matrices();
-        let n = 10;
+        let cars = if vehicle.coupled() { vehicle.cars } else { 1 };
+        let groups = vehicle.cars / cars;
+        let (m, c, k) = vehicle.train_matrices(cars);
+        let (n, nw) = (10 * cars, 4 * cars);
+        let wheelset = |w: usize| 10 * (w / 4) + 6 + w % 4;
         let minv = m
             .clone()
             .try_inverse()
             .unwrap_or_else(|| DMatrix::zeros(n, n));
-        // ẋ = A x + B u(τ), u = the four force deviations (pushing the wheelsets up).
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        // ẋ = A x + B u, u̇ = s, ṡ = 0 (u: the wheels' force deviations pushing the wheelsets
+        // up, linear over the step with slope s): one autonomous linear system.
+        let na = 2 * n + 2 * nw;
+        let mut a = DMatrix::zeros(na, na);
         a.view_mut((0, n), (n, n))
             .copy_from(&DMatrix::identity(n, n));
         a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &k));
         a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &c));
-        let mut b = DMatrix::zeros(2 * n, 4);
-        for w in 0..4 {
+        for w in 0..nw {
             for i in 0..n {
-                b[(n + i, w)] = -minv[(i, 6 + w)];
+                a[(n + i, 2 * n + w)] = -minv[(i, wheelset(w))];
             }
+            a[(2 * n + w, 2 * n + nw + w)] = 1.0;
         }
-        let sub = 50;
-        let h = dt / sub as f64;
-        // Columns of Φ (unit states), Γ₀ (force 1 − τ/dt), Γ₁ (force τ/dt), by RK4.
-        let rk4 = |x0: DVector<f64>, u: &dyn Fn(f64) -> DVector<f64>| -> DVector<f64> {
-            let mut x = x0;
-            for s in 0..sub {
-                let t = s as f64 * h;
-                let f = |x: &DVector<f64>, t: f64| &a * x + &b * u(t);
-                let k1 = f(&x, t);
-                let k2 = f(&(&x + 0.5 * h * &k1), t + 0.5 * h);
-                let k3 = f(&(&x + 0.5 * h * &k2), t + 0.5 * h);
-                let k4 = f(&(&x + h * &k3), t + h);
-                x += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        // One RK4 substep of h on a linear system: R = I + hA + (hA)²/2 + (hA)³/6 + (hA)⁴/24.
+        let sub = 50u32;
+        let ha = a * (dt / sub as f64);
+        let eye = DMatrix::<f64>::identity(na, na);
+        let r = &eye + &ha * (&eye + &ha * (&eye + &ha * (&eye + &ha * 0.25) * (1.0 / 3.0)) * 0.5);
+        // R⁵⁰ by repeated squaring.
+        let (mut full, mut base, mut e) = (eye, r, sub);
+        while e > 0 {
+            if e & 1 == 1 {
+                full = &full * &base;
             }
-            x
-        };
-        let zero = |_: f64| DVector::zeros(4);
-        let mut phi = DMatrix::zeros(2 * n, 2 * n);
-        for j in 0..2 * n {
-            let mut e = DVector::zeros(2 * n);
-            e[j] = 1.0;
-            phi.set_column(j, &rk4(e, &zero));
+            base = &base * &base;
+            e >>= 1;
         }
-        let (mut g0, mut g1) = (DMatrix::zeros(2 * n, 4), DMatrix::zeros(2 * n, 4));
-        for w in 0..4 {
-            let unit = |s: f64| {
-                let mut u = DVector::zeros(4);
-                u[w] = s;
-                u
-            };
-            g0.set_column(w, &rk4(DVector::zeros(2 * n), &|t| unit(1.0 - t / dt)));
-            g1.set_column(w, &rk4(DVector::zeros(2 * n), &|t| unit(t / dt)));
+        let phi = full.view((0, 0), (2 * n, 2 * n)).into_owned();
+        // Γ₀: the force 1 − τ/dt (u = 1, s = −1/dt); Γ₁: τ/dt (u = 0, s = 1/dt).
+        let (mut g0, mut g1) = (DMatrix::zeros(2 * n, nw), DMatrix::zeros(2 * n, nw));
+        for w in 0..nw {
+            let (u, slope) = (full.column(2 * n + w), full.column(2 * n + nw + w));
+            for i in 0..2 * n {
+                g0[(i, w)] = u[i] - slope[i] / dt;
+                g1[(i, w)] = slope[i] / dt;
+            }
         }
         // The suspended bodies at rest: on a periodic track their steady motion is tiny (the
         // suspensions filter the sleeper passing), so a start moving with the wheels would
         // only set them swinging at their own slow modes.
-        let x = (0..vehicle.cars)
-            .map(|car| {
+        let x = (0..groups)
+            .map(|g| {
                 let mut s = DVector::zeros(2 * n);
-                for w in 0..4 {
-                    s[n + 6 + w] = v0.get(4 * car + w).copied().unwrap_or(0.0);
+                for w in 0..nw {
+                    s[n + wheelset(w)] = v0.get(nw * g + w).copied().unwrap_or(0.0);
                 }
                 s
             })
@@ -298,49 +527,62 @@ impl VehicleState {
             phi,
             g0,
             g1,
+            wheels: nw,
             x,
-            f: vec![[0.0; 4]; vehicle.cars],
+            f: vec![vec![0.0; nw]; groups],
         }
     }
 
-    /// Wheel a's displacement at the next step as its known part and the compliances to the
-    /// car's four force deviations: z_a = z*_a − Σ_b c_ab f_b (c_ab = 0 across cars).
-    pub(crate) fn predict(&self, a: usize) -> (f64, [f64; 4]) {
-        let (car, w) = (a / 4, a % 4);
-        let row = 6 + w;
-        let x = &self.x[car];
+    /// Wheels that move together (a car's four, or every wheel of coupled cars).
+    pub(crate) fn group_size(&self) -> usize {
+        self.wheels
+    }
+
+    fn row(&self, a: usize) -> usize {
+        let w = a % self.wheels;
+        10 * (w / 4) + 6 + w % 4
+    }
+
+    /// Wheel a's displacement at the next step as its known part and the compliances to its
+    /// group's force deviations: z_a = z*_a − Σ_b c_ab f_b (c_ab = 0 across groups).
+    pub(crate) fn predict(&self, a: usize) -> (f64, Vec<f64>) {
+        let (g, row) = (a / self.wheels, self.row(a));
+        let x = &self.x[g];
         let mut z = 0.0;
         for j in 0..x.len() {
             z += self.phi[(row, j)] * x[j];
         }
-        for (b, fb) in self.f[car].iter().enumerate() {
+        for (b, fb) in self.f[g].iter().enumerate() {
             z += self.g0[(row, b)] * fb;
         }
-        let c = [0, 1, 2, 3].map(|b| -self.g1[(row, b)]);
+        let c = (0..self.wheels).map(|b| -self.g1[(row, b)]).collect();
         (z, c)
     }
 
-    /// Advances every car with the new force deviations (one per wheel, in order).
+    /// Advances every group with the new force deviations (one per wheel, in order).
     pub(crate) fn advance(&mut self, f: &[f64]) {
-        for (car, x) in self.x.iter_mut().enumerate() {
-            let fc = [0, 1, 2, 3].map(|w| f[4 * car + w]);
+        let nw = self.wheels;
+        for (g, x) in self.x.iter_mut().enumerate() {
+            let fg = &f[nw * g..nw * (g + 1)];
             let mut next = &self.phi * &*x;
-            for (w, (old, new)) in self.f[car].iter().zip(&fc).enumerate() {
+            for (w, (old, new)) in self.f[g].iter().zip(fg).enumerate() {
                 next += self.g0.column(w) * *old + self.g1.column(w) * *new;
             }
             *x = next;
-            self.f[car] = fc;
+            self.f[g].copy_from_slice(fg);
         }
     }
 
     /// Wheel a's displacement, m.
     pub(crate) fn displacement(&self, a: usize) -> f64 {
-        self.x[a / 4][6 + a % 4]
+        self.x[a / self.wheels][self.row(a)]
     }
 
     /// Body bounce and pitch of car `car` (m, rad).
     pub(crate) fn body(&self, car: usize) -> (f64, f64) {
-        (self.x[car][0], self.x[car][1])
+        let per = self.wheels / 4;
+        let o = 10 * (car % per);
+        (self.x[car / per][o], self.x[car / per][o + 1])
     }
 }
 
@@ -355,7 +597,7 @@ mod tests {
     #[test]
     fn stiffness_is_the_springs_in_series() {
         let v = Vehicle::coach();
-        let (_, _, k) = v.matrices();
+        let (_, _, k) = v.car_matrices();
         assert!((&k - k.transpose()).norm() < 1e-9 * k.norm());
         let (lb, lt) = (v.bogie_half, v.axle_half);
         let body_c = lb + lt;

@@ -715,6 +715,25 @@ test('wheel–rail view as a train: further wheels and impacts, every wheel\'s f
   assert.equal(v.bodies, 1);
   assert.ok(worstCar <= 1e-9);
   assert.match(await page.textContent('#cli'), /--vehicle coach/);
+  // Its parameters listed with units and ranges; a coupling typed in joins two cars (the
+  // page's forces are the CLI's with --vehicle-set); a wrong name is refused by name, the
+  // text kept.
+  assert.match(await page.textContent('#wvrows'), /k11\.173e\+6N\/m1000 … 1e\+10primary/);
+  await after_(page, () => page.fill('#wcars', '2'));
+  await after_(page, () => page.fill('#wvset', 'coupler_k=2e6,coupler_c=2e4'));
+  assert.match(await page.textContent('#wvrows'), /coupler_k2e\+6N\/m/);
+  const joined = await page.evaluate(() => Array.from(window.trackvib.last.results[0].axles[4].force));
+  const cj = cli('interaction', '--preset', 'mazilu2010', '--speed', '40', '--duration', '0.2', '--roughness', 'smooth', '--vehicle', 'coach', '--cars', '2', '--vehicle-set', 'coupler_k=2e6,coupler_c=2e4');
+  const col5 = 2 + 4 * 5;
+  const peak5 = Math.max(...cj.rows.map((row) => Math.abs(row[col5])));
+  const worstJoined = Math.max(...cj.rows.map((row, i) => Math.abs(row[col5] - joined[i]) / peak5));
+  console.log(`  coupled cars page vs CLI (wheel 6): worst ${worstJoined.toExponential(1)}`);
+  assert.ok(worstJoined <= 1e-9);
+  assert.match(await page.textContent('#cli'), /--vehicle-set coupler_k=2e6,coupler_c=2e4/);
+  await after_(page, () => page.fill('#wvset', 'wings=2'));
+  assert.match(await page.textContent('#wvset-msg'), /'wings' is not a vehicle parameter/);
+  assert.equal(await page.inputValue('#wvset'), 'wings=2');
+  await after_(page, () => page.fill('#wvset', ''));
   assert.deepEqual(errors, []);
 });
 

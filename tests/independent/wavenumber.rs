@@ -336,8 +336,8 @@ fn gk15_vec(f: &dyn Fn(f64) -> Vec<C>, a: f64, b: f64) -> (Vec<C>, f64) {
     (k.into_iter().map(|x| x * half).collect(), err)
 }
 
-/// ∫ f over [a, b] adaptively (the piece of largest error halved) until the summed error is
-/// below `rtol` of the largest component.
+/// ∫ f over [a, b] adaptively (the pieces of largest error halved) until the summed error is
+/// below `rtol` of the largest component; the totals are kept up to date piece by piece.
 fn integrate_vec(
     f: &dyn Fn(f64) -> Vec<C>,
     a: f64,
@@ -353,35 +353,40 @@ fn integrate_vec(
             (lo, hi, v, e)
         })
         .collect();
-    let total = |parts: &[(f64, f64, Vec<C>, f64)]| -> (Vec<C>, f64) {
-        let mut t = vec![c(0.0); parts[0].2.len()];
-        for q in parts {
-            for (x, y) in t.iter_mut().zip(&q.2) {
-                *x += y;
-            }
+    let mut total = vec![c(0.0); parts[0].2.len()];
+    let mut err = 0.0;
+    for q in &parts {
+        for (x, y) in total.iter_mut().zip(&q.2) {
+            *x += y;
         }
-        (t, parts.iter().map(|q| q.3).sum())
-    };
+        err += q.3;
+    }
     for _ in 0..20000 {
-        let (t, err) = total(&parts);
-        let scale = t.iter().fold(0.0f64, |m, x| m.max(x.norm()));
+        let scale = total.iter().fold(0.0f64, |m, x| m.max(x.norm()));
         if err <= rtol * scale {
-            return (t, err / scale);
+            break;
         }
-        // Halve the 16 worst pieces at once (the totals are summed once per round).
+        // Halve the 16 worst pieces at once.
         parts.sort_by(|x, y| y.3.total_cmp(&x.3));
         let worst: Vec<_> = parts.drain(..16.min(parts.len())).collect();
-        for (lo, hi, _, _) in worst {
+        for (lo, hi, v, e) in worst {
+            for (x, y) in total.iter_mut().zip(&v) {
+                *x -= y;
+            }
+            err -= e;
             let m = 0.5 * (lo + hi);
             for (l, r) in [(lo, m), (m, hi)] {
                 let (v, e) = gk15_vec(f, l, r);
+                for (x, y) in total.iter_mut().zip(&v) {
+                    *x += y;
+                }
+                err += e;
                 parts.push((l, r, v, e));
             }
         }
     }
-    let (t, err) = total(&parts);
-    let scale = t.iter().fold(0.0f64, |m, x| m.max(x.norm()));
-    (t, err / scale)
+    let scale = total.iter().fold(0.0f64, |m, x| m.max(x.norm()));
+    (total, err.max(0.0) / scale)
 }
 
 /// The moving transfer receptances' bay harmonics: for a harmonic load e^{iΩt} moving at V

@@ -18,7 +18,7 @@ let notice = ''; // problems found in the link, shown with the next status
 // Inputs whose text is part of the state (id = URL key), with their defaults.
 const INPUTS = ['fmin', 'fmax', 'df', 'scale', 'method', 'bays', 'at', 'cmp', 'cmpv', 'speeds', 'x', 'hv', 'hf', 'T', 'x0', 'P0', 'src',
   'sv', 'sF', 'sx0', 'sT', 'bmin', 'bmax', 'sparam', 'sfrom', 'sto', 'sn', 'slog', 'sxx', 'mx', 'mq', 'mdb', 'fx', 'free',
-  'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef', 'waxles', 'wimp', 'wR', 'wveh', 'wcars'];
+  'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef', 'waxles', 'wimp', 'wR', 'wveh', 'wcars', 'wvset'];
 const SELECTS = ['scale', 'method', 'cmp', 'sparam', 'slog', 'mq', 'mdb', 'wr', 'wveh'];
 let measured = null; // the measured curve (receptance), from the Measured & fit view
 let fitNow = false;  // the next computation of the fit view runs the fit
@@ -210,6 +210,30 @@ function applyHash(hash) {
 
 // ---- the wheel–rail view's setup (units and the roughness/defect specs, checked by the module)
 
+/// The vehicle's parameters as rolled (the preset with the typed changes), one row each with
+/// its unit, range and meaning from the module's table; hidden without a vehicle.
+let vehicleFields = null;
+function showVehicle(vehicle) {
+  const box = $('wvtable');
+  if (!box) return;
+  box.hidden = !vehicle;
+  if (!vehicle) return;
+  vehicleFields = vehicleFields || tv.vehicleFields();
+  const spread = 2 * (vehicle.bogie_half + vehicle.axle_half);
+  const rows = vehicleFields.map((f) => {
+    const v = f.name === 'car_length' ? (vehicle.car_length ?? spread + 5) : vehicle[f.name];
+    const tr = document.createElement('tr');
+    const fmt = (x) => (x !== 0 && (Math.abs(x) >= 1e5 || Math.abs(x) < 1e-2) ? x.toExponential() : String(Number(x.toPrecision(6))));
+    for (const text of [f.name, fmt(v), f.unit, `${fmt(f.lo)} … ${fmt(f.hi)}`, f.description]) {
+      const td = document.createElement('td');
+      td.textContent = text;
+      tr.append(td);
+    }
+    return tr;
+  });
+  $('wvrows').replaceChildren(...rows);
+}
+
 /// The interaction setup from the form: kN and GN/m^1.5 to SI; the roughness as the object the
 /// request takes (a file's rows and the typed wheel-mode list through the module's own readers,
 /// the CLI's syntax).
@@ -234,7 +258,11 @@ function wheelSetup(ctx) {
   const axles = s.waxles.trim() === '' ? [] : s.waxles.split(',').map(num);
   // A vehicle sets its wheels' positions, unsprung mass and load (the fields above are then
   // not used: the solver says so if further wheels are typed too).
-  const vehicle = s.wveh === 'none' ? null : { ...tv.vehiclePreset(s.wveh), cars: num(s.wcars) };
+  let vehicle = null;
+  if (s.wveh !== 'none') {
+    try { vehicle = { ...tv.vehicleFrom(s.wveh, s.wvset), cars: num(s.wcars) }; } catch (e) { throw fail(String(e.message || e), ['wvset']); }
+  }
+  showVehicle(vehicle);
   return {
     speed: num(s.wv), duration: num(s.wT), x0: num(s.wx0), band: num(s.wband),
     wheel: { mass: num(s.wM), load: toSI(s.wP, 3), c_h: toSI(s.wCH, 9), modes, radius: num(s.wR) },

@@ -91,6 +91,7 @@ export const KEYS = {
   wR: [isNum, 'a radius in m'],
   wveh: [(s) => ['none', 'coach'].includes(s), 'none or coach'],
   wcars: [(s) => /^\d{1,2}$/.test(s), 'a whole number of cars'],
+  wvset: [(s) => /^[A-Za-z0-9_ .,*=eE+-]*$/.test(s) && s.length < 300, 'NAME=VALUE, NAME*FACTOR, …'],
   embed: [(s) => s === '1', '1'],
   theme: [(s) => s === 'light' || s === 'dark', 'light or dark (default: the reader\'s system setting)'],
   plot: [(s) => /^[a-z][a-z-]{0,40}$/.test(s), 'the id of one plot of the view (for example moving-phase)'],

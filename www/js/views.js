@@ -451,7 +451,8 @@ VIEW_DEFS.wheel = {
     const axles = s.waxles.trim() ? ` --axles ${s.waxles.replaceAll(' ', '')}` : '';
     const impacts = s.wimp.split(';').filter((d) => d.trim()).map((d) => ` --impact ${d.trim().replaceAll(' ', '')}`).join('');
     const radius = num(s.wR) !== 0.46 ? ` --wheel-radius ${s.wR}` : '';
-    const vehicle = s.wveh === 'none' ? '' : ` --vehicle ${s.wveh}${num(s.wcars) !== 1 ? ` --cars ${s.wcars}` : ''}`;
+    const vset = s.wvset.replaceAll(' ', '');
+    const vehicle = s.wveh === 'none' ? '' : ` --vehicle ${s.wveh}${num(s.wcars) !== 1 ? ` --cars ${s.wcars}` : ''}${vset ? ` --vehicle-set ${vset}` : ''}`;
     return `trackvib interaction ${cliModel(ctx)} --speed ${s.wv} --duration ${s.wT} --x0 ${s.wx0} --band ${s.wband} --wheel-mass ${s.wM} --load ${ctx.setup.wheel.load} --hertz ${ctx.setup.wheel.c_h}${modes} --roughness ${cliRoughness(s)}${defects}${axles}${impacts}${radius}${vehicle}`;
   },
 };
@@ -496,7 +497,7 @@ export function inputsFor(flag, view) {
       '--speed': ['wv'], '--duration': ['wT'], '--x0': ['wx0'], '--band': ['wband'], '--memory': ['wband'], '--settle': ['wT'],
       '--wheel-mass': ['wM'], '--load': ['wP'], '--hertz': ['wCH'], '--wheel-mode': ['wmodes'], '--roughness': ['wl', 'wa', 'wcls', 'wfile'],
       '--defect': ['wdef'], '--axles': ['waxles'], '--impact': ['wimp'], impact: ['wimp'], '--wheel-radius': ['wR'],
-      '--vehicle': ['wveh', 'wcars'], vehicle: ['wveh', 'wcars'], '--cars': ['wcars'],
+      '--vehicle': ['wveh', 'wcars'], vehicle: ['wveh', 'wcars', 'wvset'], '--cars': ['wcars'], '--vehicle-set': ['wvset'], 'vehicle-set': ['wvset'],
     }[flag] || null;
   }
   return Object.hasOwn(map, flag) ? map[flag] : null;
