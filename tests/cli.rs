@@ -371,11 +371,12 @@ fn hysteretic_loss_factors_run_in_the_time_domain_in_causal_form() {
 }
 
 /// Several wheels (`interaction --axles`): a wheel ahead of the first or at it, a train
-/// longer than the limit, too many wheels, a standing train and a train over track defects
-/// are refused naming --axles; impacts: a flat longer than the wheel radius or on a wheel
-/// that is not there, a malformed spec, a weld half a metre high, a negative wheel radius;
-/// vehicles: an unknown preset, a vehicle with its own axles, cars without a vehicle, too
-/// many cars — each named, quickly and without a panic.
+/// longer than the limit, too many wheels and a standing train are refused naming --axles;
+/// impacts: a flat longer than the wheel radius or on a wheel that is not there, a malformed
+/// spec, a weld half a metre high, a negative wheel radius; vehicles: an unknown preset, a
+/// vehicle with its own axles, cars without a vehicle, too many cars, changes without a
+/// preset, an unknown or malformed change, a negative coupling — each named, quickly and
+/// without a panic. (A train over track defects is no longer refused: it rolls.)
 #[test]
 fn bad_trains_are_refused_by_name() {
     let roll = ["interaction", "--duration", "0.1"];
@@ -391,10 +392,6 @@ fn bad_trains_are_refused_by_name() {
         (
             vec!["--axles", "2.5", "--speed", "0"],
             vec!["--axles", "V > 0"],
-        ),
-        (
-            vec!["--axles", "2.5", "--defect", "5:kb*0.01"],
-            vec!["--axles", "defects"],
         ),
         (
             vec!["--impact", "flat:3"],
