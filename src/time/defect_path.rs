@@ -11,6 +11,18 @@ use crate::params::Params;
 use crate::periodic::Frequency;
 use num_complex::Complex64 as C64;
 
+/// M y for the column-major-by-rows layout of [`bilinear`]: (M y)_r = Σ_c m[r n + c] y_c.
+fn mat_vec(m: &[C64], y: &[C64], out: &mut [C64]) {
+    for (o, row) in out.iter_mut().zip(m.chunks_exact(y.len())) {
+        *o = row.iter().zip(y).map(|(a, b)| a * b).sum();
+    }
+}
+
+/// Σ x_r y_r (no conjugate).
+fn dot(x: &[C64], y: &[C64]) -> C64 {
+    x.iter().zip(y).map(|(a, b)| a * b).sum()
+}
+
 /// Most stored complex numbers of a moving contact's defect tables (memory bound, 16 B each).
 const MAX_TABLE: usize = 20_000_000;
 
@@ -123,14 +135,17 @@ pub(crate) struct DefectPath {
     moving: bool,
     /// Steps each contact is behind the first (`[0]` for a lone wheel).
     behind: Vec<usize>,
+    /// Φ(x) of every line and contact at the step last predicted (line-major, then contact):
+    /// the same rows enter the sums when that step's forces are pushed.
+    entering: Vec<C64>,
+    entering_step: Option<usize>,
 }
 
 /// What [`DefectPath::predict`] gives at a step: per contact a, the displacement from the
-/// forces already known, and `inst[a][b]`, the displacement under a per unit force of b at
-/// this step (the diagonal: a's instantaneous compliance).
+/// forces already known, and a's instantaneous compliance (to its own force of this step).
 pub(crate) struct Prediction {
     pub known: Vec<f64>,
-    pub inst: Vec<Vec<f64>>,
+    pub inst: Vec<f64>,
 }
 
 impl DefectPath {
@@ -204,6 +219,8 @@ impl DefectPath {
             dt,
             moving,
             behind: behind.to_vec(),
+            entering: Vec::new(),
+            entering_step: None,
         };
         for j in -(lags as i64)..0 {
             for b in 0..behind.len() {
@@ -261,35 +278,62 @@ impl DefectPath {
     }
 
     /// At step n before the forces are known: the defects' displacement under each contact
-    /// from the past forces, and the compliances of this step's forces ([`Prediction`]).
-    pub(crate) fn predict(&self, n: usize) -> Prediction {
+    /// from the past forces, and its instantaneous compliance ([`Prediction`]). The other
+    /// contacts' forces of this step act through the lag-0 terms with their previous ones,
+    /// `prev` (as the pair kernels' lag 0: a wave needs longer than a step between wheels);
+    /// that part is in `known`. Per line, M Φ(x_a) once per contact: sᵀ M Φ_a, Φ_aᵀ M Φ_a and
+    /// (Σ_{b≠a} F_b Φ_b)ᵀ M Φ_a are then dot products, so the work grows with the contacts.
+    pub(crate) fn predict(&mut self, n: usize, prev: &[f64]) -> Prediction {
         let (nd, w) = (2 * self.defect_bays.len(), self.behind.len());
-        let mut ph = vec![vec![C64::new(0.0, 0.0); nd]; w];
         let mut known = vec![0.0; w];
-        let mut inst = vec![vec![0.0; w]; w];
+        let mut inst = vec![0.0; w];
         let at: Vec<(usize, i64)> = self
             .behind
             .iter()
             .map(|&b| self.at(n as i64 - b as i64))
             .collect();
-        for line in &self.lines {
-            for a in 0..w {
-                self.phi(line, at[a], &mut ph[a]);
-                let v = bilinear(&line.m, &line.sum, &ph[a]);
-                known[a] += line.weight * (line.ph_new.conj() * v).re;
+        let mut ph = std::mem::take(&mut self.entering);
+        ph.clear();
+        ph.resize(self.lines.len() * w * nd, C64::new(0.0, 0.0));
+        let (mut mph, mut all) = (vec![C64::new(0.0, 0.0); nd], vec![C64::new(0.0, 0.0); nd]);
+        for (line, block) in self.lines.iter().zip(ph.chunks_exact_mut(w * nd)) {
+            for (a, out) in block.chunks_exact_mut(nd).enumerate() {
+                self.phi(line, at[a], out);
+            }
+            // Σ_b F_b Φ_b: each contact's cross part is this less its own.
+            if w > 1 {
+                all.iter_mut().for_each(|x| *x = C64::new(0.0, 0.0));
+                for (b, row) in block.chunks_exact(nd).enumerate() {
+                    for (s, v) in all.iter_mut().zip(row) {
+                        *s += v * prev[b];
+                    }
+                }
             }
             for a in 0..w {
-                for b in 0..w {
-                    inst[a][b] += (bilinear(&line.m, &ph[b], &ph[a]) * line.inst).re;
+                mat_vec(&line.m, &block[a * nd..(a + 1) * nd], &mut mph);
+                let v = dot(&line.sum, &mph);
+                known[a] += line.weight * (line.ph_new.conj() * v).re;
+                inst[a] += (dot(&block[a * nd..(a + 1) * nd], &mph) * line.inst).re;
+                if w > 1 {
+                    let c = dot(&all, &mph) - dot(&block[a * nd..(a + 1) * nd], &mph) * prev[a];
+                    known[a] += (c * line.inst).re;
                 }
             }
         }
+        self.entering = ph;
+        self.entering_step = Some(n);
+        let mut zero = vec![vec![C64::new(0.0, 0.0); nd]; w];
         for a in 0..w {
-            self.phi(&self.zero, at[a], &mut ph[a]);
+            self.phi(&self.zero, at[a], &mut zero[a]);
         }
         for a in 0..w {
             for b in 0..w {
-                inst[a][b] += bilinear(&self.zero.m, &ph[b], &ph[a]).re;
+                let v = bilinear(&self.zero.m, &zero[b], &zero[a]).re;
+                if a == b {
+                    inst[a] += v;
+                } else {
+                    known[a] += v * prev[b];
+                }
             }
         }
         Prediction { known, inst }
@@ -298,8 +342,23 @@ impl DefectPath {
     /// Records the contacts' forces at step n: they enter the sums, the ones `lags` steps
     /// back (`old`) leave.
     pub(crate) fn push(&mut self, n: usize, force: &[f64], old: &[f64]) {
-        for b in 0..self.behind.len() {
-            self.add(n as i64, b, force[b], 1.0, Some(true));
+        let (nd, w) = (2 * self.defect_bays.len(), self.behind.len());
+        for b in 0..w {
+            if self.entering_step == Some(n) {
+                // The rows of this step, from the prediction.
+                for (line, block) in self
+                    .lines
+                    .iter_mut()
+                    .zip(self.entering.chunks_exact(w * nd))
+                {
+                    let c = line.ph_new * (force[b] * self.dt);
+                    for (s, v) in line.sum.iter_mut().zip(&block[b * nd..(b + 1) * nd]) {
+                        *s += v * c;
+                    }
+                }
+            } else {
+                self.add(n as i64, b, force[b], 1.0, Some(true));
+            }
             self.add(n as i64 - self.lags as i64, b, old[b], -1.0, Some(false));
         }
         // Advance the phasors to step n + 1 (exact every 256 steps, else by rotation).

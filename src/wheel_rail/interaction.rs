@@ -505,10 +505,8 @@ fn run(
         p * c
     };
     // The defects' part of the steady state at the start under each wheel (F = P so far).
-    let d0: Vec<f64> = match defects.as_ref().map(|d| d.predict(0)) {
-        Some(d) => (0..w)
-            .map(|a| d.known[a] + d.inst[a].iter().sum::<f64>() * p)
-            .collect(),
+    let d0: Vec<f64> = match defects.as_mut().map(|d| d.predict(0, &vec![p; w])) {
+        Some(d) => (0..w).map(|a| d.known[a] + d.inst[a] * p).collect(),
         None => vec![0.0; w],
     };
     let mut out = Vec::with_capacity(w);
@@ -564,7 +562,10 @@ fn run(
         let mut w_star = Vec::with_capacity(w);
         // Per wheel: the rail's instantaneous compliance α_i and the defects' part.
         let mut parts = Vec::with_capacity(w);
-        let pred = defects.as_ref().map(|d| d.predict(n));
+        let pred = defects.as_mut().map(|d| {
+            let prev: Vec<f64> = (0..w).map(|b| p + hist[b][lags + n - 1]).collect();
+            d.predict(n, &prev)
+        });
         for a in 0..w {
             let i = at(a, n);
             // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L).
@@ -573,13 +574,9 @@ fn run(
             // the other wheels' forces of this step act through it with their previous ones
             // (as the pair kernels' lag 0; a wave needs longer than a step between wheels, and
             // dropping these terms moved two wheels 2.4 m apart by 1.2e-5 of their force).
-            let (dk, da) = pred.as_ref().map_or((0.0, 0.0), |d| {
-                let others: f64 = (0..w)
-                    .filter(|&b| b != a)
-                    .map(|b| d.inst[a][b] * (p + hist[b][lags + n - 1]))
-                    .sum();
-                (d.known[a] + others, d.inst[a][a])
-            });
+            let (dk, da) = pred
+                .as_ref()
+                .map_or((0.0, 0.0), |d| (d.known[a], d.inst[a]));
             w_star.push(track_static(a, n) + conv + dk + da * p + cross[a]);
             parts.push((alpha[i], da));
         }
