@@ -105,6 +105,29 @@ fn lattice(s: &Section, d: f64, kappa: f64, om: f64, x: f64, n_cut: i64) -> (M2,
     (sum, at_x)
 }
 
+/// The support reactions K_s u₀ of the unit wave load, u₀ = (I + S K_s)⁻¹ D(κ)⁻¹ e₁ (`load` is
+/// D(κ)⁻¹, `sum` the lattice sum S).
+fn reactions(sum: &M2, ks: &M2, load: &M2) -> [C; 2] {
+    let mut a = [[c(0.0); 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            a[i][j] = if i == j { c(1.0) } else { c(0.0) };
+            for k in 0..2 {
+                a[i][j] += sum[i][k] * ks[k][j];
+            }
+        }
+    }
+    let ai = inv2(&a);
+    let u0 = [
+        ai[0][0] * load[0][0] + ai[0][1] * load[1][0],
+        ai[1][0] * load[0][0] + ai[1][1] * load[1][0],
+    ];
+    [
+        ks[0][0] * u0[0] + ks[0][1] * u0[1],
+        ks[1][0] * u0[0] + ks[1][1] * u0[1],
+    ]
+}
+
 /// p(x; κ, ω) = e^{−iκx} w(x) for the unit wave load e^{iκx} at ω (the formula of the module).
 pub fn wave_response(p: &Params, x: f64, kappa: f64, om: f64) -> C {
     // A real track: the load e^{−iκx}e^{−iωt} gets the conjugate response.
@@ -117,26 +140,7 @@ pub fn wave_response(p: &Params, x: f64, kappa: f64, om: f64) -> C {
     let ks = [[kww, kwt], [kwt, ktt]];
     let (sum, at_x) = lattice(&s, p.d, kappa, om, x, 120);
     let load = inv2(&rail_operator(&s, kappa, om));
-    // u₀ = (I + S K)⁻¹ D⁻¹ e₁
-    let mut a = [[C::new(0.0, 0.0); 2]; 2];
-    for i in 0..2 {
-        for j in 0..2 {
-            a[i][j] = if i == j { c(1.0) } else { c(0.0) };
-            for k in 0..2 {
-                a[i][j] += sum[i][k] * ks[k][j];
-            }
-        }
-    }
-    let ai = inv2(&a);
-    let rhs = [load[0][0], load[1][0]];
-    let u0 = [
-        ai[0][0] * rhs[0] + ai[0][1] * rhs[1],
-        ai[1][0] * rhs[0] + ai[1][1] * rhs[1],
-    ];
-    let r = [
-        ks[0][0] * u0[0] + ks[0][1] * u0[1],
-        ks[1][0] * u0[0] + ks[1][1] * u0[1],
-    ];
+    let r = reactions(&sum, &ks, &load);
     load[0][0] - (at_x[0][0] * r[0] + at_x[0][1] * r[1])
 }
 
@@ -280,24 +284,7 @@ fn wave_harmonics(p: &Params, kappa: f64, om: f64, orders: i64) -> Vec<C> {
     let ks = [[kww, kwt], [kwt, ktt]];
     let (sum, _) = lattice(&s, p.d, kappa, om, 0.0, 120);
     let load = inv2(&rail_operator(&s, kappa, om));
-    let mut a = [[c(0.0); 2]; 2];
-    for i in 0..2 {
-        for j in 0..2 {
-            a[i][j] = if i == j { c(1.0) } else { c(0.0) };
-            for k in 0..2 {
-                a[i][j] += sum[i][k] * ks[k][j];
-            }
-        }
-    }
-    let ai = inv2(&a);
-    let u0 = [
-        ai[0][0] * load[0][0] + ai[0][1] * load[1][0],
-        ai[1][0] * load[0][0] + ai[1][1] * load[1][0],
-    ];
-    let r = [
-        ks[0][0] * u0[0] + ks[0][1] * u0[1],
-        ks[1][0] * u0[0] + ks[1][1] * u0[1],
-    ];
+    let r = reactions(&sum, &ks, &load);
     let g = 2.0 * PI / p.d;
     (-orders..=orders)
         .map(|j| {
