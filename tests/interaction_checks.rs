@@ -226,28 +226,27 @@ fn static_limit_is_hertz_plus_static_deflection() {
 
 /// Linear limit: for a small harmonic roughness (0.05 µm, so the contact is linear to 1e-4),
 /// the roughness-driven contact force (the run minus the same run on a smooth rail) must be
-/// the frequency-domain solution built from the wheel receptance −1/(Mω²), the linearised
-/// contact stiffness 1.5 C_H^{2/3} P^{1/3} and the moving receptance H_V over the bay, with the
-/// sleeper-passing sidebands f ± n·V/d coupled by Hill's method ([`linear_harmonic`]).
-/// Components are fitted by least squares over 0.1–1 s.
+/// the frequency-domain solution of [`hill_wheels`] on one wheel: the sleeper-passing
+/// sidebands f ± n·V/d coupled through the moving receptance's bay harmonics from the
+/// wavenumber integral (no Green's functions), the wheel receptance −1/(Mω²) plus its modes,
+/// and the contact compliance 1/(1.5 C_H^{2/3} F^{1/3}) along the smooth run's force (the
+/// sleeper passing modulates it). Components by least squares over 0.1–1 s.
 ///
-/// At 500 Hz the carrier and the first sidebands must agree within 0.5 % of the carrier for a
-/// rigid wheel. With a wheel mode at 540 Hz the wheel's own receptance dominates, and the time
-/// stepping (the force linear between samples, the wheel's dofs integrated exactly for that)
-/// carries an O((ωΔt)²) error there; at the pinned-pinned frequency (1067 Hz at 80 m/s) the
-/// time stepping converges only algebraically in its band (the sleepers kink the moving
-/// load's influence line, as for H_V itself). Both at 1.5, 2 and 3 kHz: within 2e-3 of the
-/// carrier at every band (measured 1.5e-3, 1.1e-3, 1.6e-3 and 6.1e-4, 5.4e-4, 5.9e-4; with two
-/// steps per sample and the base window, December 2026, they fell with the band from 3.5e-3
-/// and 2.5e-3, which this check would not pass). The first sidebands also carry the
-/// modulation of k_H by the parametric force variation (±2.7 % of P at V/d, ±0.9 % of k_H),
-/// which the linear model with a constant k_H leaves out.
+/// At 500 Hz, rigid wheel: the carrier and the first sidebands within 5e-4 of the carrier
+/// (measured 2026-12-22: 1.3e-4 and 4.7e-5; with a constant k_H, as this check had it before,
+/// 1.8e-4 and 1.7e-3). With a wheel mode at 540 Hz the wheel's own receptance dominates, and
+/// the time stepping (the force linear between samples, the wheel's dofs integrated exactly
+/// for that) carries an O((ωΔt)²) error there; at the pinned-pinned frequency (1067 Hz at
+/// 80 m/s) the time stepping converges only algebraically in its band (the sleepers kink the
+/// moving load's influence line, as for H_V itself). Both at 1.5, 2 and 3 kHz: the carrier
+/// within 2e-3 (measured 1.5e-3, 1.1e-3, 1.3e-3 and 5.9e-4, 5.4e-4, 5.1e-4), the first
+/// sidebands within 3e-3 (at most 2.0e-4 and 1.6e-3).
 #[test]
 fn small_roughness_gives_the_frequency_domain_force() {
-    use nalgebra::{DMatrix, DVector};
-    use trackvib::interaction::linear_harmonic;
+    use nalgebra::DMatrix;
+    use num_complex::Complex64 as C;
     let p = Params::default();
-    let v = 80.0;
+    let (v, x0, amp, phase) = (80.0, 0.1, 5e-8, 0.3);
     let with_mode = Wheel {
         modes: vec![trackvib::wheel::Mode {
             f: 540.0,
@@ -262,11 +261,33 @@ fn small_roughness_gives_the_frequency_domain_force() {
         (0.16, vec![1500.0, 2000.0, 3000.0], with_mode),
         (0.075, vec![1500.0, 2000.0, 3000.0], Wheel::default()),
     ] {
-        let mut carrier_err = Vec::new();
-        for band in bands {
+        let (f0, fp) = (v / wavelength, v / p.d);
+        // Seven sidebands (with four the outermost lines were 2e-3 … 9e-3 off: a truncation).
+        let ls: Vec<i64> = (-7..=7).filter(|&l| f0 + l as f64 * fp > 0.0).collect();
+        let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
+        let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap();
+        let carrier = ls.iter().position(|&l| l == 0).unwrap();
+        // The wheel's receptance, written out: −1/(Mω²) + Σ 1/(m(ω_k² − ω² + 2iζω_kω)).
+        let w = wheel.clone();
+        let receptance = move |f: f64| {
+            let om = 2.0 * PI * f;
+            let mut h = C::new(-1.0 / (w.mass * om * om), 0.0);
+            for m in &w.modes {
+                let wk = 2.0 * PI * m.f;
+                h += 1.0 / (m.mass * C::new(wk * wk - om * om, 2.0 * m.zeta * wk * om));
+            }
+            DMatrix::from_element(1, 1, h)
+        };
+        let kh = 1.5 * wheel.c_h.powf(2.0 / 3.0) * wheel.load.powf(1.0 / 3.0);
+        let constant: Vec<Vec<C>> = vec![(-orders..=orders)
+            .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
+            .collect()];
+        // Per band: the roughness-driven force and the contact compliance along its smooth run.
+        let mut runs = Vec::new();
+        for &band in &bands {
             let s = Setup {
                 speed: v,
-                x0: 0.1,
+                x0,
                 duration: 1.0,
                 band,
                 memory: 0.15,
@@ -274,8 +295,8 @@ fn small_roughness_gives_the_frequency_domain_force() {
                 wheel: wheel.clone(),
                 roughness: Roughness::Harmonic {
                     wavelength,
-                    amplitude: 5e-8,
-                    phase: 0.3,
+                    amplitude: amp,
+                    phase,
                 },
                 defects: vec![],
                 axles: vec![],
@@ -291,38 +312,59 @@ fn small_roughness_gives_the_frequency_domain_force() {
                 },
             )
             .unwrap();
-            let hill = linear_harmonic(&p, &s, 4, 24).unwrap();
-            let rows: Vec<usize> = (0..rough.t.len()).filter(|&n| rough.t[n] >= 0.1).collect();
-            let mut a = DMatrix::<f64>::zeros(rows.len(), 2 * hill.len());
-            let mut b = DVector::<f64>::zeros(rows.len());
-            for (r, &n) in rows.iter().enumerate() {
-                let t = rough.t[n];
-                for (c, (f, _)) in hill.iter().enumerate() {
-                    a[(r, 2 * c)] = (2.0 * PI * f * t).cos();
-                    a[(r, 2 * c + 1)] = -(2.0 * PI * f * t).sin();
-                }
-                b[r] = rough.force[n] - smooth.force[n];
-            }
-            let sol = a.svd(true, true).solve(&b, 1e-12).unwrap();
-            let carrier = hill.iter().map(|h| h.1.norm()).fold(0.0, f64::max);
-            carriers.push(carrier);
+            let x: Vec<f64> = rough
+                .force
+                .iter()
+                .zip(&smooth.force)
+                .map(|(r, s)| r - s)
+                .collect();
+            let fit = fit_lines(&rough.t, &x, &freqs, 0.1);
+            let per_bay = (p.d / (v * rough.dt)).round() as usize;
+            let from = rough.t.iter().position(|&t| t >= 0.1).unwrap();
+            let modulated = vec![contact_compliance(
+                &smooth.force,
+                per_bay,
+                from,
+                orders,
+                wheel.c_h,
+            )];
+            runs.push((band, fit, modulated));
+        }
+        let mut cases: Vec<HillCase> = runs
+            .iter()
+            .map(|(_, _, m)| {
+                (
+                    &receptance as &dyn Fn(f64) -> DMatrix<C>,
+                    true,
+                    m.as_slice(),
+                )
+            })
+            .collect();
+        cases.push((&receptance, true, &constant));
+        let (hill, ref_err) = hill_wheels(&p, v, x0, &[0.0], (wavelength, amp, phase), &ls, &cases);
+        let fixed = &hill[runs.len()][0];
+        let mut carrier_err = Vec::new();
+        for (r, (band, fit, _)) in runs.iter().enumerate() {
+            let h = &hill[r][0];
+            let big = h[carrier].norm();
+            carriers.push(big);
+            println!("λ = {wavelength} m (f = {f0:.1} Hz), band {band} Hz:");
             let mut worst = [0.0f64; 2];
-            println!(
-                "λ = {wavelength} m (f = {:.1} Hz), band {band} Hz:",
-                v / wavelength
-            );
-            for (c, (f, h)) in hill.iter().enumerate() {
-                let fit = num_complex::Complex64::new(sol[2 * c], sol[2 * c + 1]);
-                let err = (fit - h).norm() / carrier;
-                println!("  {f:8.2} Hz: time stepping {:8.4} N ∠{:+.4}, frequency domain {:8.4} N ∠{:+.4} (diff {err:.1e} of the carrier)", fit.norm(), fit.arg(), h.norm(), h.arg());
-                let sideband = ((f - v / wavelength) / (v / p.d)).round().abs() as usize;
-                if sideband <= 1 {
-                    worst[sideband] = worst[sideband].max(err);
+            for (c, (f, l)) in freqs.iter().zip(&ls).enumerate() {
+                let err = (fit[c] - h[c]).norm() / big;
+                println!("  {f:8.2} Hz: time stepping {:8.4} N ∠{:+.4}, frequency domain {:8.4} N ∠{:+.4} (diff {err:.1e} of the carrier; constant k_H {:.1e})", fit[c].norm(), fit[c].arg(), h[c].norm(), h[c].arg(), (fit[c] - fixed[c]).norm() / big);
+                if l.abs() <= 1 {
+                    worst[l.unsigned_abs() as usize] = worst[l.unsigned_abs() as usize].max(err);
                 }
             }
+            println!(
+                "  carrier {:.1e}, first sidebands {:.1e} (reference error {ref_err:.1e})",
+                worst[0], worst[1]
+            );
             if wavelength > 0.1 && wheel.modes.is_empty() {
-                assert!(worst[0] < 5e-3 && worst[1] < 5e-3, "{worst:?}");
+                assert!(worst[0] < 5e-4 && worst[1] < 5e-4, "{worst:?}");
             }
+            assert!(worst[1] < 3e-3, "first sidebands: {worst:?}");
             carrier_err.push(worst[0]);
         }
         if carrier_err.len() > 1 {
