@@ -1212,6 +1212,15 @@ pub fn linear_harmonic(
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     setup.validate()?;
+    // The harmonics ĥ_m reach |m| = 2·sidebands; fewer than twice that many positions per bay
+    // alias them (24 positions for 7 sidebands: 1e-3 of the carrier against the exact bay
+    // harmonics, 96: 4e-5; tests/interaction_checks.rs).
+    if positions <= 4 * sidebands {
+        return Err(Error::input(
+            "positions",
+            format!("{positions} positions per bay alias the harmonics of {sidebands} sidebands: take more than {}", 4 * sidebands),
+        ));
+    }
     let (lambda, a, phase) = match setup.roughness {
         Roughness::Harmonic {
             wavelength,
