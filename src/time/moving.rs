@@ -1419,16 +1419,20 @@ fn kernel_matrix(
         shift: 0,
     };
     let weights = Weights { wins: *wins, short };
-    let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0);
-    let g = gm[0]
-        .iter()
-        .map(|gw| {
-            (0..n)
-                .map(|i| (0..=lags).map(|j| path_entry(gw, i, j)).collect())
-                .collect()
-        })
-        .collect();
-    (g, hsum)
+    let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0, 1);
+    let rows = |gw: &[nalgebra::DMatrix<f64>]| -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|i| (0..=lags).map(|j| path_entry(gw, i, j)).collect())
+            .collect()
+    };
+    let full = rows(&gm[0][0]);
+    // The narrow window's (the full one's where they are the same window).
+    let narrow = if wins[1] != wins[0] {
+        rows(&gm[0][1])
+    } else {
+        full.clone()
+    };
+    (vec![full, narrow], hsum)
 }
 
 /// The kernel between two contacts on one path, both at V (wheels of a train): the source
@@ -1455,6 +1459,15 @@ pub(crate) struct PairKernel {
     pub(crate) peak: f64,
 }
 
+/// The spacing of the sources a pair kernel is summed for over the lines, at most, m (the
+/// others interpolated along the diagonals, see `Thinned`). At 80 m/s and a 2 kHz band that
+/// is every third step (10 mm): a third of the products. Against the direct sums the entries
+/// move by at most 1e-6 of the contact's own kernel's peak
+/// (`thinned_pair_kernels_at_the_default_band_are_the_direct_sum`), a coach's forces by
+/// 0.26 N (4e-6 of its wheel load; by 1.7 N and 6.3 N every 4th and 6th step, the
+/// interpolation's h⁴).
+pub(crate) const PAIR_NODES: f64 = 0.012;
+
 /// The pair kernels for sources `steps` steps behind the receiving contact (each ahead if
 /// negative), in one pass over the lines (see [`path_sums`]).
 pub(crate) fn pair_kernels(
@@ -1462,6 +1475,19 @@ pub(crate) fn pair_kernels(
     k: &Kernel,
     plan: &Plan,
     steps: &[i64],
+) -> Result<Vec<PairKernel>, Error> {
+    let ds = if k.x.len() > 1 { k.x[1] - k.x[0] } else { p.d };
+    let thin = ((PAIR_NODES / ds) as usize).max(1);
+    pair_kernels_thinned(p, k, plan, steps, thin)
+}
+
+/// [`pair_kernels`] with every `thin`-th source summed (1: all of them).
+fn pair_kernels_thinned(
+    p: &Params,
+    k: &Kernel,
+    plan: &Plan,
+    steps: &[i64],
+    thin: usize,
 ) -> Result<Vec<PairKernel>, Error> {
     let p = &p.for_time_domain();
     let n = k.x.len();
@@ -1497,7 +1523,7 @@ pub(crate) fn pair_kernels(
         }
         let targets: Vec<Target> = parts.iter().map(|(_, t)| *t).collect();
         let weights = Weights { wins, short: None };
-        let (gm, _) = path_sums(spectrum, weights, &k.x, part, &targets, true, sigma);
+        let (gm, _) = path_sums(spectrum, weights, &k.x, part, &targets, true, sigma, thin);
         for ((pair, t), gt) in parts.iter().zip(&gm) {
             let (st, gp) = (steps[*pair], &mut g[*pair]);
             let a = (-st).max(0) as usize;
@@ -1651,7 +1677,7 @@ struct Short {
 /// dt}), so each target costs only its own products. Also Σ_j c_j g_W(l_i, l_i, t_j) dt over
 /// the first target's lags (the stationary driving point, for the lag-0 correction).
 // The window index picks each target's blocks and its weights.
-#[allow(clippy::needless_range_loop)]
+#[allow(clippy::needless_range_loop, clippy::too_many_arguments)]
 fn path_sums(
     spectrum: &Spectrum,
     weights: Weights,
@@ -1660,11 +1686,18 @@ fn path_sums(
     targets: &[Target],
     moving: bool,
     sigma: f64,
+    thin: usize,
 ) -> (Vec<Blocks>, Vec<Vec<f64>>) {
     use nalgebra::DMatrix;
     let Weights { wins, short } = weights;
     const BLOCK: usize = 128;
     let n = locals.len();
+    // The sources summed: all, or every `thin`-th and the last (the rest by interpolation
+    // along the diagonals, see `Thinned`).
+    let thinned = Thinned::new(n, thin);
+    let ns = thinned.rows.len();
+    // A second window that is the first one gets no blocks (its callers read the first's).
+    let narrow_any = wins[1] != wins[0];
     let dt = part.dt;
     let ds = if n > 1 { locals[1] - locals[0] } else { 0.0 };
     // Per target: its first bay cycle with a source J ≥ jlo (far pairs start late) and its
@@ -1676,22 +1709,33 @@ fn path_sums(
     let cycles: Vec<usize> = targets.iter().map(|t| t.range.1.div_ceil(n) + 1).collect();
     let m_first = first.iter().copied().min().unwrap_or(0);
     let m_end = cycles.iter().copied().max().unwrap_or(0);
-    let zeros = || -> (Vec<Blocks>, Vec<Vec<f64>>) {
-        let gm = cycles
-            .iter()
-            .enumerate()
-            .map(|(t, &c)| {
-                (0..2)
-                    .map(|_| {
-                        // None before the target's first cycle (a far pair's would be most).
-                        (0..c)
-                            .map(|m| DMatrix::zeros(if m < first[t] { 0 } else { n }, n))
-                            .collect()
-                    })
-                    .collect()
-            })
-            .collect();
-        (gm, vec![vec![0.0; n]; 2])
+    // Per target, window and cycle: the summed source rows (and, thinned, the first and
+    // last receivers' columns for all sources: the diagonals' ends).
+    let zeros = || -> (Vec<Blocks>, Vec<Blocks>, Vec<Vec<f64>>) {
+        let blocks = |rows: usize, cols: usize| -> Vec<Blocks> {
+            cycles
+                .iter()
+                .enumerate()
+                .map(|(t, &c)| {
+                    (0..2)
+                        .map(|which| {
+                            // None before the target's first cycle (a far pair's would be most),
+                            // and none for a second window that is the first.
+                            let none = |m: usize| m < first[t] || (which == 1 && !narrow_any);
+                            (0..c)
+                                .map(|m| DMatrix::zeros(if none(m) { 0 } else { rows }, cols))
+                                .collect()
+                        })
+                        .collect()
+                })
+                .collect()
+        };
+        let ends = if thin > 1 {
+            blocks(n, thinned.cols.len())
+        } else {
+            Vec::new()
+        };
+        (blocks(ns, n), ends, vec![vec![0.0; n]; 2])
     };
     let hsum_lags = targets.first().map_or(0, |t| t.range.1) as f64;
     let lines: Vec<&Line> = spectrum.lines.iter().collect();
@@ -1710,8 +1754,8 @@ fn path_sums(
         }
     };
     // The sums over the blocks of one group of blocks.
-    let sum_group = |group: &[usize]| -> (Vec<Blocks>, Vec<Vec<f64>>) {
-        let (mut gm, mut hsum) = zeros();
+    let sum_group = |group: &[usize]| -> (Vec<Blocks>, Vec<Blocks>, Vec<Vec<f64>>) {
+        let (mut gm, mut ge, mut hsum) = zeros();
         for block in group.iter().map(|&b| blocks[b]) {
             let nb = block.len();
             let wf: Vec<f64> = block.iter().map(|l| wins[0].w(l.k)).collect();
@@ -1768,7 +1812,7 @@ fn path_sums(
                 steps.push(step);
             }
             // Each target's rows: U with its shift's phase per line (the same U for shift 0).
-            let ut: Vec<DMatrix<f64>> = targets
+            let ut_all: Vec<DMatrix<f64>> = targets
                 .iter()
                 .map(|t| {
                     let mut u = um.clone();
@@ -1788,6 +1832,16 @@ fn path_sums(
                     u
                 })
                 .collect();
+            // The summed sources' rows of each (all of them unthinned).
+            let ut: Vec<DMatrix<f64>> = if thin > 1 {
+                ut_all
+                    .iter()
+                    .map(|u| u.select_rows(&thinned.rows))
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let ut = if thin > 1 { &ut } else { &ut_all };
             // Cycles where no target has a source add nothing (before the first one's, and
             // between far pairs): the amplitudes jump over them.
             let jump = |amp: &mut [[C64; 2]], by: usize| {
@@ -1830,6 +1884,11 @@ fn path_sums(
                             }
                         }
                     }
+                    let ends = if thin > 1 {
+                        bm.select_columns(&thinned.cols)
+                    } else {
+                        DMatrix::zeros(0, 0)
+                    };
                     for (t, target) in targets.iter().enumerate() {
                         if m < first[t] || m >= cycles[t] {
                             continue;
@@ -1846,16 +1905,32 @@ fn path_sums(
                                 continue;
                             }
                             let hi = (i1 - 1 + m * n - jlo).min(n - 1);
-                            if lo > hi {
+                            let rows = thinned.within(lo, hi);
+                            if rows.is_empty() {
                                 continue;
                             }
                             super::matmul::add_product(
                                 &mut gm[t][which][m],
                                 &ut[t],
                                 &bm,
-                                lo..hi + 1,
+                                rows,
                                 i0..i1,
                             );
+                        }
+                        // Thinned: the first and last receivers from all their sources.
+                        // (The sources any of them needs: J = i − s + m·N in [jlo, jhi].)
+                        if thin > 1 && n - 1 + m * n >= jlo {
+                            let lo = (m * n).saturating_sub(jhi);
+                            let hi = (n - 1 + m * n - jlo).min(n - 1);
+                            if lo <= hi {
+                                super::matmul::add_product(
+                                    &mut ge[t][which][m],
+                                    &ut_all[t],
+                                    &ends,
+                                    lo..hi + 1,
+                                    0..thinned.cols.len(),
+                                );
+                            }
                         }
                     }
                 }
@@ -1867,7 +1942,35 @@ fn path_sums(
                 m += 1;
             }
         }
-        (gm, hsum)
+        (gm, ge, hsum)
+    };
+    // The full blocks from the summed rows (thinned: interpolated along the diagonals).
+    let full = |gm: Vec<Blocks>, ge: Vec<Blocks>| -> Vec<Blocks> {
+        if thin <= 1 {
+            return gm;
+        }
+        gm.into_iter()
+            .zip(ge)
+            .zip(targets)
+            .map(|((g, e), target)| {
+                g.into_iter()
+                    .zip(e)
+                    .map(|(gw, ew)| {
+                        gw.into_iter()
+                            .zip(ew)
+                            .enumerate()
+                            .map(|(m, (rows, ends))| {
+                                if rows.nrows() == 0 {
+                                    rows
+                                } else {
+                                    thinned.expand(&rows, &ends, m, target.range)
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect()
     };
     // Natively two fixed groups of blocks of about equal work (lines × cycles; the heaviest
     // first to the lighter group) summed on two threads and added (the error figure's run
@@ -1876,8 +1979,11 @@ fn path_sums(
     // to round-off.
     if cfg!(target_arch = "wasm32") {
         let all: Vec<usize> = (0..blocks.len()).collect();
-        let (mut gm, hsum) = sum_group(&all);
-        narrow_from_full(&mut gm);
+        let (gm, ge, hsum) = sum_group(&all);
+        let mut gm = full(gm, ge);
+        if narrow_any {
+            narrow_from_full(&mut gm);
+        }
         return (gm, hsum);
     }
     let mut order: Vec<usize> = (0..blocks.len()).collect();
@@ -1892,7 +1998,7 @@ fn path_sums(
     for g in groups.iter_mut() {
         g.sort_unstable();
     }
-    let ((mut gm, mut hsum), (gm1, hsum1)) = std::thread::scope(|sc| {
+    let ((mut gm, mut ge, mut hsum), (gm1, ge1, hsum1)) = std::thread::scope(|sc| {
         let other = sc.spawn(|| sum_group(&groups[1]));
         let mine = sum_group(&groups[0]);
         let other = other
@@ -1900,10 +2006,12 @@ fn path_sums(
             .unwrap_or_else(|e| std::panic::resume_unwind(e));
         (mine, other)
     });
-    for (g, g1) in gm.iter_mut().zip(gm1) {
-        for (w, w1) in g.iter_mut().zip(g1) {
-            for (b, b1) in w.iter_mut().zip(w1) {
-                *b += b1;
+    for (gm, gm1) in [(&mut gm, gm1), (&mut ge, ge1)] {
+        for (g, g1) in gm.iter_mut().zip(gm1) {
+            for (w, w1) in g.iter_mut().zip(g1) {
+                for (b, b1) in w.iter_mut().zip(w1) {
+                    *b += b1;
+                }
             }
         }
     }
@@ -1912,8 +2020,153 @@ fn path_sums(
             *x += x1;
         }
     }
-    narrow_from_full(&mut gm);
+    let mut gm = full(gm, ge);
+    if narrow_any {
+        narrow_from_full(&mut gm);
+    }
     (gm, hsum)
+}
+
+/// The sources of [`path_sums`] that are summed over the lines when they are thinned: every
+/// `thin`-th and the last. Within a bay cycle the entry for source s and receiver i is
+/// g(l_i, l_s − m·d, t) at the time t = (i − s + m·N) dt − shift: along a diagonal (i − s
+/// fixed) the time is fixed and both points move together inside their bays, where the rail
+/// carries only its free waves (the sleepers' kinks are at the bays' ends, the blocks'
+/// edges). There it is as smooth as the band's shortest waves (≥ 0.7 m at 4 kHz), so the
+/// other sources follow by cubic interpolation along the diagonal, between the summed rows
+/// and the diagonal's ends (the first and last receivers, summed for all sources).
+struct Thinned {
+    n: usize,
+    /// The summed sources, ascending (0 and n − 1 among them).
+    rows: Vec<usize>,
+    /// Per source, its place in `rows`.
+    at: Vec<Option<usize>>,
+    /// The receivers summed for all sources (the first and last few), ascending.
+    cols: Vec<usize>,
+    /// Per receiver, its place in `cols`.
+    col_at: Vec<Option<usize>>,
+}
+
+impl Thinned {
+    fn new(n: usize, thin: usize) -> Self {
+        let mut rows: Vec<usize> = (0..n).step_by(thin.max(1)).collect();
+        if rows.last() != Some(&(n - 1)) {
+            rows.push(n - 1);
+        }
+        let mut at = vec![None; n];
+        for (k, &s) in rows.iter().enumerate() {
+            at[s] = Some(k);
+        }
+        // The first and last `thin` receivers: every diagonal starts and ends with nodes no
+        // further apart than the summed rows (a corner's short diagonals are all nodes).
+        let h = thin.max(1).min(n);
+        let mut cols: Vec<usize> = (0..h).chain(n - h..n).collect();
+        cols.dedup();
+        let mut col_at = vec![None; n];
+        for (c, &i) in cols.iter().enumerate() {
+            col_at[i] = Some(c);
+        }
+        Thinned {
+            n,
+            rows,
+            at,
+            cols,
+            col_at,
+        }
+    }
+
+    /// The places in `rows` of the summed sources within [lo, hi].
+    fn within(&self, lo: usize, hi: usize) -> std::ops::Range<usize> {
+        let a = self.rows.partition_point(|&s| s < lo);
+        let b = self.rows.partition_point(|&s| s <= hi);
+        a..b.max(a)
+    }
+
+    /// Cycle m's full block (sources × receivers) from its summed rows and end columns, on
+    /// the diagonals with J = i − s + m·N in `range` (zero elsewhere, as unthinned).
+    fn expand(
+        &self,
+        rows: &nalgebra::DMatrix<f64>,
+        ends: &nalgebra::DMatrix<f64>,
+        m: usize,
+        range: (usize, usize),
+    ) -> nalgebra::DMatrix<f64> {
+        let n = self.n;
+        let mut out = nalgebra::DMatrix::zeros(n, n);
+        // Between evenly spaced nodes −h, 0, h, 2h: the weights at r = 1 … h − 1.
+        let h = self.rows.get(1).copied().unwrap_or(1).max(1);
+        let even: Vec<[f64; 4]> = (0..h)
+            .map(|r| {
+                let x = [-(h as f64), 0.0, h as f64, 2.0 * h as f64];
+                std::array::from_fn(|a| {
+                    let mut e = [0.0; 4];
+                    e[a] = 1.0;
+                    lagrange(&x, &e, r as f64)
+                })
+            })
+            .collect();
+        let mut nodes: Vec<(usize, f64)> = Vec::new();
+        for u in -(n as i64 - 1)..n as i64 {
+            let j = u + (m * n) as i64;
+            if j < range.0 as i64 || j > range.1 as i64 {
+                continue;
+            }
+            // The diagonal i = s + u, s ∈ [sa, sb]: its nodes are the summed sources and the
+            // summed first and last receivers.
+            let (sa, sb) = (
+                (-u).max(0) as usize,
+                (n as i64 - 1 - u).min(n as i64 - 1) as usize,
+            );
+            nodes.clear();
+            for s in sa..=sb {
+                let i = (s as i64 + u) as usize;
+                if let Some(c) = self.col_at[i] {
+                    nodes.push((s, ends[(s, c)]));
+                } else if let Some(k) = self.at[s] {
+                    nodes.push((s, rows[(k, i)]));
+                }
+            }
+            for (k, &(s0, y0)) in nodes.iter().enumerate() {
+                out[(s0, (s0 as i64 + u) as usize)] = y0;
+                let Some(&(s1, _)) = nodes.get(k + 1) else {
+                    break;
+                };
+                // The gap (s0, s1): the four nearest nodes, two each side where there are.
+                let lo = k.saturating_sub(1).min(nodes.len().saturating_sub(4));
+                let stencil = &nodes[lo..(lo + 4).min(nodes.len())];
+                let uniform = stencil.len() == 4
+                    && lo + 1 == k
+                    && stencil.windows(2).all(|w| w[1].0 - w[0].0 == h);
+                let (xs, ys): (Vec<f64>, Vec<f64>) =
+                    stencil.iter().map(|&(x, y)| (x as f64, y)).unzip();
+                for s in s0 + 1..s1 {
+                    let i = (s as i64 + u) as usize;
+                    out[(s, i)] = if uniform {
+                        let w = &even[s - s0];
+                        w[0] * ys[0] + w[1] * ys[1] + w[2] * ys[2] + w[3] * ys[3]
+                    } else {
+                        lagrange(&xs, &ys, s as f64)
+                    };
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The polynomial through (xs, ys) at x (Lagrange's form; a few nodes).
+fn lagrange(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let mut sum = 0.0;
+    for (a, (&xa, &ya)) in xs.iter().zip(ys).enumerate() {
+        let mut w = ya;
+        for (b, &xb) in xs.iter().enumerate() {
+            if a != b {
+                w *= (x - xb) / (xa - xb);
+            }
+        }
+        sum += w;
+    }
+    sum
 }
 
 /// The narrow window's blocks of [`path_sums`] are the full one's plus their difference.
@@ -2038,12 +2291,28 @@ mod kernel_tests {
     /// Pair kernels (a second contact behind or ahead on the same path) = the direct sum over
     /// lines of H(x_i, x_i − (j + steps)·V dt) e^{iΩ t_j}, for the source behind, ahead for part
     /// of the memory and ahead for all of it; the static correction makes the steady
-    /// deflection the static transfer receptance's (a constant force, moving slowly).
+    /// deflection the static transfer receptance's (a constant force, moving slowly). With
+    /// every source summed the machinery is exact (1e-10); thinned as the interaction builds
+    /// them, the interpolated sources are within the interpolation's error.
     #[test]
     fn pair_kernel_entries_are_the_direct_sum() {
+        pair_kernel_entries_against_direct_sums(200.0, 0.05, 1, 1e-10);
+        // Every third source summed (27 mm here): measured 5.5e-6 of the own kernel's peak.
+        pair_kernel_entries_against_direct_sums(200.0, 0.05, 3, 2e-5);
+    }
+
+    /// As [`pair_kernel_entries_are_the_direct_sum`] at the interaction's default band and
+    /// memory (2 kHz, 0.12 s; every third source summed, 10 mm apart, where the band's
+    /// shortest waves are 0.7 m): measured 9.7e-7 of the own kernel's peak.
+    #[test]
+    fn thinned_pair_kernels_at_the_default_band_are_the_direct_sum() {
+        pair_kernel_entries_against_direct_sums(2000.0, 0.12, 3, 3e-6);
+    }
+
+    fn pair_kernel_entries_against_direct_sums(band: f64, memory: f64, thin: usize, tol: f64) {
         let p = Params::default();
         let (v, x0) = (80.0, 0.17);
-        let (k, plan) = kernel_and_plan(&p, v, x0, 0.05, 200.0, Some(Steps::default())).unwrap();
+        let (k, plan) = kernel_and_plan(&p, v, x0, memory, band, Some(Steps::default())).unwrap();
         let n = k.x.len();
         let ds = v * k.dt;
         let peak = k.g[0].iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
@@ -2051,11 +2320,21 @@ mod kernel_tests {
         // amplitudes jump over the bay cycles where no pair has a source).
         let lags = k.lags as i64;
         let all = [37i64, -25, -lags - 40, 37 + 3 * lags];
-        let kernels = pair_kernels(&p, &k, &plan, &all).unwrap();
+        let kernels = pair_kernels_thinned(&p, &k, &plan, &all, thin).unwrap();
         for (&steps, pk) in all.iter().zip(&kernels) {
             let mut worst: f64 = 0.0;
-            for i in [0, n / 3, n - 1] {
-                for j in [0, 1, 24, 25, 26, k.lags / 2, k.lags] {
+            for i in [0, 1, n / 3, n / 2 + 1, n - 2, n - 1] {
+                for j in [
+                    0,
+                    1,
+                    24,
+                    25,
+                    26,
+                    k.lags / 2,
+                    k.lags / 2 + 1,
+                    k.lags - 1,
+                    k.lags,
+                ] {
                     let t = j as f64 * k.dt;
                     let src = k.x[i] - (j as f64 + steps as f64) * ds;
                     let g = green_at(&p, k.x[i], src, &[t], k.base).unwrap()[0];
@@ -2078,9 +2357,9 @@ mod kernel_tests {
                 let h0 = q0.driving_point(k.x[i]).unwrap().re;
                 worst_c = worst_c.max((c - pk.c[i]).abs() / h0);
             }
-            println!("steps {steps}: N = {n}, lags = {}, worst {worst:.2e}, static correction {worst_c:.2e}, peak {:.2e}", k.lags, pk.peak);
+            println!("band {band} Hz, every {thin}: steps {steps}: N = {n}, lags = {}, worst {worst:.2e}, static correction {worst_c:.2e}, peak {:.2e}", k.lags, pk.peak);
             assert!(
-                worst < 1e-10 && worst_c < 1e-10,
+                worst < tol && worst_c < 1e-10,
                 "steps {steps}: {worst}, {worst_c}"
             );
         }

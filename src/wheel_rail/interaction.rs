@@ -492,6 +492,10 @@ fn run(
     let w = train.behind.len();
     let rough = |a: usize, n: usize| r[a][n];
     let mut hist = vec![vec![0.0; lags + steps]; w];
+    // The far lags of the convolutions a block of bays ahead (see `Blocks`).
+    let blocks = Blocks::new(lags, n_rec as usize);
+    let split = blocks.split;
+    let mut far = vec![vec![0.0; blocks.len]; w];
     let at = |a: usize, n: usize| {
         (k.first as i64 + n as i64 - train.behind[a] as i64).rem_euclid(n_rec) as usize
     };
@@ -544,6 +548,32 @@ fn run(
         d.push(0, &vec![p; w], &vec![p; w]);
     }
     for n in 1..steps {
+        let t = (n - 1) % blocks.len;
+        if t == 0 && split > 0 {
+            // Each receiver's row once for the block's bays: its own and its pairs' far lags.
+            for (a, far) in far.iter_mut().enumerate() {
+                far.fill(0.0);
+                for r in 0..n_rec as usize {
+                    let i = at(a, n + r);
+                    let starts = blocks.starts(n + r);
+                    let mut add = |row: &[f64], h: &[f64]| {
+                        for (q, x) in blocks
+                            .dots(&row[..split], h, starts)
+                            .into_iter()
+                            .enumerate()
+                        {
+                            far[r + q * n_rec as usize] += x;
+                        }
+                    };
+                    add(&rev[i], &hist[a]);
+                    for (b, kb) in train.pair[a].iter().enumerate() {
+                        if let Some(kb) = kb {
+                            add(&pair_rev[*kb][i], &hist[b]);
+                        }
+                    }
+                }
+            }
+        }
         // The other wheels' part, from their past forces (before any wheel's step n).
         let cross: Vec<f64> = (0..w)
             .map(|a| {
@@ -551,7 +581,7 @@ fn run(
                 let mut sum = 0.0;
                 for (b, kb) in train.pair[a].iter().enumerate() {
                     if let Some(kb) = kb {
-                        sum += dot(&pair_rev[*kb][i], &hist[b][n..n + lags])
+                        sum += dot(&pair_rev[*kb][i][split..], &hist[b][n + split..n + lags])
                             + pair_now[*kb][i] * hist[b][lags + n - 1];
                     }
                 }
@@ -568,8 +598,9 @@ fn run(
         });
         for a in 0..w {
             let i = at(a, n);
-            // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L).
-            let conv = dot(&rev[i], &hist[a][n..n + lags]);
+            // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L); the far lags' part
+            // (own and pairs) from the block's start.
+            let conv = far[a][t] + dot(&rev[i][split..], &hist[a][n + split..n + lags]);
             // Defects: displacement from the past total forces, the instantaneous compliance;
             // the other wheels' forces of this step act through it with their previous ones
             // (as the pair kernels' lag 0; a wave needs longer than a step between wheels, and
@@ -654,6 +685,71 @@ impl Carriage {
             Carriage::Wheels(w) => w[a].displacement(),
             Carriage::Cars(c) => c.displacement(a),
         }
+    }
+}
+
+/// The convolutions' far lags a block of Q bays at a time. Receiver i's row is used once per
+/// bay (every N steps), so the lags from B = Q·N on, whose forces are all known at the
+/// block's start, are summed there for the block's Q bays at once: each row is read once per
+/// block instead of once per bay. The coach's rows (own and pair kernels, 37 MB) no longer
+/// fit in the cache, and per step the dot products were limited by reading them.
+struct Blocks {
+    /// Bays per block Q (0: no blocking, every lag near).
+    q: usize,
+    /// Steps per bay N.
+    n: usize,
+    /// Steps per block Q·N (1 without blocking).
+    len: usize,
+    /// The reversed rows' entries before `split` (lags L … B) are far, the rest near.
+    split: usize,
+}
+
+impl Blocks {
+    /// Q = 4 bays where they leave at least 3/4 of the lags far, else no blocking (slow
+    /// wheels, short memories).
+    fn new(lags: usize, n: usize) -> Self {
+        let q = 4;
+        if n == 0 || 4 * q * n > lags {
+            return Blocks {
+                q: 0,
+                n,
+                len: 1,
+                split: 0,
+            };
+        }
+        Blocks {
+            q,
+            n,
+            len: q * n,
+            split: lags - q * n + 1,
+        }
+    }
+
+    /// The history windows of the steps m, m + N, m + 2N, m + 3N (one receiver).
+    fn starts(&self, m: usize) -> [usize; 4] {
+        std::array::from_fn(|k| m + k * self.n)
+    }
+
+    /// Σ row_j h_{s+j} for the four starts s (one pass over the row).
+    fn dots(&self, row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
+        debug_assert_eq!(self.q, 4);
+        let len = row.len();
+        let hs: [&[f64]; 4] = std::array::from_fn(|k| &h[starts[k]..starts[k] + len]);
+        let mut acc = [[0.0; 4]; 4];
+        let chunks = len / 4;
+        for c in 0..chunks {
+            let x = &row[4 * c..4 * c + 4];
+            for (k, hk) in hs.iter().enumerate() {
+                let y = &hk[4 * c..4 * c + 4];
+                for l in 0..4 {
+                    acc[k][l] += x[l] * y[l];
+                }
+            }
+        }
+        std::array::from_fn(|k| {
+            let tail: f64 = (4 * chunks..len).map(|j| row[j] * hs[k][j]).sum();
+            (acc[k][0] + acc[k][1]) + (acc[k][2] + acc[k][3]) + tail
+        })
     }
 }
 
