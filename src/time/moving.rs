@@ -1074,6 +1074,8 @@ pub(crate) struct Steps {
     /// Stiffness of the contact the kernel carries, N/m (0 if none): the shear step's last
     /// interval ([`STIFF_CONTACT`]).
     pub(crate) contact: f64,
+    /// Spacing of the sources summed over the lines at most, m ([`OWN_NODES`]; 0: all).
+    pub(crate) nodes: f64,
 }
 
 impl Default for Steps {
@@ -1083,9 +1085,19 @@ impl Default for Steps {
             refine: STEP_REFINE,
             widen: 1.0,
             contact: 0.0,
+            nodes: 0.0,
         }
     }
 }
+
+/// The spacing of the sources a contact's own kernel is summed for over the lines, at most,
+/// m: the others are interpolated along the bay cycles' diagonals (see `Thinned`; finer than
+/// the pair kernels' [`PAIR_NODES`], as the own kernel is larger and its early lags carry the
+/// widened band). At 80 m/s and 2 kHz every second step (6.7 mm), at 100 km/h every sixth:
+/// against the direct sums the entries are within 1.6e-6 of the kernel's peak
+/// (`thinned_kernel_entries_are_the_direct_sum`); a wheel's force at 80 m/s moves by 0.11 N,
+/// a 50 mm flat's 266 kN impact at 100 km/h by 0.16 N.
+pub const OWN_NODES: f64 = 0.007;
 
 /// Most receivers × lags × spectral lines of one kernel (about a second of work natively).
 pub const MAX_KERNEL_WORK: f64 = 6e8;
@@ -1167,6 +1179,7 @@ pub(crate) fn kernel_and_plan(
         refine,
         widen,
         contact,
+        nodes,
         ..
     } = alone.unwrap_or_default();
     let alone = alone.map(|s| s.scale);
@@ -1258,7 +1271,12 @@ pub(crate) fn kernel_and_plan(
     let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
     let narrow = if alone.is_some() { window } else { narrow };
     let wins = [window, narrow];
-    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, lags, v > 0.0, short);
+    let thin = if nodes > 0.0 && v > 0.0 {
+        ((nodes / ds) as usize).max(1)
+    } else {
+        1
+    };
+    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, lags, v > 0.0, short, thin);
     // The shear step taken out of the band limit and put back exactly (`shear_step_taps`).
     let decay = SHEAR_STEP_DECAY.max(40.0 / memory);
     let y_inf = crate::rail::shear_step(p);
@@ -1404,6 +1422,7 @@ fn shear_step_taps(
 /// for each m one real matrix product (sources × receivers) over the lines, rows and
 /// amplitudes computed once per line. For a standing load (`moving` false) the source stays
 /// at the receiver: N = 1 and the cycle is one step without a bay step.
+#[allow(clippy::too_many_arguments)]
 fn kernel_matrix(
     spectrum: &Spectrum,
     wins: &[Window; 2],
@@ -1412,6 +1431,7 @@ fn kernel_matrix(
     lags: usize,
     moving: bool,
     short: Option<Short>,
+    thin: usize,
 ) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>) {
     let n = locals.len();
     let own = Target {
@@ -1419,7 +1439,7 @@ fn kernel_matrix(
         shift: 0,
     };
     let weights = Weights { wins: *wins, short };
-    let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0, 1);
+    let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0, thin);
     let rows = |gw: &[nalgebra::DMatrix<f64>]| -> Vec<Vec<f64>> {
         (0..n)
             .map(|i| (0..=lags).map(|j| path_entry(gw, i, j)).collect())
@@ -2137,15 +2157,18 @@ impl Thinned {
                 let uniform = stencil.len() == 4
                     && lo + 1 == k
                     && stencil.windows(2).all(|w| w[1].0 - w[0].0 == h);
-                let (xs, ys): (Vec<f64>, Vec<f64>) =
-                    stencil.iter().map(|&(x, y)| (x as f64, y)).unzip();
+                let (mut xs, mut ys) = ([0.0; 4], [0.0; 4]);
+                for (c, &(x, y)) in stencil.iter().enumerate() {
+                    (xs[c], ys[c]) = (x as f64, y);
+                }
+                let (xs, ys) = (&xs[..stencil.len()], &ys[..stencil.len()]);
                 for s in s0 + 1..s1 {
                     let i = (s as i64 + u) as usize;
                     out[(s, i)] = if uniform {
                         let w = &even[s - s0];
                         w[0] * ys[0] + w[1] * ys[1] + w[2] * ys[2] + w[3] * ys[3]
                     } else {
-                        lagrange(&xs, &ys, s as f64)
+                        lagrange(xs, ys, s as f64)
                     };
                 }
             }
@@ -2285,6 +2308,41 @@ mod kernel_tests {
                 worst[0] < 5e-3 && worst[1] < 2e-2 && worst[2] < 5e-2,
                 "x = {x0}: {worst:?}"
             );
+        }
+    }
+
+    /// The interaction's own kernel, its sources thinned to [`OWN_NODES`] and its early lags
+    /// widened, = the direct sums (at 2 kHz, at 80 m/s and at 100 km/h, where every second
+    /// and every sixth source is summed).
+    #[test]
+    fn thinned_kernel_entries_are_the_direct_sum() {
+        let p = Params::default();
+        for (v, x0, tol) in [(80.0, 0.17, 5e-6), (27.7778, 0.05, 5e-6)] {
+            let steps = Steps {
+                widen: WINDOW_WIDEN,
+                nodes: OWN_NODES,
+                ..Steps::default()
+            };
+            let (k, _) = kernel_and_plan(&p, v, x0, 0.03, 2000.0, Some(steps)).unwrap();
+            let n = k.x.len();
+            let cycles = wide_cycles(n, k.dt);
+            let peak = k.g[0].iter().flatten().fold(0.0f64, |a, b| a.max(b.abs()));
+            let mut worst = 0.0f64;
+            for i in [0, 1, n / 3, n / 2 + 1, n - 2, n - 1] {
+                let last = i + (cycles - 1) * n;
+                for j in [1, 2, 7, 40, last, last + 1, k.lags / 2 + 1, k.lags - 1] {
+                    let j = j.min(k.lags);
+                    let t = j as f64 * k.dt;
+                    let win = if j <= last { k.window } else { k.base };
+                    let g = green_at(&p, k.x[i], k.x[i] - v * t, &[t], win).unwrap()[0];
+                    worst = worst.max((g - k.g[0][i][j]).abs() / peak);
+                }
+            }
+            println!(
+                "V = {v}: N = {n}, every {} sources, worst {worst:.2e}",
+                ((OWN_NODES / (v * k.dt)) as usize).max(1)
+            );
+            assert!(worst < tol, "V = {v}: {worst}");
         }
     }
 

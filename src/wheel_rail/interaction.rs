@@ -733,29 +733,64 @@ impl Blocks {
     /// Σ row_j h_{s+j} for the four starts s (one pass over the row).
     fn dots(&self, row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
         debug_assert_eq!(self.q, 4);
-        let len = row.len();
-        let hs: [&[f64]; 4] = std::array::from_fn(|k| &h[starts[k]..starts[k] + len]);
-        let mut acc = [[0.0; 4]; 4];
-        let chunks = len / 4;
-        for c in 0..chunks {
-            let x = &row[4 * c..4 * c + 4];
-            for (k, hk) in hs.iter().enumerate() {
-                let y = &hk[4 * c..4 * c + 4];
-                for l in 0..4 {
-                    acc[k][l] += x[l] * y[l];
-                }
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2 (checked just above).
+            return unsafe { dots_avx2(row, h, starts) };
+        }
+        dots_body(row, h, starts)
+    }
+}
+
+/// [`Blocks::dots`] compiled for AVX2: the same operations in the same order (no fused
+/// multiply–add), so the same sums, four lanes at once.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn dots_avx2(row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
+    dots_body(row, h, starts)
+}
+
+#[inline(always)]
+fn dots_body(row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
+    let len = row.len();
+    let hs: [&[f64]; 4] = std::array::from_fn(|k| &h[starts[k]..starts[k] + len]);
+    let mut acc = [[0.0; 4]; 4];
+    let chunks = len / 4;
+    for c in 0..chunks {
+        let x = &row[4 * c..4 * c + 4];
+        for (k, hk) in hs.iter().enumerate() {
+            let y = &hk[4 * c..4 * c + 4];
+            for l in 0..4 {
+                acc[k][l] += x[l] * y[l];
             }
         }
-        std::array::from_fn(|k| {
-            let tail: f64 = (4 * chunks..len).map(|j| row[j] * hs[k][j]).sum();
-            (acc[k][0] + acc[k][1]) + (acc[k][2] + acc[k][3]) + tail
-        })
     }
+    std::array::from_fn(|k| {
+        let tail: f64 = (4 * chunks..len).map(|j| row[j] * hs[k][j]).sum();
+        (acc[k][0] + acc[k][1]) + (acc[k][2] + acc[k][3]) + tail
+    })
 }
 
 /// Σ a_i b_i with four running sums (so the loop vectorises; the order is fixed, so native
 /// and wasm agree to round-off).
 fn dot(a: &[f64], b: &[f64]) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor has AVX2 (checked just above).
+        return unsafe { dot_avx2(a, b) };
+    }
+    dot_body(a, b)
+}
+
+/// [`dot`] compiled for AVX2 (the same operations in the same order: the same sum).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
+    dot_body(a, b)
+}
+
+#[inline(always)]
+fn dot_body(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
     let (ra, rb) = (ca.remainder(), cb.remainder());
@@ -827,6 +862,18 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
     let s0 = t.iter().position(|&x| x >= settle).unwrap_or(steps - 1);
     // Per wheel: roughness under it, extremes, contact loss (the compression δ = wheel − rail
     // + roughness, its zero crossings resolved between steps), error figure.
+    let band_errors = match &coarse {
+        Some(coarse) => coarse_errors(
+            &runs.iter().map(|r| &r.force[..]).collect::<Vec<_>>(),
+            dt,
+            &coarse.runs.iter().map(|r| &r.force[..]).collect::<Vec<_>>(),
+            coarse.kernel.dt,
+            settle,
+            band,
+            setup.wheel.load,
+        ),
+        None => vec![f64::INFINITY; runs.len()],
+    };
     let mut axles: Vec<Axle> = runs
         .into_iter()
         .zip(r)
@@ -841,18 +888,7 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
                 .collect();
             let (loss_time, first_loss) = time_below_zero(&delta, dt, 0);
             let (loss_time_window, _) = time_below_zero(&delta, dt, s0);
-            let band_error = match &coarse {
-                Some(coarse) => coarse_error(
-                    &run.force,
-                    dt,
-                    &coarse.runs[a].force,
-                    coarse.kernel.dt,
-                    settle,
-                    band,
-                    setup.wheel.load,
-                ),
-                None => f64::INFINITY,
-            };
+            let band_error = band_errors[a];
             Axle {
                 behind: train.behind[a] as f64 * v * dt,
                 force: run.force,
@@ -962,6 +998,7 @@ fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled
         refine,
         widen,
         contact: setup.wheel.contact_stiffness(),
+        nodes: crate::moving::OWN_NODES,
     };
     let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(steps))?;
     let steps = (setup.duration / k.dt * (1.0 + 1e-12)).floor() as usize + 1;
@@ -1060,34 +1097,48 @@ fn defect_path(
     .map(Some)
 }
 
-/// The band-error rule ([`crate::green::band_error`]) between the run and the coarser one,
-/// both low-passed to the band `f_band` they resolve (as the force is compared with a
-/// reference: near the sleepers' kinks unfiltered samples of two resolutions differ by what
-/// neither resolves), at the coarse samples from `settle` on, relative to the static load.
+/// Per wheel, the band-error rule ([`crate::green::band_error`]) between the run and the
+/// coarser one, both low-passed to the band `f_band` they resolve (as the force is compared
+/// with a reference: near the sleepers' kinks unfiltered samples of two resolutions differ by
+/// what neither resolves), at the coarse samples from `settle` on, relative to the static
+/// load. The filters' taps are the same for every wheel (one time grid), so computed once.
 #[allow(clippy::too_many_arguments)]
-fn coarse_error(
-    fine: &[f64],
+fn coarse_errors(
+    fine: &[&[f64]],
     dt: f64,
-    coarse: &[f64],
+    coarse: &[&[f64]],
     dt_c: f64,
     settle: f64,
     f_band: f64,
     load: f64,
-) -> f64 {
-    if !coarse.iter().all(|x| x.is_finite()) {
-        return f64::INFINITY;
-    }
+) -> Vec<f64> {
+    let (nf, nc) = (fine[0].len(), coarse[0].len());
     let half = LOWPASS_ZEROS as f64 / (2.0 * f_band);
-    let t_end = ((fine.len() - 1) as f64 * dt).min((coarse.len() - 1) as f64 * dt_c);
-    let (mut a, mut b) = (Vec::new(), Vec::new());
-    for n in 0..coarse.len() {
+    let t_end = ((nf - 1) as f64 * dt).min((nc - 1) as f64 * dt_c);
+    let w = fine.len();
+    let (mut a, mut b) = (vec![Vec::new(); w], vec![Vec::new(); w]);
+    for n in 0..nc {
         let t = n as f64 * dt_c;
         if t >= settle.max(half) && t <= t_end - half {
-            a.push(lowpass_at(fine, dt, f_band, t));
-            b.push(lowpass_at(coarse, dt_c, f_band, t));
+            let (tf, tc) = (
+                lowpass_taps(nf, dt, f_band, t),
+                lowpass_taps(nc, dt_c, f_band, t),
+            );
+            for k in 0..w {
+                a[k].push(tf.apply(fine[k]));
+                b[k].push(tc.apply(coarse[k]));
+            }
         }
     }
-    crate::green::band_error(&a, &b, load)
+    (0..w)
+        .map(|k| {
+            if coarse[k].iter().all(|x| x.is_finite()) {
+                crate::green::band_error(&a[k], &b[k], load)
+            } else {
+                f64::INFINITY
+            }
+        })
+        .collect()
 }
 
 /// Zero crossings a side of the windowed-sinc low-pass of [`lowpass_at`].
@@ -1097,10 +1148,31 @@ const LOWPASS_ZEROS: usize = 8;
 /// h(τ) = sinc(2 fc τ) × the Lanczos window over [`LOWPASS_ZEROS`] zero crossings a side
 /// (normalised: a constant passes exactly).
 fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
+    lowpass_taps(x.len(), dt, fc, t).apply(x)
+}
+
+/// The taps h(t − t_k) of [`lowpass_at`] for samples 0 … len − 1 at t.
+struct Taps {
+    k0: usize,
+    h: Vec<f64>,
+}
+
+impl Taps {
+    fn apply(&self, x: &[f64]) -> f64 {
+        let (mut sum, mut norm) = (0.0, 0.0);
+        for (xk, h) in x[self.k0..].iter().zip(&self.h) {
+            sum += xk * h;
+            norm += h;
+        }
+        sum / norm
+    }
+}
+
+fn lowpass_taps(len: usize, dt: f64, fc: f64, t: f64) -> Taps {
     let half = LOWPASS_ZEROS as f64 / (2.0 * fc);
     let k0 = ((t - half) / dt).ceil().max(0.0) as usize;
-    let k1 = (((t + half) / dt).floor() as usize).min(x.len() - 1);
-    let (mut sum, mut norm) = (0.0, 0.0);
+    let k1 = (((t + half) / dt).floor() as usize).min(len - 1);
+    let mut taps = Vec::with_capacity((k1 + 1).saturating_sub(k0));
     // sin(πu) and sin(πu/Z) by rotation from tap to tap (u falls by 2 fc dt per tap): two
     // complex products instead of two sines per tap.
     let z = LOWPASS_ZEROS as f64;
@@ -1114,7 +1186,7 @@ fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
         C64::from_polar(1.0, -PI * du),
         C64::from_polar(1.0, -PI * du / z),
     );
-    for (k, xk) in x.iter().enumerate().take(k1 + 1).skip(k0) {
+    for k in k0..=k1 {
         let u = u0 - (k - k0) as f64 * du;
         let h = if u.abs() < 1e-12 {
             1.0
@@ -1122,12 +1194,11 @@ fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
             let (pu, pw) = (PI * u, PI * u / z);
             (e1.im / pu) * (e2.im / pw)
         };
-        sum += xk * h;
-        norm += h;
+        taps.push(h);
         e1 *= r1;
         e2 *= r2;
     }
-    sum / norm
+    Taps { k0, h: taps }
 }
 
 /// Largest and smallest value of the band-limited signal behind the samples x[from..]: around
