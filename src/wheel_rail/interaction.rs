@@ -771,8 +771,8 @@ fn dots_body(row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
     })
 }
 
-/// Σ a_i b_i with four running sums (so the loop vectorises; the order is fixed, so native
-/// and wasm agree to round-off).
+/// Σ a_i b_i with sixteen running sums (so the loop vectorises; the order is fixed, so
+/// native and wasm agree to round-off).
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
@@ -791,16 +791,21 @@ unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
 
 #[inline(always)]
 fn dot_body(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    // Four independent sums of four lanes: the additions' latency is hidden.
+    let mut acc = [[0.0; 4]; 4];
+    let (ca, cb) = (a.chunks_exact(16), b.chunks_exact(16));
     let (ra, rb) = (ca.remainder(), cb.remainder());
     for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
+        for (c, acc) in acc.iter_mut().enumerate() {
+            for k in 0..4 {
+                acc[k] += x[4 * c + k] * y[4 * c + k];
+            }
         }
     }
     let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+    let lanes: [f64; 4] =
+        std::array::from_fn(|k| (acc[0][k] + acc[1][k]) + (acc[2][k] + acc[3][k]));
+    (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
 }
 
 /// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.
