@@ -49,9 +49,16 @@ fn main() {
             Some("support_history") => {
                 time::<SupportHistoryRequest, _>(req, runs, |r| r.run().map(|_| ()))
             }
-            Some("interaction") => {
+            // A fresh build of the kernels every run, unless the case is a re-run on kept ones
+            // (`"keep": true`: the kernels of its warm-up run are reused).
+            Some("interaction") if c["keep"].as_bool() == Some(true) => {
+                trackvib::interaction::forget_kernels();
                 time::<InteractionRequest, _>(req, runs, |r| r.run().map(|_| ()))
             }
+            Some("interaction") => time::<InteractionRequest, _>(req, runs, |r| {
+                trackvib::interaction::forget_kernels();
+                r.run().map(|_| ())
+            }),
             Some("fit") => time::<FitRequest, _>(req, runs, |r| r.run().map(|_| ())),
             _ => time::<ReceptanceRequest, _>(req, runs, |r| r.run().map(|_| ())),
         };

@@ -343,6 +343,15 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
     Ok(obj.into())
 }
 
+/// `forgetKernels()`: drops the kernels `interaction` keeps from its last runs (they are
+/// reused by a request that changes only the roughness, impacts, defects, vehicle or
+/// duration); the benchmark calls it to time a fresh build.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = forgetKernels)]
+pub fn forget_kernels() {
+    crate::interaction::forget_kernels();
+}
+
 /// `sleeperLoads({model, setup, resolution?})`: the interaction of the request and what the
 /// sleeper nearest its first impact passes on ([`crate::sleeper_loads`]) → `{sleeper, x, t,
 /// wRail, fPad, fSubgrade, bandError}`, or null (no impact, or the run ends too soon).

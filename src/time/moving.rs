@@ -1062,7 +1062,7 @@ pub struct Kernel {
 }
 
 /// How a contact's kernel is discretised ([`kernel_and_plan`]).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Steps {
     /// Band (and with it the time step) scaled by this (≤ 1).
     pub(crate) scale: f64,

@@ -28,6 +28,7 @@ use crate::wheel::{hertz, solve_contact, Wheel, WheelState};
 use num_complex::Complex64 as C64;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
+use std::sync::{Arc, Mutex};
 
 /// What to roll: wheel, speed, path, excitation and resolution.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -347,6 +348,7 @@ struct Run {
 /// The wheels of one run: how many steps of V·dt each one is behind the first, and the pair
 /// kernels between them (`pair[a][b]`: wheel b's force at wheel a; none on the diagonal and
 /// for pairs too far apart to feel each other, see [`Train::new`]).
+#[derive(Clone)]
 struct Train {
     behind: Vec<usize>,
     kernels: Vec<PairKernel>,
@@ -367,14 +369,15 @@ const PAIR_BATCH: usize = 8;
 impl Train {
     fn new(
         p: &Params,
-        setup: &Setup,
+        speed: f64,
+        axles: &[f64],
         k: &Kernel,
         plan: &crate::green::Plan,
     ) -> Result<Self, Error> {
-        let ds = setup.speed * k.dt;
+        let ds = speed * k.dt;
         let mut behind = vec![0usize];
         let mut rounding = 0.0f64;
-        for &a in &setup.axles {
+        for &a in axles {
             let s = (a / ds).round().max(1.0);
             rounding = rounding.max((s * ds - a).abs());
             behind.push(s as usize);
@@ -1005,7 +1008,20 @@ fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled
         contact: setup.wheel.contact_stiffness(),
         nodes: crate::moving::OWN_NODES,
     };
-    let (k, plan) = kernel_and_plan(p, v, setup.x0, setup.memory, setup.band, Some(steps))?;
+    let key = KernelKey {
+        p: p.clone(),
+        x0: setup.x0,
+        memory: setup.memory,
+        band: setup.band,
+        steps,
+        speed: v,
+        axles: setup.axles.clone(),
+    };
+    let Kernels {
+        kernel: k,
+        plan,
+        train,
+    } = kernels(key)?;
     let steps = (setup.duration / k.dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
         return Err(Error::input(
@@ -1013,7 +1029,6 @@ fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled
             format!("{steps} time steps are too many (at most 2e6)"),
         ));
     }
-    let train = Train::new(p, setup, &k, &plan)?;
     let r = wheel_roughness(setup, &train, v * k.dt, steps)?;
     let defects = defect_path(p, setup, &k, &plan, steps, &train.behind)?;
     let (runs, bodies) = run(&k, setup, &train, &r, steps, defects);
@@ -1031,9 +1046,74 @@ struct Rolled {
     runs: Vec<Run>,
     /// Per car (with a vehicle): body bounce and pitch per step.
     bodies: Vec<Vec<[f64; 2]>>,
-    kernel: Kernel,
+    kernel: Arc<Kernel>,
     roughness: Vec<Vec<f64>>,
-    train: Train,
+    train: Arc<Train>,
+}
+
+/// Everything a run's kernels depend on: the track, the start position, memory, band, the
+/// discretisation (with the contact's stiffness), the speed and the wheels' spacing. Not the
+/// roughness, impacts, defects, vehicle, duration: a request that changes only those rolls on
+/// the kernels of the one before.
+#[derive(Clone, Debug, PartialEq)]
+struct KernelKey {
+    p: Params,
+    x0: f64,
+    memory: f64,
+    band: f64,
+    steps: Steps,
+    speed: f64,
+    axles: Vec<f64>,
+}
+
+/// A run's kernels: the contact's own, its plan (the solved lines), the wheels' pair kernels.
+#[derive(Clone)]
+struct Kernels {
+    kernel: Arc<Kernel>,
+    plan: Arc<crate::green::Plan>,
+    train: Arc<Train>,
+}
+
+/// The kernels of the last few runs ([`KERNELS_KEPT`]), newest last: a page that rolls again
+/// after a change of the roughness or the vehicle (a preview, the run and the error figure's
+/// run each have their own) skips building them. Bit-identical to building them again.
+static KERNELS: Mutex<Vec<(KernelKey, Kernels)>> = Mutex::new(Vec::new());
+
+/// Kernel sets kept: a preview's, a run's and its error figure's.
+const KERNELS_KEPT: usize = 3;
+
+/// The kernels for `key`, from [`KERNELS`] or built (and kept).
+fn kernels(key: KernelKey) -> Result<Kernels, Error> {
+    let kept = || KERNELS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((_, k)) = kept().iter().find(|(k, _)| *k == key) {
+        return Ok(k.clone());
+    }
+    let (k, plan) = kernel_and_plan(
+        &key.p,
+        key.speed,
+        key.x0,
+        key.memory,
+        key.band,
+        Some(key.steps),
+    )?;
+    let train = Train::new(&key.p, key.speed, &key.axles, &k, &plan)?;
+    let built = Kernels {
+        kernel: Arc::new(k),
+        plan: Arc::new(plan),
+        train: Arc::new(train),
+    };
+    let mut kept = kept();
+    kept.retain(|(k, _)| *k != key);
+    kept.push((key, built.clone()));
+    if kept.len() > KERNELS_KEPT {
+        kept.remove(0);
+    }
+    Ok(built)
+}
+
+/// Forgets the kept kernels (benchmarks of a fresh build, tests that compare one).
+pub fn forget_kernels() {
+    KERNELS.lock().unwrap_or_else(|e| e.into_inner()).clear();
 }
 
 /// Per wheel, the roughness under it at each step: the rail's (one profile for all wheels,
@@ -1450,6 +1530,53 @@ pub fn linear_harmonic(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Kept kernels are reused only for the same track, start, band, memory, discretisation,
+    /// speed and wheel spacing: a run at 60 m/s after one at 80 m/s (and two wheels after one)
+    /// is bit-identical to the same run with nothing kept, and a second run on a new
+    /// roughness rolls on the kept kernels to the same result as a fresh build.
+    #[test]
+    fn kept_kernels_are_those_a_fresh_build_gives() {
+        let p = Params::default();
+        let setup = |speed: f64, axles: Vec<f64>, amplitude: f64| -> Setup {
+            serde_json::from_value(serde_json::json!({
+                "speed": speed, "duration": 0.03, "axles": axles,
+                "roughness": {"kind": "harmonic", "wavelength": 0.1, "amplitude": amplitude},
+            }))
+            .unwrap()
+        };
+        let force = |s: &Setup| -> Vec<f64> {
+            let r = interaction(&p, s).unwrap();
+            let mut f = r.force.clone();
+            for a in &r.axles {
+                f.extend(&a.force);
+            }
+            f.push(r.band_error);
+            f
+        };
+        let cases = [
+            (setup(80.0, vec![], 5e-6), setup(60.0, vec![], 5e-6)),
+            (setup(80.0, vec![], 5e-6), setup(80.0, vec![2.5], 5e-6)),
+            (setup(80.0, vec![2.5], 5e-6), setup(80.0, vec![2.5], 2e-5)),
+        ];
+        for (first, second) in &cases {
+            forget_kernels();
+            force(first);
+            let after = force(second);
+            forget_kernels();
+            let fresh = force(second);
+            assert!(
+                after.len() == fresh.len()
+                    && after
+                        .iter()
+                        .zip(&fresh)
+                        .all(|(a, b)| a.to_bits() == b.to_bits())
+            );
+        }
+        // And the forces do depend on what changed (the check could fail).
+        let (a, b) = (force(&cases[0].0), force(&cases[0].1));
+        assert!(a.iter().zip(&b).any(|(x, y)| x != y));
+    }
 
     /// The extremes between the samples of a band-limited signal (three tones up to 40 % of
     /// the sampling rate, sampled off their peaks) against the analytic signal evaluated on a
