@@ -1531,6 +1531,35 @@ pub fn linear_harmonic(
 mod tests {
     use super::*;
 
+    /// The blocked convolution's sums (one row against the four windows N steps apart) and the
+    /// sixteen-sum dot product against plain sums written here: equal to round-off, for
+    /// lengths that leave every remainder of the unrolled loops.
+    #[test]
+    fn blocked_and_unrolled_sums_are_the_plain_sums() {
+        let blocks = Blocks::new(16 * 7, 7);
+        assert_eq!(
+            (blocks.q, blocks.len, blocks.split),
+            (4, 28, 16 * 7 - 28 + 1)
+        );
+        let x = |k: usize| ((k as f64) * 0.37).sin() + 0.1;
+        let h: Vec<f64> = (0..400).map(|k| x(k + 1000)).collect();
+        for len in [1, 3, 4, 15, 16, 17, 33, 85] {
+            let row: Vec<f64> = (0..len).map(x).collect();
+            let plain = |s: usize| (0..len).map(|j| row[j] * h[s + j]).sum::<f64>();
+            let scale: f64 = row.iter().map(|r| r.abs()).sum();
+            let starts = blocks.starts(5);
+            for (k, d) in blocks.dots(&row, &h, starts).into_iter().enumerate() {
+                assert!((d - plain(starts[k])).abs() <= 1e-14 * scale, "{len} {k}");
+            }
+            assert!(
+                (dot(&row, &h[9..9 + len]) - plain(9)).abs() <= 1e-14 * scale,
+                "{len}"
+            );
+        }
+        // Too few lags for four bays a quarter of the memory: no blocking.
+        assert_eq!(Blocks::new(16 * 7 - 1, 7).split, 0);
+    }
+
     /// Kept kernels are reused only for the same track, start, band, memory, discretisation,
     /// speed and wheel spacing: a run at 60 m/s after one at 80 m/s (and two wheels after one)
     /// is bit-identical to the same run with nothing kept, and a second run on a new
