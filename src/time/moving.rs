@@ -1093,7 +1093,7 @@ impl Default for Steps {
 /// The spacing of the sources a contact's own kernel is summed for over the lines, at most,
 /// m: the others are interpolated along the bay cycles' diagonals (see `Thinned`; finer than
 /// the pair kernels' [`PAIR_NODES`], as the own kernel is larger and its early lags carry the
-/// widened band). At 80 m/s and 2 kHz every second step (6.7 mm), at 100 km/h every sixth:
+/// widened band). At 80 m/s and 2 kHz every second step (6.7 mm), at 100 km/h every fourth:
 /// against the direct sums the entries are within 1.6e-6 of the kernel's peak
 /// (`thinned_kernel_entries_are_the_direct_sum`); a wheel's force at 80 m/s moves by 0.11 N,
 /// a 50 mm flat's 266 kN impact at 100 km/h by 0.16 N.
@@ -1484,8 +1484,7 @@ pub(crate) struct PairKernel {
 /// is every third step (10 mm): a third of the products. Against the direct sums the entries
 /// move by at most 1e-6 of the contact's own kernel's peak
 /// (`thinned_pair_kernels_at_the_default_band_are_the_direct_sum`), a coach's forces by
-/// 0.26 N (4e-6 of its wheel load; by 1.7 N and 6.3 N every 4th and 6th step, the
-/// interpolation's h⁴).
+/// 0.05 N (1e-6 of its wheel load).
 pub(crate) const PAIR_NODES: f64 = 0.012;
 
 /// The pair kernels for sources `steps` steps behind the receiving contact (each ahead if
@@ -2313,7 +2312,7 @@ mod kernel_tests {
 
     /// The interaction's own kernel, its sources thinned to [`OWN_NODES`] and its early lags
     /// widened, = the direct sums (at 2 kHz, at 80 m/s and at 100 km/h, where every second
-    /// and every sixth source is summed).
+    /// and, with this memory's step, every fifth source is summed).
     #[test]
     fn thinned_kernel_entries_are_the_direct_sum() {
         let p = Params::default();
