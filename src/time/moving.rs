@@ -1271,8 +1271,8 @@ pub(crate) fn kernel_and_plan(
     let locals: Vec<f64> = (0..receivers).map(|s| rstart + s as f64 * ds).collect();
     let narrow = if alone.is_some() { window } else { narrow };
     let wins = [window, narrow];
-    let thin = if nodes > 0.0 && v > 0.0 {
-        ((nodes / ds) as usize).max(1)
+    let thin = if v > 0.0 {
+        Thinned::every(nodes, ds)
     } else {
         1
     };
@@ -1496,8 +1496,7 @@ pub(crate) fn pair_kernels(
     steps: &[i64],
 ) -> Result<Vec<PairKernel>, Error> {
     let ds = if k.x.len() > 1 { k.x[1] - k.x[0] } else { p.d };
-    let thin = ((PAIR_NODES / ds) as usize).max(1);
-    pair_kernels_thinned(p, k, plan, steps, thin)
+    pair_kernels_thinned(p, k, plan, steps, Thinned::every(PAIR_NODES, ds))
 }
 
 /// [`pair_kernels`] with every `thin`-th source summed (1: all of them).
@@ -2053,7 +2052,7 @@ fn path_sums(
 /// carries only its free waves (the sleepers' kinks are at the bays' ends, the blocks'
 /// edges). There it is as smooth as the band's shortest waves (≥ 0.7 m at 4 kHz), so the
 /// other sources follow by cubic interpolation along the diagonal, between the summed rows
-/// and the diagonal's ends (the first and last receivers, summed for all sources).
+/// and the diagonal's ends (the first and last `thin` receivers, summed for all sources).
 struct Thinned {
     n: usize,
     /// The summed sources, ascending (0 and n − 1 among them).
@@ -2067,6 +2066,12 @@ struct Thinned {
 }
 
 impl Thinned {
+    /// Every how many steps ds the sources are summed to be at most `spacing` apart (m; 0:
+    /// every one).
+    fn every(spacing: f64, ds: f64) -> usize {
+        ((spacing / ds) as usize).max(1)
+    }
+
     fn new(n: usize, thin: usize) -> Self {
         let mut rows: Vec<usize> = (0..n).step_by(thin.max(1)).collect();
         if rows.last() != Some(&(n - 1)) {
@@ -2079,8 +2084,7 @@ impl Thinned {
         // The first and last `thin` receivers: every diagonal starts and ends with nodes no
         // further apart than the summed rows (a corner's short diagonals are all nodes).
         let h = thin.max(1).min(n);
-        let mut cols: Vec<usize> = (0..h).chain(n - h..n).collect();
-        cols.dedup();
+        let cols: Vec<usize> = (0..n).filter(|&i| i < h || i >= n - h).collect();
         let mut col_at = vec![None; n];
         for (c, &i) in cols.iter().enumerate() {
             col_at[i] = Some(c);
@@ -2339,7 +2343,7 @@ mod kernel_tests {
             }
             println!(
                 "V = {v}: N = {n}, every {} sources, worst {worst:.2e}",
-                ((OWN_NODES / (v * k.dt)) as usize).max(1)
+                Thinned::every(OWN_NODES, v * k.dt)
             );
             assert!(worst < tol, "V = {v}: {worst}");
         }
