@@ -819,6 +819,7 @@ fn interaction(a: InteractionArgs) -> Result<String, Error> {
             vehicle,
         },
         resolution: Default::default(),
+        error_run: None,
     };
     let r = request.run()?;
     eprintln!("trackvib: {}", api::interaction_summary(&r));

@@ -216,7 +216,8 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
     Ok(obj.into())
 }
 
-/// `interaction({model, setup})` (setup as [`crate::interaction::Setup`]) → `{dt, t, x,
+/// `interaction({model, setup, resolution?, error_run?})` (setup as
+/// [`crate::interaction::Setup`]; `error_run` from `interactionErrorRun`) → `{dt, t, x,
 /// force, wheel, rail, roughness, spectra: {f, force, wheel, rail}, harmonics: [{n, f,
 /// amplitude, phase}], minForce, maxForce, lossTime, firstLoss, staticCompression,
 /// contactStiffness, settle, bandError, tail, axles, bodies, peaks: [{wheel, impact, kind,
@@ -343,6 +344,26 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
     Ok(obj.into())
 }
 
+/// `interactionErrorRun({model, setup})` → `{dt, forces: [[…] per wheel]}`: the error
+/// figure's run of the request's full-resolution run alone; the page rolls it in a second
+/// worker and passes it on as the request's `error_run` (identical to rolling it there).
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = interactionErrorRun)]
+pub fn interaction_error_run(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    to_js(&req.error_run().map_err(js_err)?)
+}
+
+/// `interactionRoll({model, setup})`: rolls the full-resolution run without its error figure's
+/// run and keeps it (what the page's worker does while the other one rolls the error figure's
+/// run); `interaction` with that `error_run` then only adds the error figure.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = interactionRoll)]
+pub fn interaction_roll(request: JsValue) -> Result<(), JsValue> {
+    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    req.prepare().map_err(js_err)
+}
+
 /// `forgetKernels()`: drops the kernels `interaction` keeps from its last runs (they are
 /// reused by a request that changes only the roughness, impacts, defects, vehicle or
 /// duration); the benchmark calls it to time a fresh build.
@@ -352,7 +373,7 @@ pub fn forget_kernels() {
     crate::interaction::forget_kernels();
 }
 
-/// `sleeperLoads({model, setup, resolution?})`: the interaction of the request and what the
+/// `sleeperLoads({model, setup, resolution?, error_run?})`: the interaction of the request and what the
 /// sleeper nearest its first impact passes on ([`crate::sleeper_loads`]) → `{sleeper, x, t,
 /// wRail, fPad, fSubgrade, bandError}`, or null (no impact, or the run ends too soon).
 #[cfg(feature = "full")]

@@ -768,12 +768,33 @@ pub struct InteractionRequest {
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
     pub resolution: crate::green::Resolution,
+    /// The error figure's run, rolled elsewhere (the page's second worker, from
+    /// [`InteractionRequest::error_run`] on the same model and setup); none: rolled here.
+    #[serde(default)]
+    pub error_run: Option<crate::interaction::ErrorRun>,
 }
 
 impl InteractionRequest {
     pub fn run(&self) -> Result<crate::interaction::Interaction, Error> {
         let p = model(self.model.as_ref())?;
-        crate::interaction::interaction_as(&p, &self.setup, self.resolution)
+        crate::interaction::interaction_given(
+            &p,
+            &self.setup,
+            self.resolution,
+            self.error_run.as_ref(),
+        )
+    }
+
+    /// The error figure's run of this request's full-resolution run alone.
+    pub fn error_run(&self) -> Result<crate::interaction::ErrorRun, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::interaction::error_run(&p, &self.setup)
+    }
+
+    /// Rolls this request's full-resolution run without its error figure's run and keeps it.
+    pub fn prepare(&self) -> Result<(), Error> {
+        let p = model(self.model.as_ref())?;
+        crate::interaction::prepare(&p, &self.setup)
     }
 
     /// What the sleeper nearest the first impact passes on, for this request's run `r`.

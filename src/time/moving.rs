@@ -1130,7 +1130,7 @@ pub const WIDE_LAGS: f64 = 0.01;
 /// 1.87e-3 of the dynamic force off with the widened window over all lags, 1.86e-3 over 30 ms
 /// and 1.83e-3 over 10 ms (80 m/s). The pair kernels carry the base band (low-passed at
 /// 1.9 kHz, a coach's four forces moved by 3e-5 … 5e-5 with the widened one).
-fn wide_cycles(receivers: usize, dt: f64) -> usize {
+pub(crate) fn wide_cycles(receivers: usize, dt: f64) -> usize {
     (WIDE_LAGS / (receivers as f64 * dt)).ceil() as usize + 1
 }
 

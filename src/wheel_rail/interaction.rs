@@ -339,6 +339,7 @@ pub struct Axle {
 }
 
 /// The time series of one run with one kernel window.
+#[derive(Clone)]
 struct Run {
     force: Vec<f64>,
     wheel: Vec<f64>,
@@ -444,20 +445,6 @@ impl Train {
     }
 }
 
-/// Rows reversed (lag L first, weights G_ij dt + s_j) for a contiguous dot product with a force
-/// history padded with `lags` zeros in front (f = 0 before t = 0); `shear` is s_j
-/// ([`Kernel::shear`]) for the contact's own kernel, none for a pair of contacts.
-fn reversed(g: &[Vec<f64>], lags: usize, dt: f64, shear: Option<&[f64]>) -> Vec<Vec<f64>> {
-    g.iter()
-        .map(|row| {
-            (1..=lags)
-                .rev()
-                .map(|j| row[j] * dt + shear.map_or(0.0, |s| s[j]))
-                .collect()
-        })
-        .collect()
-}
-
 /// Rolls the wheels of `train` (one for a single wheel) over their roughness `r[a]` (one
 /// sample per step).
 fn run(
@@ -474,11 +461,15 @@ fn run(
     let dt = k.dt;
     let (alpha, comp) = (&k.alpha[0], &k.compliance[0]);
     let lags = k.lags;
-    let rev = reversed(&k.g[0], lags, dt, Some(&k.shear[0]));
-    let pair_rev: Vec<Vec<Vec<f64>>> = train
+    // The far lags a block of bays ahead (see `Blocks`), from `Lags::k1` on every second one
+    // (see `Lags`).
+    let blocks = Blocks::new(lags, n_rec as usize);
+    let plan = Lags::new(k, blocks.q * blocks.n);
+    let rev = plan.rows(&k.g[0], dt, Some(&k.shear[0]));
+    let pair_rev: Vec<Rows> = train
         .kernels
         .iter()
-        .map(|pk| reversed(&pk.g, lags, dt, None))
+        .map(|pk| plan.rows(&pk.g, dt, None))
         .collect();
     // Lag 0 of a pair and its static correction act on the source's previous force: a wave
     // needs longer than a step to cross the distance between two wheels.
@@ -495,9 +486,24 @@ fn run(
     let w = train.behind.len();
     let rough = |a: usize, n: usize| r[a][n];
     let mut hist = vec![vec![0.0; lags + steps]; w];
-    // The far lags of the convolutions a block of bays ahead (see `Blocks`).
-    let blocks = Blocks::new(lags, n_rec as usize);
-    let split = blocks.split;
+    // The filtered history's even and odd entries apart (`phases[a][p][j]`: entry 2j + p of
+    // `hist[a]` filtered, see `Lags`): the coarse lags' windows are contiguous in one of them.
+    let mut phases = vec![
+        [
+            vec![0.0; (lags + steps).div_ceil(2)],
+            vec![0.0; (lags + steps) / 2]
+        ];
+        w
+    ];
+    // The head rows' entries before `split` are far (lags from Q·N on), the rest near.
+    let split = if blocks.q > 0 {
+        plan.head + 1 - blocks.len
+    } else {
+        0
+    };
+    // The head rows start `skip` lags short of the memory.
+    let skip = lags - plan.head;
+    let tail = plan.tail();
     let mut far = vec![vec![0.0; blocks.len]; w];
     let at = |a: usize, n: usize| {
         (k.first as i64 + n as i64 - train.behind[a] as i64).rem_euclid(n_rec) as usize
@@ -552,31 +558,50 @@ fn run(
     }
     for n in 1..steps {
         let t = (n - 1) % blocks.len;
-        if t == 0 && split > 0 {
+        if t == 0 && blocks.q > 0 {
             // Each receiver's row once for the block's bays: its own and its pairs' far lags.
             for (a, far) in far.iter_mut().enumerate() {
                 far.fill(0.0);
                 for r in 0..n_rec as usize {
                     let i = at(a, n + r);
                     let starts = blocks.starts(n + r);
-                    let mut add = |row: &[f64], h: &[f64]| {
-                        for (q, x) in blocks
-                            .dots(&row[..split], h, starts)
-                            .into_iter()
-                            .enumerate()
-                        {
-                            far[r + q * n_rec as usize] += x;
+                    let mut add = |row: &Rows, b: usize| {
+                        let head = blocks
+                            .dots(&row.head[i][..split], starts.map(|m| &hist[b][m + skip..]));
+                        let (coarse, tail) = match plan.coarse {
+                            0 => ([0.0; 4], [0.0; 4]),
+                            _ => (
+                                blocks.dots(
+                                    &row.coarse[i],
+                                    starts.map(|m| plan.window(&phases[b], m)),
+                                ),
+                                blocks.dots(&row.tail[i], starts.map(|m| &hist[b][m..])),
+                            ),
+                        };
+                        for q in 0..4 {
+                            far[r + q * n_rec as usize] += head[q] + (coarse[q] + tail[q]);
                         }
                     };
-                    add(&rev[i], &hist[a]);
+                    add(&rev, a);
                     for (b, kb) in train.pair[a].iter().enumerate() {
                         if let Some(kb) = kb {
-                            add(&pair_rev[*kb][i], &hist[b]);
+                            add(&pair_rev[*kb], b);
                         }
                     }
                 }
             }
         }
+        // A row's lags summed at this step: the near ones (all without blocks, then with the
+        // coarse ones and the tail too).
+        let near = |row: &Rows, i: usize, b: usize| -> f64 {
+            let head = dot(&row.head[i][split..], &hist[b][n + skip + split..n + lags]);
+            if blocks.q > 0 || plan.coarse == 0 {
+                head
+            } else {
+                head + (dot(&row.coarse[i], plan.window(&phases[b], n))
+                    + dot(&row.tail[i], &hist[b][n..n + tail]))
+            }
+        };
         // The other wheels' part, from their past forces (before any wheel's step n).
         let cross: Vec<f64> = (0..w)
             .map(|a| {
@@ -584,8 +609,8 @@ fn run(
                 let mut sum = 0.0;
                 for (b, kb) in train.pair[a].iter().enumerate() {
                     if let Some(kb) = kb {
-                        sum += dot(&pair_rev[*kb][i][split..], &hist[b][n + split..n + lags])
-                            + pair_now[*kb][i] * hist[b][lags + n - 1];
+                        sum +=
+                            near(&pair_rev[*kb], i, b) + pair_now[*kb][i] * hist[b][lags + n - 1];
                     }
                 }
                 sum
@@ -603,7 +628,7 @@ fn run(
             let i = at(a, n);
             // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L); the far lags' part
             // (own and pairs) from the block's start.
-            let conv = far[a][t] + dot(&rev[i][split..], &hist[a][n + split..n + lags]);
+            let conv = far[a][t] + near(&rev, i, a);
             // Defects: displacement from the past total forces, the instantaneous compliance;
             // the other wheels' forces of this step act through it with their previous ones
             // (as the pair kernels' lag 0; a wave needs longer than a step between wheels, and
@@ -668,6 +693,12 @@ fn run(
             let force = forces[a];
             let f = force - p;
             hist[a][lags + n] = f;
+            if plan.coarse > 0 {
+                // The filtered history as far as it is known (zero before, where the
+                // history is; lags > 4 BLEND > 2 HALF_BAND).
+                let j = lags + n - HALF_BAND;
+                phases[a][j % 2][j / 2] = plan.smooth(&hist[a], j);
+            }
             out[a].force.push(force);
             out[a].wheel.push(z_static[a] + carriage.displacement(a));
             out[a].rail.push(w_star[a] + (parts[a].0 + parts[a].1) * f);
@@ -691,6 +722,172 @@ impl Carriage {
     }
 }
 
+/// The lags of the convolutions as the stepping sums them: every lag 1 … `head` and the last
+/// [`BLEND`] (`L − BLEND < j ≤ L`), and where `coarse` > 0 between them every second one,
+/// k1 + 2m (m < `coarse`), with twice the weight, against the force history low-passed by a
+/// half-band filter ([`Lags::smooth`]). Beyond the widened window's lags
+/// ([`crate::moving::wide_cycles`]) the kernel rows carry only the base band (up to its
+/// f_stop), which the steps (1/(2 f_stop r), r = [`STEP_REFINE`]) sample r times finer than
+/// it needs. Twice the even terms minus all of them is the alternating sum Σ (−1)^k h_k of
+/// h = weight × force: their product's content at the step's Nyquist frequency 1/(2dt), the
+/// force's content within f_stop of it times the rows' (mostly their static part). The
+/// coach's forces have a few newtons there (the stepping's own), which moved them by 1 N
+/// unfiltered; the filter passes the base band (within 2.4e-5 up to f_stop, r = 3) and stops
+/// that part (to 2.4e-5, exactly 0 at the Nyquist frequency). The coarse part fades in over
+/// [`BLEND`] lags after k1 and out over the last [`BLEND`] (raised cosines) as the fine part
+/// fades out and in: no edge for the coarse rule, whose end error (the memory's cut met by an
+/// impact's steep force) moved forces by 24 N with the coarse part running to the cut.
+struct Lags {
+    /// The memory L, steps.
+    lags: usize,
+    /// The first coarse lag (L + 1: none).
+    k1: usize,
+    /// The fine lags 1 … head.
+    head: usize,
+    /// The coarse lags k1 + 2m, m < coarse (0: none; then `head` = L, and no tail).
+    coarse: usize,
+    /// The half-band filter's taps at offsets ±1, ±3, … ±[`HALF_BAND`] (½ at 0, 0 at the
+    /// other even offsets).
+    taps: Vec<f64>,
+}
+
+/// Lags over which the coarse part fades in and out (2.7 ms at 80 m/s, 2 kHz).
+const BLEND: usize = 64;
+
+/// The half-band filter's reach, steps (Kaiser window, β = 9).
+const HALF_BAND: usize = 31;
+
+/// Every second lag is taken from k1 on only where the step's Nyquist frequency is at least
+/// this many times the base band's stop (r = [`STEP_REFINE`] = 3; a run whose kernel work
+/// lowered r, and a preview, sum every lag).
+const COARSE_NYQUIST: f64 = 2.9;
+
+impl Lags {
+    /// The lags for kernel `k`, with the first `near` lags summed every step (at least: the
+    /// coarse part starts there or after the widened lags).
+    fn new(k: &Kernel, near: usize) -> Self {
+        let (n, lags) = (k.x.len(), k.lags);
+        // The filtered history reaches HALF_BAND steps ahead: all known where it is used.
+        let k1 = (crate::moving::wide_cycles(n, k.dt) * n).max(near + HALF_BAND + 1);
+        let fine_enough = 1.0 / (2.0 * k.dt) >= COARSE_NYQUIST * k.base.f_stop;
+        Self::with(lags, if fine_enough { k1 } else { lags + 1 })
+    }
+
+    /// Every lag up to k1, every second one after (none where the memory is too short).
+    fn with(lags: usize, k1: usize) -> Self {
+        if k1 + 4 * BLEND > lags {
+            return Lags {
+                lags,
+                k1: lags + 1,
+                head: lags,
+                coarse: 0,
+                taps: Vec::new(),
+            };
+        }
+        // Windowed sinc sin(πk/2)/(πk), the odd taps scaled to sum to ½: gain 1 at 0 and 0 at
+        // the Nyquist frequency exactly.
+        let i0 = |x: f64| {
+            let (mut sum, mut term) = (1.0, 1.0);
+            for j in 1..50 {
+                term *= (x / (2.0 * j as f64)).powi(2);
+                sum += term;
+            }
+            sum
+        };
+        let beta = 9.0;
+        let mut taps: Vec<f64> = (1..=HALF_BAND)
+            .step_by(2)
+            .map(|j| {
+                let r = j as f64 / HALF_BAND as f64;
+                let window = i0(beta * (1.0 - r * r).sqrt()) / i0(beta);
+                (PI * j as f64 / 2.0).sin() / (PI * j as f64) * window
+            })
+            .collect();
+        let sum: f64 = taps.iter().sum();
+        taps.iter_mut().for_each(|t| *t *= 0.25 / sum);
+        Lags {
+            lags,
+            k1,
+            head: k1 + BLEND - 1,
+            coarse: (lags - k1) / 2 + 1,
+            taps,
+        }
+    }
+
+    /// The filtered history at entry j of `h` (needs j ± [`HALF_BAND`]).
+    fn smooth(&self, h: &[f64], j: usize) -> f64 {
+        let mut sum = 0.5 * h[j];
+        for (t, k) in self.taps.iter().zip((1..).step_by(2)) {
+            sum += t * (h[j - k] + h[j + k]);
+        }
+        sum
+    }
+
+    /// The fine lags at the end, L − tail < j ≤ L (none without coarse lags).
+    fn tail(&self) -> usize {
+        if self.coarse > 0 {
+            BLEND
+        } else {
+            0
+        }
+    }
+
+    /// The coarse part's share of lag j: 0 up to k1 and from L on, 1 between the fades.
+    fn share(&self, j: usize) -> f64 {
+        let fade = |d: usize| 0.5 * (1.0 - (PI * d as f64 / BLEND as f64).cos());
+        if self.coarse == 0 || j <= self.k1 || j >= self.lags {
+            0.0
+        } else if j < self.k1 + BLEND {
+            fade(j - self.k1)
+        } else if j > self.lags - BLEND {
+            fade(self.lags - j)
+        } else {
+            1.0
+        }
+    }
+
+    /// Per receiver its weights w_j = G_ij dt + s_j (`shear`: s_j of a contact's own kernel,
+    /// [`Kernel::shear`]) as reversed rows (for dot products with the history in time order):
+    /// the head's lags `head` … 1, the coarse ones farthest first, the tail's L … L − tail + 1.
+    fn rows(&self, g: &[Vec<f64>], dt: f64, shear: Option<&[f64]>) -> Rows {
+        let wt = |row: &[f64], j: usize| row[j] * dt + shear.map_or(0.0, |s| s[j]);
+        let fine = |row: &[f64], j: usize| wt(row, j) * (1.0 - self.share(j));
+        let per_row = |f: &dyn Fn(&[f64]) -> Vec<f64>| g.iter().map(|row| f(row)).collect();
+        Rows {
+            head: per_row(&|row| (1..=self.head).rev().map(|j| fine(row, j)).collect()),
+            coarse: per_row(&|row| {
+                (0..self.coarse)
+                    .rev()
+                    .map(|m| {
+                        let j = self.k1 + 2 * m;
+                        2.0 * wt(row, j) * self.share(j)
+                    })
+                    .collect()
+            }),
+            tail: per_row(&|row| {
+                (self.lags + 1 - self.tail()..=self.lags)
+                    .rev()
+                    .map(|j| fine(row, j))
+                    .collect()
+            }),
+        }
+    }
+
+    /// The filtered history a coarse row meets at step s (`phases`: its even and odd entries,
+    /// see [`run`]): entries L + s − k1 − 2(coarse − 1) … L + s − k1 in steps of 2.
+    fn window<'a>(&self, phases: &'a [Vec<f64>; 2], s: usize) -> &'a [f64] {
+        let b = self.lags + s - self.k1 - 2 * (self.coarse - 1);
+        &phases[b % 2][b / 2..b / 2 + self.coarse]
+    }
+}
+
+/// A kernel's convolution weights per receiver as [`Lags::rows`] lays them out.
+struct Rows {
+    head: Vec<Vec<f64>>,
+    coarse: Vec<Vec<f64>>,
+    tail: Vec<Vec<f64>>,
+}
+
 /// The convolutions' far lags a block of Q bays at a time. Receiver i's row is used once per
 /// bay (every N steps), so the lags from B = Q·N on, whose forces are all known at the
 /// block's start, are summed there for the block's Q bays at once: each row is read once per
@@ -703,8 +900,6 @@ struct Blocks {
     n: usize,
     /// Steps per block Q·N (1 without blocking).
     len: usize,
-    /// The reversed rows' entries before `split` (lags L … B) are far, the rest near.
-    split: usize,
 }
 
 impl Blocks {
@@ -713,19 +908,9 @@ impl Blocks {
     fn new(lags: usize, n: usize) -> Self {
         let q = 4;
         if n == 0 || 4 * q * n > lags {
-            return Blocks {
-                q: 0,
-                n,
-                len: 1,
-                split: 0,
-            };
+            return Blocks { q: 0, n, len: 1 };
         }
-        Blocks {
-            q,
-            n,
-            len: q * n,
-            split: lags - q * n + 1,
-        }
+        Blocks { q, n, len: q * n }
     }
 
     /// The history windows of the steps m, m + N, m + 2N, m + 3N (one receiver).
@@ -733,30 +918,56 @@ impl Blocks {
         std::array::from_fn(|k| m + k * self.n)
     }
 
-    /// Σ row_j h_{s+j} for the four starts s (one pass over the row).
-    fn dots(&self, row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
+    /// Σ row_j h_j for four histories h (one pass over the row; each at least as long).
+    fn dots(&self, row: &[f64], hs: [&[f64]; 4]) -> [f64; 4] {
         debug_assert_eq!(self.q, 4);
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2 (checked just above).
-            return unsafe { dots_avx2(row, h, starts) };
+            return unsafe { dots_avx2(row, hs) };
         }
-        dots_body(row, h, starts)
+        #[cfg(target_arch = "wasm32")]
+        // SAFETY: the module is built with simd128 (.cargo/config.toml).
+        return unsafe { wasm_simd::dots(row, hs) };
+        #[cfg(not(target_arch = "wasm32"))]
+        dots_body(row, hs)
     }
 }
 
-/// [`Blocks::dots`] compiled for AVX2: the same operations in the same order (no fused
-/// multiply–add), so the same sums, four lanes at once.
+/// [`Blocks::dots`] in AVX2: the same operations in the same order as [`dots_body`] (a
+/// window's four lanes in one register, no fused multiply–add), so the same sums. (The
+/// compiler kept `dots_body`'s sixteen sums in scalars on the stack.)
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn dots_avx2(row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
-    dots_body(row, h, starts)
+unsafe fn dots_avx2(row: &[f64], hs: [&[f64]; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    let len = row.len();
+    let hs: [&[f64]; 4] = hs.map(|h| &h[..len]);
+    let chunks = len / 4;
+    let mut acc = [_mm256_setzero_pd(); 4];
+    for c in 0..chunks {
+        // SAFETY: 4c + 4 ≤ len, the length of the row and of every window.
+        let x = _mm256_loadu_pd(row.as_ptr().add(4 * c));
+        for (a, h) in acc.iter_mut().zip(&hs) {
+            let y = _mm256_loadu_pd(h.as_ptr().add(4 * c));
+            *a = _mm256_add_pd(*a, _mm256_mul_pd(x, y));
+        }
+    }
+    std::array::from_fn(|k| {
+        let mut l = [0.0; 4];
+        // SAFETY: l has four lanes.
+        _mm256_storeu_pd(l.as_mut_ptr(), acc[k]);
+        let tail: f64 = (4 * chunks..len).map(|j| row[j] * hs[k][j]).sum();
+        (l[0] + l[1]) + (l[2] + l[3]) + tail
+    })
 }
 
+// The reference the vector versions keep to (wasm uses its own, see `wasm_simd`).
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 #[inline(always)]
-fn dots_body(row: &[f64], h: &[f64], starts: [usize; 4]) -> [f64; 4] {
+fn dots_body(row: &[f64], hs: [&[f64]; 4]) -> [f64; 4] {
     let len = row.len();
-    let hs: [&[f64]; 4] = std::array::from_fn(|k| &h[starts[k]..starts[k] + len]);
+    let hs: [&[f64]; 4] = hs.map(|h| &h[..len]);
     let mut acc = [[0.0; 4]; 4];
     let chunks = len / 4;
     for c in 0..chunks {
@@ -782,16 +993,119 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
         // SAFETY: the processor has AVX2 (checked just above).
         return unsafe { dot_avx2(a, b) };
     }
+    #[cfg(target_arch = "wasm32")]
+    // SAFETY: the module is built with simd128 (.cargo/config.toml).
+    return unsafe { wasm_simd::dot(a, b) };
+    #[cfg(not(target_arch = "wasm32"))]
     dot_body(a, b)
 }
 
-/// [`dot`] compiled for AVX2 (the same operations in the same order: the same sum).
+/// [`dot`] and [`Blocks::dots`] in wasm's simd128: the same operations in the same order as
+/// [`dot_body`] and [`dots_body`] (four lanes in two registers, no fused multiply–add), so
+/// the same sums as natively.
+#[cfg(target_arch = "wasm32")]
+mod wasm_simd {
+    use core::arch::wasm32::*;
+
+    /// Lanes 0–3 of two registers.
+    #[inline(always)]
+    fn lanes(v: [v128; 2]) -> [f64; 4] {
+        [
+            f64x2_extract_lane::<0>(v[0]),
+            f64x2_extract_lane::<1>(v[0]),
+            f64x2_extract_lane::<0>(v[1]),
+            f64x2_extract_lane::<1>(v[1]),
+        ]
+    }
+
+    /// Four consecutive values from `p` as two registers (p + 4 in bounds).
+    #[inline(always)]
+    unsafe fn load4(p: *const f64) -> [v128; 2] {
+        [
+            v128_load(p as *const v128),
+            v128_load(p.add(2) as *const v128),
+        ]
+    }
+
+    #[inline(always)]
+    fn add_mul(acc: &mut [v128; 2], x: [v128; 2], y: [v128; 2]) {
+        acc[0] = f64x2_add(acc[0], f64x2_mul(x[0], y[0]));
+        acc[1] = f64x2_add(acc[1], f64x2_mul(x[1], y[1]));
+    }
+
+    pub(super) unsafe fn dots(row: &[f64], hs: [&[f64]; 4]) -> [f64; 4] {
+        let len = row.len();
+        let hs: [&[f64]; 4] = hs.map(|h| &h[..len]);
+        let chunks = len / 4;
+        let mut acc = [[f64x2_splat(0.0); 2]; 4];
+        for c in 0..chunks {
+            // 4c + 4 ≤ len, the length of the row and of every window.
+            let x = load4(row.as_ptr().add(4 * c));
+            for (a, h) in acc.iter_mut().zip(&hs) {
+                add_mul(a, x, load4(h.as_ptr().add(4 * c)));
+            }
+        }
+        std::array::from_fn(|k| {
+            let l = lanes(acc[k]);
+            let tail: f64 = (4 * chunks..len).map(|j| row[j] * hs[k][j]).sum();
+            (l[0] + l[1]) + (l[2] + l[3]) + tail
+        })
+    }
+
+    pub(super) unsafe fn dot(a: &[f64], b: &[f64]) -> f64 {
+        let len = a.len().min(b.len());
+        let (a, b) = (&a[..len], &b[..len]);
+        let chunks = len / 16;
+        let mut acc = [[f64x2_splat(0.0); 2]; 4];
+        for i in 0..chunks {
+            for (c, s) in acc.iter_mut().enumerate() {
+                // 16i + 4c + 4 ≤ len.
+                let at = 16 * i + 4 * c;
+                add_mul(s, load4(a.as_ptr().add(at)), load4(b.as_ptr().add(at)));
+            }
+        }
+        let tail: f64 = a[16 * chunks..]
+            .iter()
+            .zip(&b[16 * chunks..])
+            .map(|(x, y)| x * y)
+            .sum();
+        let l: [[f64; 4]; 4] = acc.map(lanes);
+        let lanes: [f64; 4] = std::array::from_fn(|k| (l[0][k] + l[1][k]) + (l[2][k] + l[3][k]));
+        (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]) + tail
+    }
+}
+
+/// [`dot`] in AVX2: the same operations in the same order as [`dot_body`] (its four sums of
+/// four lanes in four registers), so the same sum.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn dot_avx2(a: &[f64], b: &[f64]) -> f64 {
-    dot_body(a, b)
+    use std::arch::x86_64::*;
+    let len = a.len().min(b.len());
+    let (a, b) = (&a[..len], &b[..len]);
+    let chunks = len / 16;
+    let mut acc = [_mm256_setzero_pd(); 4];
+    for i in 0..chunks {
+        for (c, s) in acc.iter_mut().enumerate() {
+            // SAFETY: 16i + 4c + 4 ≤ 16 chunks ≤ len.
+            let x = _mm256_loadu_pd(a.as_ptr().add(16 * i + 4 * c));
+            let y = _mm256_loadu_pd(b.as_ptr().add(16 * i + 4 * c));
+            *s = _mm256_add_pd(*s, _mm256_mul_pd(x, y));
+        }
+    }
+    let tail: f64 = a[16 * chunks..]
+        .iter()
+        .zip(&b[16 * chunks..])
+        .map(|(x, y)| x * y)
+        .sum();
+    let v = _mm256_add_pd(_mm256_add_pd(acc[0], acc[1]), _mm256_add_pd(acc[2], acc[3]));
+    let mut l = [0.0; 4];
+    // SAFETY: l has four lanes.
+    _mm256_storeu_pd(l.as_mut_ptr(), v);
+    (l[0] + l[1]) + (l[2] + l[3]) + tail
 }
 
+#[cfg_attr(target_arch = "wasm32", allow(dead_code))]
 #[inline(always)]
 fn dot_body(a: &[f64], b: &[f64]) -> f64 {
     // Four independent sums of four lanes: the additions' latency is hidden.
@@ -819,10 +1133,82 @@ pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
 /// As [`interaction`] at a given [`Resolution`]: a preview resolves half the band (at least
 /// [`MIN_BAND`]) and skips the error figure's second run (its `band_error` is infinite).
 pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Interaction, Error> {
+    interaction_given(p, setup, res, None)
+}
+
+/// The error figure's run ([`error_run`]): per wheel its contact forces, one per step of `dt`, N.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ErrorRun {
+    pub dt: f64,
+    pub forces: Vec<Vec<f64>>,
+}
+
+/// The error figure's run of a full-resolution [`interaction`] alone (band and time step
+/// narrowed to [`crate::green::NARROW`]): the page rolls it in a second worker beside the run
+/// and hands its forces to [`interaction_given`] (natively it has a thread of its own).
+pub fn error_run(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
+    let p = &p.for_time_domain();
+    let setup = &setup.resolved()?;
+    setup.validate()?;
+    let c = roll(p, setup, crate::green::NARROW, Resolution::Full)?;
+    Ok(ErrorRun {
+        dt: c.kernel.dt,
+        forces: c.runs.into_iter().map(|r| r.force).collect(),
+    })
+}
+
+/// Rolls a full-resolution run without its error figure's run and keeps it (and its kernels):
+/// [`interaction_given`] on the same model and setup then only adds the error figure. The page
+/// does this in one worker while a second one rolls the [`error_run`].
+pub fn prepare(p: &Params, setup: &Setup) -> Result<(), Error> {
+    let p = &p.for_time_domain();
+    let setup = &setup.resolved()?;
+    setup.validate()?;
+    let rolled = roll(p, setup, 1.0, Resolution::Full)?;
+    *ROLLED.lock().unwrap_or_else(|e| e.into_inner()) = Some((p.clone(), setup.clone(), rolled));
+    Ok(())
+}
+
+/// The run [`prepare`] kept, with its model and setup (both as rolled).
+static ROLLED: Mutex<Option<(Params, Setup, Rolled)>> = Mutex::new(None);
+
+/// The full-resolution run of `p` and `setup` (as rolled): the one [`prepare`] kept, or rolled.
+fn full_run(p: &Params, setup: &Setup) -> Result<Rolled, Error> {
+    let kept = ROLLED.lock().unwrap_or_else(|e| e.into_inner());
+    match kept.as_ref() {
+        Some((kp, ks, r)) if kp == p && ks == setup => Ok(r.clone()),
+        _ => {
+            drop(kept);
+            roll(p, setup, 1.0, Resolution::Full)
+        }
+    }
+}
+
+/// [`interaction_as`] with the error figure's run done elsewhere (`given`, from [`error_run`]
+/// on the same model and setup; none: rolled here). Identical to rolling it here.
+pub fn interaction_given(
+    p: &Params,
+    setup: &Setup,
+    res: Resolution,
+    given: Option<&ErrorRun>,
+) -> Result<Interaction, Error> {
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     let setup = &setup.resolved()?;
     setup.validate()?;
+    if let Some(e) = given {
+        let n = (setup.duration / e.dt * (1.0 + 1e-12)).floor();
+        if !(e.dt.is_finite() && e.dt > 0.0)
+            || e.forces.len() != setup.axles.len() + 1
+            || e.forces.iter().any(|f| f.len() as f64 != n + 1.0)
+        {
+            return Err(Error::input(
+                "error_run",
+                "the error figure's run does not fit this setup (its wheels or steps differ)",
+            ));
+        }
+    }
     let v = setup.speed;
     let scale = match res {
         Resolution::Full => 1.0,
@@ -833,15 +1219,21 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
     // together (a consistent coarser discretisation, so the figure sees the step's error as
     // well as the band's; narrowing the band at the same step missed the first, and
     // under-reported). Natively side by side on two threads (the browser has none).
-    let (rolled, coarse) = match res {
+    let coarse_run = || {
+        roll(p, setup, crate::green::NARROW, res).map(|c| ErrorRun {
+            dt: c.kernel.dt,
+            forces: c.runs.into_iter().map(|r| r.force).collect(),
+        })
+    };
+    let (rolled, coarse) = match (res, given) {
         // A preview: half the band at one step per sample of g.
-        Resolution::Preview => (roll(p, setup, scale, res), None),
-        Resolution::Full if cfg!(target_arch = "wasm32") => (
-            roll(p, setup, scale, res),
-            Some(roll(p, setup, crate::green::NARROW, res)),
-        ),
-        Resolution::Full => std::thread::scope(|s| {
-            let other = s.spawn(|| roll(p, setup, crate::green::NARROW, res));
+        (Resolution::Preview, _) => (roll(p, setup, scale, res), None),
+        (Resolution::Full, Some(e)) => (full_run(p, setup), Some(Ok(e.clone()))),
+        (Resolution::Full, None) if cfg!(target_arch = "wasm32") => {
+            (roll(p, setup, scale, res), Some(coarse_run()))
+        }
+        (Resolution::Full, None) => std::thread::scope(|s| {
+            let other = s.spawn(coarse_run);
             let main = roll(p, setup, scale, res);
             let coarse = other
                 .join()
@@ -874,8 +1266,8 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
         Some(coarse) => coarse_errors(
             &runs.iter().map(|r| &r.force[..]).collect::<Vec<_>>(),
             dt,
-            &coarse.runs.iter().map(|r| &r.force[..]).collect::<Vec<_>>(),
-            coarse.kernel.dt,
+            &coarse.forces.iter().map(|f| &f[..]).collect::<Vec<_>>(),
+            coarse.dt,
             settle,
             band,
             setup.wheel.load,
@@ -997,31 +1389,11 @@ pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Inte
 /// window; a full run [`STEP_REFINE`] steps and the window widened for early lags.
 fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled, Error> {
     let v = setup.speed;
-    let (refine, widen) = match res {
-        Resolution::Preview => (1.0, 1.0),
-        Resolution::Full => (STEP_REFINE, WINDOW_WIDEN),
-    };
-    let steps = Steps {
-        scale,
-        refine,
-        widen,
-        contact: setup.wheel.contact_stiffness(),
-        nodes: crate::moving::OWN_NODES,
-    };
-    let key = KernelKey {
-        p: p.clone(),
-        x0: setup.x0,
-        memory: setup.memory,
-        band: setup.band,
-        steps,
-        speed: v,
-        axles: setup.axles.clone(),
-    };
     let Kernels {
         kernel: k,
         plan,
         train,
-    } = kernels(key)?;
+    } = kernels(kernel_key(p, setup, scale, res))?;
     let steps = (setup.duration / k.dt * (1.0 + 1e-12)).floor() as usize + 1;
     if steps > 2_000_000 {
         return Err(Error::input(
@@ -1041,7 +1413,31 @@ fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled
     })
 }
 
+/// The key of [`roll`]'s kernels.
+fn kernel_key(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> KernelKey {
+    let (refine, widen) = match res {
+        Resolution::Preview => (1.0, 1.0),
+        Resolution::Full => (STEP_REFINE, WINDOW_WIDEN),
+    };
+    KernelKey {
+        p: p.clone(),
+        x0: setup.x0,
+        memory: setup.memory,
+        band: setup.band,
+        steps: Steps {
+            scale,
+            refine,
+            widen,
+            contact: setup.wheel.contact_stiffness(),
+            nodes: crate::moving::OWN_NODES,
+        },
+        speed: setup.speed,
+        axles: setup.axles.clone(),
+    }
+}
+
 /// What [`roll`] gives: per wheel the run and its roughness, the kernel, the wheels.
+#[derive(Clone)]
 struct Rolled {
     runs: Vec<Run>,
     /// Per car (with a vehicle): body bounce and pitch per step.
@@ -1537,10 +1933,7 @@ mod tests {
     #[test]
     fn blocked_and_unrolled_sums_are_the_plain_sums() {
         let blocks = Blocks::new(16 * 7, 7);
-        assert_eq!(
-            (blocks.q, blocks.len, blocks.split),
-            (4, 28, 16 * 7 - 28 + 1)
-        );
+        assert_eq!((blocks.q, blocks.len), (4, 28));
         let x = |k: usize| ((k as f64) * 0.37).sin() + 0.1;
         let h: Vec<f64> = (0..400).map(|k| x(k + 1000)).collect();
         for len in [1, 3, 4, 15, 16, 17, 33, 85] {
@@ -1548,16 +1941,87 @@ mod tests {
             let plain = |s: usize| (0..len).map(|j| row[j] * h[s + j]).sum::<f64>();
             let scale: f64 = row.iter().map(|r| r.abs()).sum();
             let starts = blocks.starts(5);
-            for (k, d) in blocks.dots(&row, &h, starts).into_iter().enumerate() {
+            let windows = starts.map(|m| &h[m..]);
+            let sums = blocks.dots(&row, windows);
+            for (k, d) in sums.into_iter().enumerate() {
                 assert!((d - plain(starts[k])).abs() <= 1e-14 * scale, "{len} {k}");
             }
-            assert!(
-                (dot(&row, &h[9..9 + len]) - plain(9)).abs() <= 1e-14 * scale,
-                "{len}"
+            let one = dot(&row, &h[9..9 + len]);
+            assert!((one - plain(9)).abs() <= 1e-14 * scale, "{len}");
+            // The processor's vector code (where it runs) gives the portable code's sums,
+            // bit for bit (wasm runs the portable one).
+            assert_eq!(
+                sums.map(f64::to_bits),
+                dots_body(&row, windows).map(f64::to_bits)
             );
+            assert_eq!(one.to_bits(), dot_body(&row, &h[9..9 + len]).to_bits());
         }
         // Too few lags for four bays a quarter of the memory: no blocking.
-        assert_eq!(Blocks::new(16 * 7 - 1, 7).split, 0);
+        assert_eq!(Blocks::new(16 * 7 - 1, 7).q, 0);
+    }
+
+    /// The coarse far lags (`Lags`) against every lag summed plainly: a decaying row of the
+    /// base band (dt = 1, f_stop = 1/6: three steps per sample, as run) against forces of
+    /// that band, with a component at the step's Nyquist frequency (the stepping's own, which
+    /// the half-band filter must stop) and a steep pulse (an impact rising in 4 steps)
+    /// crossing the coarse lags and the memory's cut (where the fade must hand over to the
+    /// fine rule). Within 5.8e-6 of Σ|w f| (2.1e-7 without the pulse); unfiltered the
+    /// Nyquist part is 7.5e-2 off, and with the coarse lags run to the cut 1.6e-2.
+    #[test]
+    fn coarse_far_lags_are_the_sum_over_every_lag() {
+        use std::f64::consts::PI;
+        let (lags, k1) = (1500, 300);
+        let plan = Lags::with(lags, k1);
+        assert!(plan.coarse > 0 && plan.head == k1 + BLEND - 1);
+        let w: Vec<f64> = (0..=lags)
+            .map(|j| {
+                let j = j as f64;
+                (-j / 600.0).exp()
+                    * (1.2 + (2.0 * PI * 0.04 * j).cos() + 0.5 * (2.0 * PI * 0.13 * j + 1.0).cos())
+            })
+            .collect();
+        let rows = plan.rows(std::slice::from_ref(&w), 1.0, None);
+        let steps = 3 * lags;
+        let force = |n: usize, nyquist: f64| -> f64 {
+            let t = n as f64;
+            let pulse = (-((t - 1700.0) / 4.0).powi(2)).exp() * 50.0;
+            (2.0 * PI * 0.021 * t).sin()
+                + 0.3 * (2.0 * PI * 0.11 * t + 0.4).cos()
+                + pulse
+                + nyquist * if n.is_multiple_of(2) { 1.0 } else { -1.0 }
+        };
+        for (nyquist, filtered, tol) in [(0.05, true, 1e-5), (0.0, true, 1e-5), (0.05, false, 0.0)]
+        {
+            // History as in `run`: L zeros (before t = 0), then the forces.
+            let mut hist = vec![0.0; lags];
+            hist.extend((0..steps).map(|n| force(n, nyquist)));
+            let mut phases = [vec![0.0; hist.len().div_ceil(2)], vec![0.0; hist.len() / 2]];
+            for j in HALF_BAND..hist.len() - HALF_BAND {
+                phases[j % 2][j / 2] = if filtered {
+                    plan.smooth(&hist, j)
+                } else {
+                    hist[j]
+                };
+            }
+            let mut worst = 0.0f64;
+            for n in (lags..steps - lags / 2).step_by(7) {
+                // f_{n−j} at hist[L + n − j]; the far lags only (the head's near part is
+                // the plain sum by construction).
+                let plain: f64 = (k1..=lags).map(|j| w[j] * hist[lags + n - j]).sum();
+                let scale: f64 = (k1..=lags).map(|j| (w[j] * hist[lags + n - j]).abs()).sum();
+                let head_far: f64 = (k1..=plan.head)
+                    .map(|j| rows.head[0][plan.head - j] * hist[lags + n - j])
+                    .sum();
+                let coarse = dot(&rows.coarse[0], plan.window(&phases, n));
+                let tail = dot(&rows.tail[0], &hist[n..n + plan.tail()]);
+                worst = worst.max((head_far + coarse + tail - plain).abs() / scale);
+            }
+            if tol > 0.0 {
+                assert!(worst <= tol, "Nyquist part {nyquist}: {worst:.2e}");
+            } else {
+                assert!(worst > 1e-3, "unfiltered: {worst:.2e}");
+            }
+        }
     }
 
     /// Kept kernels are reused only for the same track, start, band, memory, discretisation,
@@ -1605,6 +2069,52 @@ mod tests {
         // And the forces do depend on what changed (the check could fail).
         let (a, b) = (force(&cases[0].0), force(&cases[0].1));
         assert!(a.iter().zip(&b).any(|(x, y)| x != y));
+    }
+
+    /// The page rolls the error figure's run in a second worker while the first rolls the run
+    /// (`prepare`, `error_run`, then `interaction_given`): the same forces and error figure
+    /// as one call, bit for bit; an error figure's run of another setup is refused by name.
+    #[test]
+    fn an_error_run_rolled_elsewhere_is_the_one_rolled_here() {
+        let p = Params::default();
+        let setup = |axles: Vec<f64>, duration: f64| -> Setup {
+            serde_json::from_value(serde_json::json!({
+                "speed": 80.0, "duration": duration, "axles": axles,
+                "roughness": {"kind": "harmonic", "wavelength": 0.1, "amplitude": 5e-6},
+            }))
+            .unwrap()
+        };
+        let bits = |r: &Interaction| -> Vec<u64> {
+            let mut f = r.force.clone();
+            for a in &r.axles {
+                f.extend(&a.force);
+                f.push(a.band_error);
+            }
+            f.push(r.band_error);
+            f.iter().map(|x| x.to_bits()).collect()
+        };
+        let s = setup(vec![2.5], 0.03);
+        let here = interaction(&p, &s).unwrap();
+        forget_kernels();
+        prepare(&p, &s).unwrap();
+        let e = error_run(&p, &s).unwrap();
+        let given = interaction_given(&p, &s, Resolution::Full, Some(&e)).unwrap();
+        assert!(here.band_error.is_finite() && here.band_error > 0.0);
+        assert_eq!(bits(&here), bits(&given));
+        // The run kept by `prepare` serves only its own setup: after another one's (the same
+        // kernels, another roughness) this one is rolled.
+        let mut rougher = s.clone();
+        rougher.roughness = serde_json::from_value(
+            serde_json::json!({"kind": "harmonic", "wavelength": 0.1, "amplitude": 2e-5}),
+        )
+        .unwrap();
+        prepare(&p, &rougher).unwrap();
+        let again = interaction_given(&p, &s, Resolution::Full, Some(&e)).unwrap();
+        assert_eq!(bits(&here), bits(&again));
+        for other in [setup(vec![], 0.03), setup(vec![2.5], 0.02)] {
+            let err = interaction_given(&p, &other, Resolution::Full, Some(&e)).unwrap_err();
+            assert_eq!(err.param, "error_run", "{err:?}");
+        }
     }
 
     /// The extremes between the samples of a band-limited signal (three tones up to 40 % of

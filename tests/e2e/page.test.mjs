@@ -8,7 +8,7 @@ import assert from 'node:assert/strict';
 import { readFile, writeFile, mkdir, mkdtemp, cp, readdir, utimes, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { execFileSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { serve, CHROMIUM_ARGS } from './server.mjs';
 
@@ -25,9 +25,10 @@ after(async () => { await browser?.close(); server?.close(); });
 /// The CLI's CSV for the same request: rows of numbers (header dropped). A train's history
 /// runs to several MB (the default 1 MB buffer overflowed with three steps per sample).
 function cli(...args) {
-  const out = execFileSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
-  const [header, ...rows] = out.trim().split('\n');
-  return { header, rows: rows.map((r) => r.split(',').map(Number)) };
+  const run = spawnSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
+  if (run.status !== 0) throw new Error(`trackvib ${args.join(' ')} failed: ${run.stderr}`);
+  const [header, ...rows] = run.stdout.trim().split('\n');
+  return { header, rows: rows.map((r) => r.split(',').map(Number)), stderr: run.stderr };
 }
 
 /// Opens the page; collects page errors, console errors and every request it makes.
@@ -653,6 +654,10 @@ test('wheel–rail view: contact force, wheel and rail equal the CLI\'s interact
   });
   console.log(`  wheel-rail page vs CLI: ${r.force.length} steps, worst ${worst.toExponential(1)} of each column's peak; ${r.summary}`);
   assert.ok(worst <= 1e-9);
+  // The page rolls the error figure's run in a second worker (`beside`); its summary, error
+  // figure included, is the CLI's, which rolls both runs in one call.
+  assert.equal(await page.evaluate(() => window.trackvib.last.beside), true);
+  assert.ok(c.stderr.includes(r.summary), `page: ${r.summary}\nCLI: ${c.stderr}`);
   assert.match(await page.textContent('#wsummary'), /contact force/);
   assert.equal(await page.locator('.uplot').count(), 4);
   const csv = (await readFile((await download(page, '#datacsv')).path, 'utf8')).trim().split('\n');

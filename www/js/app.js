@@ -425,6 +425,7 @@ async function computeView(gen) {
   status(`computing ${view}…`, 'busy');
   let results;
   let previewMs = null;
+  let besideRan = false; // the calls were split over two workers (`beside`)
   try {
     const onProgress = (done, total) => {
       if (gen !== generation) return;
@@ -438,9 +439,19 @@ async function computeView(gen) {
     // Only where the last full answer of the view took longer than typing allows.
     const slow = (fullMs[view] ?? Infinity) > PREVIEW_ABOVE_MS;
     const preview = !slow || solver.isCached(def.lists ? calls.flat() : calls) ? null : previewOf(def, ctx, calls);
-    const runCalls = async (cs) => (def.lists ? solver.runParallel(cs, onProgress) : solver.cached(cs, async (missing) => (def.parallel && missing.length > 1
-      ? (await solver.runParallel(missing.map((c) => [c]), onProgress)).flat()
-      : solver.run(missing, onProgress, { quick: def.quick }))));
+    // A view may split its calls over two workers (`beside`: the wheel–rail run beside its
+    // error figure's run), where the machine has the cores.
+    const runMissing = async (missing) => {
+      const split = solver.twoCores() && def.beside?.(missing);
+      if (split) {
+        besideRan = true;
+        return solver.runBeside(split.first, split.side, split.then, onProgress);
+      }
+      return def.parallel && missing.length > 1
+        ? (await solver.runParallel(missing.map((c) => [c]), onProgress)).flat()
+        : solver.run(missing, onProgress, { quick: def.quick });
+    };
+    const runCalls = async (cs) => (def.lists ? solver.runParallel(cs, onProgress) : solver.cached(cs, runMissing));
     if (preview) {
       const pr = await runCalls(preview);
       if (gen !== generation) return;
@@ -464,7 +475,7 @@ async function computeView(gen) {
   if (gen !== generation) return;
   endBusy();
   const ms = performance.now() - started;
-  last = { view, ctx, results, ms, previewMs };
+  last = { view, ctx, results, ms, previewMs, beside: besideRan };
   draw();
   const n = def.lists ? calls.flat().length : calls.length;
   const extra = def.lists ? ` in ${calls.length} parallel workers` : '';

@@ -181,16 +181,46 @@ function poolWorker() {
 
 /// Starts the pool's workers ahead of the first parallel job (the page calls it when idle).
 export function warmPool() {
-  const cores = Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2));
-  while (pool.length < cores) pool.push(poolWorker());
+  while (pool.length < cores()) pool.push(poolWorker());
 }
 
 /// Runs independent call lists in parallel, one worker per list (at most the machine's cores);
 /// resolves with the results of all lists, in order. `onProgress(done, total)` counts calls.
 export async function runParallel(lists, onProgress) {
   cancel();
-  const cores = Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2));
-  const n = Math.min(cores, lists.length);
+  return runPool(lists, onProgress);
+}
+
+/// The cores the page may use (at most 8).
+const cores = () => Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2));
+
+/// Whether a second worker can run beside the first at the same time (two cores or more).
+export const twoCores = () => cores() > 1;
+
+/// Runs `first` in the worker and `side` in a pool worker at the same time, then the calls
+/// `then(sideResults)` in the worker (on what `first` left in it: the wheel–rail run's kept
+/// run); resolves with the results of `then`. One job: cancelling cancels all of it.
+export async function runBeside(first, side, then, onProgress) {
+  const total = first.length + side.length;
+  let done = 0;
+  const count = () => { done++; onProgress?.(done, total + 1); };
+  // `run` cancels what is running before its first await; the pool job starts after that.
+  const a = run(first, count);
+  const b = runPool([side], count);
+  let sideResults;
+  try {
+    [, [sideResults]] = await Promise.all([a, b]);
+  } catch (e) {
+    if (!(e instanceof Cancelled)) cancel(); // the other half would only waste the core
+    throw e;
+  }
+  const calls = then(sideResults);
+  return run(calls, (d, n) => onProgress?.(total + d, total + n));
+}
+
+/// [`runParallel`] without cancelling the worker's job first.
+async function runPool(lists, onProgress) {
+  const n = Math.min(cores(), lists.length);
   while (pool.length < n) pool.push(poolWorker());
   const workers = pool.slice(0, n);
   const total = lists.reduce((a, l) => a + l.length, 0);

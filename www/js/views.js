@@ -378,6 +378,20 @@ VIEW_DEFS.wheel = {
     // With impacts: what the sleeper nearest the first one passes on (the run once more).
     ...(ctx.setup.impacts?.length ? [{ fn: 'sleeperLoads', arg: { model: ctx.model, setup: ctx.setup } }] : []),
   ],
+  // At full resolution the error figure's run (band and step narrowed) goes to a second
+  // worker while the first rolls the run and keeps it; the first then adds the error figure
+  // from the second's forces (the same result as one call: the solver's own test).
+  beside(calls) {
+    const run = calls.find((c) => c.fn === 'interaction' && c.arg.resolution !== 'preview');
+    if (!run) return null;
+    const { arg } = run;
+    return {
+      first: [{ fn: 'interactionRoll', arg }],
+      side: [{ fn: 'interactionErrorRun', arg }],
+      then: ([errorRun]) => calls.map((c) => (c.fn === 'interaction' || c.fn === 'sleeperLoads'
+        ? { ...c, arg: { ...c.arg, error_run: errorRun } } : c)),
+    };
+  },
   render(ctx, [r, sleeper]) {
     const t = Array.from(r.t);
     const kn = (a) => Array.from(a, (v) => v / 1e3);

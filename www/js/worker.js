@@ -30,6 +30,8 @@ const CALLS = [
   'fitCsv',
   'interaction',
   'interactionCsv',
+  'interactionRoll',
+  'interactionErrorRun',
   'sleeperLoads',
 ];
 
