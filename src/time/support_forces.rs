@@ -20,16 +20,41 @@ pub const ROWS: [&str; 8] = ["w_rail", "x", "z", "alpha", "u", "v", "f_pad", "f_
 
 /// Rows of [`ROWS`] from the rail's (w, θ) at the sleeper (any normalisation).
 fn rows(p: &Params, q: &Frequency, rail: [C64; 2]) -> [C64; 8] {
-    let s = q.support.responses * nalgebra::Vector2::new(rail[0], rail[1]);
-    let om = 2.0 * std::f64::consts::PI * q.f;
-    let sgn = if q.f > 0.0 { 1.0 } else { 0.0 };
-    let w = C64::new(om, 0.0);
-    let kv =
-        |k: f64, eta: f64, c: f64| k * crate::loss::factor(p, eta, w, sgn) + C64::new(0.0, om * c);
-    let (z, u) = (s[1], s[3]);
-    let f_pad = kv(p.kr, p.eta_kr, p.cr) * (rail[0] - z);
-    let f_sub = kv(p.kb, p.eta_kb, p.cb) * (z - u) + p.Mb * om * om * u;
-    [rail[0], s[0], s[1], s[2], s[3], s[4], f_pad, f_sub]
+    Stiffness::new(p, q).rows(q, rail)
+}
+
+/// The pad's and the subgrade's dynamic stiffness at one frequency (what [`rows`] needs
+/// besides the rail: computed once per spectral line, not per step).
+struct Stiffness {
+    pad: C64,
+    sub: C64,
+    /// M_b ω², the ballast's inertia.
+    mass: f64,
+}
+
+impl Stiffness {
+    fn new(p: &Params, q: &Frequency) -> Self {
+        let om = 2.0 * std::f64::consts::PI * q.f;
+        let sgn = if q.f > 0.0 { 1.0 } else { 0.0 };
+        let w = C64::new(om, 0.0);
+        let kv = |k: f64, eta: f64, c: f64| {
+            k * crate::loss::factor(p, eta, w, sgn) + C64::new(0.0, om * c)
+        };
+        Stiffness {
+            pad: kv(p.kr, p.eta_kr, p.cr),
+            sub: kv(p.kb, p.eta_kb, p.cb),
+            mass: p.Mb * om * om,
+        }
+    }
+
+    /// [`rows`] at the frequency of `q`.
+    fn rows(&self, q: &Frequency, rail: [C64; 2]) -> [C64; 8] {
+        let s = q.support.responses * nalgebra::Vector2::new(rail[0], rail[1]);
+        let (z, u) = (s[1], s[3]);
+        let f_pad = self.pad * (rail[0] - z);
+        let f_sub = self.sub * (z - u) + self.mass * u;
+        [rail[0], s[0], s[1], s[2], s[3], s[4], f_pad, f_sub]
+    }
 }
 
 /// Per unit harmonic force at `source`: the rows at the sleeper x = 0, at each frequency.
@@ -339,6 +364,7 @@ fn add_line(
         &mut *acc_out.seen2,
     );
     let q = &line.q;
+    let stiff = Stiffness::new(p, q);
     let (wk, wk2) = (window.w(line.k), narrow.w(line.k));
     let src = q.source(0.0)?;
     let (rr, rl): (Vec<[C64; 2]>, Vec<[C64; 2]>) = locals
@@ -390,13 +416,18 @@ fn add_line(
                     a[i] = a[i] * rot + prev[i] * wa + cur[i] * wb;
                 }
             }
-            let phase = c * C64::from_polar(1.0, sigma * t[n]);
+            // (σ = 0, a sampled force's only term: no rotation.)
+            let phase = if sigma == 0.0 {
+                c
+            } else {
+                c * C64::from_polar(1.0, sigma * t[n])
+            };
             total[0] += a[0] * phase;
             total[1] += a[1] * phase;
         }
         prev = cur;
         // The lag-0 integrals per unit force (the correction scales them by the sample).
-        let unit = rows(p, q, per_unit);
+        let unit = stiff.rows(q, per_unit);
         for (ti, &(ia, ib)) in leak.iter().enumerate() {
             for c in 0..8 {
                 let v = unit[c] * ia + unit[c].conj() * ib;
@@ -404,7 +435,7 @@ fn add_line(
                 seen2[ti][n][c] += v * wk2;
             }
         }
-        let r = rows(p, q, total);
+        let r = stiff.rows(q, total);
         for c in 0..8 {
             out[c][n] += wk * r[c].re;
             out2[c][n] += wk2 * r[c].re;
