@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks: the standard cases natively and in wasm (headless Chromium), the page's weight and
-# its time to first paint and first plot.
+# its time to first paint and first plot, each view's default computation in the page, and the
+# train cases as the page runs them (two workers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --browser
