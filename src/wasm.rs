@@ -438,7 +438,10 @@ pub fn parse_impacts(text: String) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = interactionCsv)]
 pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::api::InteractionRequest = from_js(request, "request")?;
-    Ok(crate::api::interaction_csv(&req.run().map_err(js_err)?))
+    // The CSV has no error figure: its run is skipped (the page's last run is kept).
+    Ok(crate::api::interaction_csv(
+        &req.run_alone().map_err(js_err)?,
+    ))
 }
 
 /// `parseDefects("20:kb*0.01,cb*0.01; 25:kr=5e7")`: the CLI's --defect specs, separated by

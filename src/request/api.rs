@@ -785,6 +785,18 @@ impl InteractionRequest {
         )
     }
 
+    /// The run without its error figure (the histories a CSV carries; at the request's
+    /// resolution).
+    pub fn run_alone(&self) -> Result<crate::interaction::Interaction, Error> {
+        match self.resolution {
+            crate::green::Resolution::Full => {
+                let p = model(self.model.as_ref())?;
+                crate::interaction::interaction_alone(&p, &self.setup)
+            }
+            crate::green::Resolution::Preview => self.run(),
+        }
+    }
+
     /// The error figure's run of this request's full-resolution run alone.
     pub fn error_run(&self) -> Result<crate::interaction::ErrorRun, Error> {
         let p = model(self.model.as_ref())?;

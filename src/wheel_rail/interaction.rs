@@ -985,8 +985,9 @@ fn dots_body(row: &[f64], hs: [&[f64]; 4]) -> [f64; 4] {
     })
 }
 
-/// Σ a_i b_i with sixteen running sums (so the loop vectorises; the order is fixed, so
-/// native and wasm agree to round-off).
+/// Σ a_i b_i with sixteen running sums in a fixed order ([`dot_body`]; in AVX2 natively where
+/// the processor has it, in simd128 in wasm: the same sums, so native and wasm agree to
+/// round-off).
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
@@ -1193,11 +1194,40 @@ pub fn interaction_given(
     res: Resolution,
     given: Option<&ErrorRun>,
 ) -> Result<Interaction, Error> {
+    let figure = match given {
+        Some(e) => Figure::Given(e),
+        None => Figure::Here,
+    };
+    interaction_with(p, setup, res, figure)
+}
+
+/// The full-resolution run without its error figure (`band_error` infinite, as a preview's):
+/// what a CSV of the histories needs, on the run [`prepare`] kept where it fits.
+pub fn interaction_alone(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
+    interaction_with(p, setup, Resolution::Full, Figure::Skip)
+}
+
+/// Where a full-resolution run's error figure comes from.
+enum Figure<'a> {
+    /// Its run rolled here.
+    Here,
+    /// Its run rolled elsewhere ([`error_run`]).
+    Given(&'a ErrorRun),
+    /// None (infinite).
+    Skip,
+}
+
+fn interaction_with(
+    p: &Params,
+    setup: &Setup,
+    res: Resolution,
+    figure: Figure,
+) -> Result<Interaction, Error> {
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     let setup = &setup.resolved()?;
     setup.validate()?;
-    if let Some(e) = given {
+    if let Figure::Given(e) = figure {
         let n = (setup.duration / e.dt * (1.0 + 1e-12)).floor();
         if !(e.dt.is_finite() && e.dt > 0.0)
             || e.forces.len() != setup.axles.len() + 1
@@ -1225,14 +1255,15 @@ pub fn interaction_given(
             forces: c.runs.into_iter().map(|r| r.force).collect(),
         })
     };
-    let (rolled, coarse) = match (res, given) {
+    let (rolled, coarse) = match (res, figure) {
         // A preview: half the band at one step per sample of g.
         (Resolution::Preview, _) => (roll(p, setup, scale, res), None),
-        (Resolution::Full, Some(e)) => (full_run(p, setup), Some(Ok(e.clone()))),
-        (Resolution::Full, None) if cfg!(target_arch = "wasm32") => {
+        (Resolution::Full, Figure::Skip) => (full_run(p, setup), None),
+        (Resolution::Full, Figure::Given(e)) => (full_run(p, setup), Some(Ok(e.clone()))),
+        (Resolution::Full, Figure::Here) if cfg!(target_arch = "wasm32") => {
             (roll(p, setup, scale, res), Some(coarse_run()))
         }
-        (Resolution::Full, None) => std::thread::scope(|s| {
+        (Resolution::Full, Figure::Here) => std::thread::scope(|s| {
             let other = s.spawn(coarse_run);
             let main = roll(p, setup, scale, res);
             let coarse = other
@@ -2111,6 +2142,10 @@ mod tests {
         prepare(&p, &rougher).unwrap();
         let again = interaction_given(&p, &s, Resolution::Full, Some(&e)).unwrap();
         assert_eq!(bits(&here), bits(&again));
+        // Without the error figure (a CSV's export): the same histories.
+        let alone = interaction_alone(&p, &s).unwrap();
+        assert_eq!(here.force, alone.force);
+        assert!(alone.band_error.is_infinite());
         for other in [setup(vec![], 0.03), setup(vec![2.5], 0.02)] {
             let err = interaction_given(&p, &other, Resolution::Full, Some(&e)).unwrap_err();
             assert_eq!(err.param, "error_run", "{err:?}");

@@ -663,6 +663,12 @@ test('wheel–rail view: contact force, wheel and rail equal the CLI\'s interact
   const csv = (await readFile((await download(page, '#datacsv')).path, 'utf8')).trim().split('\n');
   assert.equal(csv[0], c.header);
   assert.equal(csv.length - 1, c.rows.length);
+  // The export skips the error figure's run (the CSV has none): the same histories.
+  const peakForce = Math.max(...c.rows.map((row) => Math.abs(row[2])));
+  csv.slice(1).forEach((line, i) => {
+    const v = line.split(',').map(Number);
+    assert.ok(Math.abs(v[2] - c.rows[i][2]) <= 1e-9 * peakForce && Math.abs(v[4] - c.rows[i][4]) <= 1e-9 * Math.abs(c.rows[i][4]) + 1e-18, `row ${i}`);
+  });
   await after_(page, () => page.fill('#wdef', '20:E*2'));
   assert.match(await page.textContent('#wdef-msg'), /rail/);
   assert.equal(await page.inputValue('#wdef'), '20:E*2');
