@@ -461,9 +461,10 @@ fn lag0_correction(
     // The exact per-unit responses at the force terms' frequencies (σ = −ω0 is the conjugate).
     for (ti, &(sigma, coef)) in terms.iter().enumerate() {
         let q = Frequency::new(p, sigma.abs() / (2.0 * std::f64::consts::PI))?;
+        let stiff = Stiffness::new(p, &q);
         for n in 0..steps {
             let r = q.response(&q.source(x[n])?, 0.0);
-            let mut exact = rows(p, &q, [r[(0, 0)], r[(1, 0)]]);
+            let mut exact = stiff.rows(&q, [r[(0, 0)], r[(1, 0)]]);
             if sigma < 0.0 {
                 exact.iter_mut().for_each(|v| *v = v.conj());
             }

@@ -851,7 +851,9 @@ impl Lags {
     /// the head's lags `head` … 1, the coarse ones farthest first, the tail's L … L − tail + 1.
     fn rows(&self, g: &[Vec<f64>], dt: f64, shear: Option<&[f64]>) -> Rows {
         let wt = |row: &[f64], j: usize| row[j] * dt + shear.map_or(0.0, |s| s[j]);
-        let fine = |row: &[f64], j: usize| wt(row, j) * (1.0 - self.share(j));
+        // The coarse part's share per lag, once for all rows.
+        let share: Vec<f64> = (0..=self.lags).map(|j| self.share(j)).collect();
+        let fine = |row: &[f64], j: usize| wt(row, j) * (1.0 - share[j]);
         let per_row = |f: &dyn Fn(&[f64]) -> Vec<f64>| g.iter().map(|row| f(row)).collect();
         Rows {
             head: per_row(&|row| (1..=self.head).rev().map(|j| fine(row, j)).collect()),
@@ -860,7 +862,7 @@ impl Lags {
                     .rev()
                     .map(|m| {
                         let j = self.k1 + 2 * m;
-                        2.0 * wt(row, j) * self.share(j)
+                        2.0 * wt(row, j) * share[j]
                     })
                     .collect()
             }),
@@ -1149,9 +1151,12 @@ pub struct ErrorRun {
 /// narrowed to [`crate::green::NARROW`]): the page rolls it in a second worker beside the run
 /// and hands its forces to [`interaction_given`] (natively it has a thread of its own).
 pub fn error_run(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
-    let p = &p.for_time_domain();
-    let setup = &setup.resolved()?;
-    setup.validate()?;
+    let (p, setup) = as_rolled(p, setup)?;
+    coarse_roll(&p, &setup)
+}
+
+/// The error figure's run on a model and setup as rolled ([`as_rolled`]).
+fn coarse_roll(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
     let c = roll(p, setup, crate::green::NARROW, Resolution::Full)?;
     Ok(ErrorRun {
         dt: c.kernel.dt,
@@ -1159,15 +1164,21 @@ pub fn error_run(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
     })
 }
 
+/// The model and setup as rolled: the loss factors in causal form (the hysteretic one has no
+/// impulse response), the vehicle's wheels in the setup, both checked.
+fn as_rolled(p: &Params, setup: &Setup) -> Result<(Params, Setup), Error> {
+    let setup = setup.resolved()?;
+    setup.validate()?;
+    Ok((p.for_time_domain(), setup))
+}
+
 /// Rolls a full-resolution run without its error figure's run and keeps it (and its kernels):
 /// [`interaction_given`] on the same model and setup then only adds the error figure. The page
 /// does this in one worker while a second one rolls the [`error_run`].
 pub fn prepare(p: &Params, setup: &Setup) -> Result<(), Error> {
-    let p = &p.for_time_domain();
-    let setup = &setup.resolved()?;
-    setup.validate()?;
-    let rolled = roll(p, setup, 1.0, Resolution::Full)?;
-    *ROLLED.lock().unwrap_or_else(|e| e.into_inner()) = Some((p.clone(), setup.clone(), rolled));
+    let (p, setup) = as_rolled(p, setup)?;
+    let rolled = roll(&p, &setup, 1.0, Resolution::Full)?;
+    *ROLLED.lock().unwrap_or_else(|e| e.into_inner()) = Some((p, setup, rolled));
     Ok(())
 }
 
@@ -1223,10 +1234,8 @@ fn interaction_with(
     res: Resolution,
     figure: Figure,
 ) -> Result<Interaction, Error> {
-    // Loss factors in causal form (the hysteretic one has no impulse response).
-    let p = &p.for_time_domain();
-    let setup = &setup.resolved()?;
-    setup.validate()?;
+    let (p, setup) = as_rolled(p, setup)?;
+    let (p, setup) = (&p, &setup);
     if let Figure::Given(e) = figure {
         let n = (setup.duration / e.dt * (1.0 + 1e-12)).floor();
         if !(e.dt.is_finite() && e.dt > 0.0)
@@ -1249,12 +1258,7 @@ fn interaction_with(
     // together (a consistent coarser discretisation, so the figure sees the step's error as
     // well as the band's; narrowing the band at the same step missed the first, and
     // under-reported). Natively side by side on two threads (the browser has none).
-    let coarse_run = || {
-        roll(p, setup, crate::green::NARROW, res).map(|c| ErrorRun {
-            dt: c.kernel.dt,
-            forces: c.runs.into_iter().map(|r| r.force).collect(),
-        })
-    };
+    let coarse_run = || coarse_roll(p, setup);
     let (rolled, coarse) = match (res, figure) {
         // A preview: half the band at one step per sample of g.
         (Resolution::Preview, _) => (roll(p, setup, scale, res), None),
