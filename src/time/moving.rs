@@ -1059,6 +1059,9 @@ pub struct Kernel {
     /// and the defects' path carry this band, as the contact's own kernel does after its
     /// first [`wide_cycles`].
     pub base: Window,
+    /// The lags the wheel–rail stepping reads: built for it ([`Steps::coarse`]), the others
+    /// are 0 in `g` here and in the pair kernels; every lag otherwise.
+    pub read: CoarseLags,
 }
 
 /// How a contact's kernel is discretised ([`kernel_and_plan`]).
@@ -1076,6 +1079,9 @@ pub(crate) struct Steps {
     pub(crate) contact: f64,
     /// Spacing of the sources summed over the lines at most, m ([`OWN_NODES`]; 0: all).
     pub(crate) nodes: f64,
+    /// The kernel is read as the wheel–rail stepping reads it ([`CoarseLags`]): the entries it
+    /// skips are not built (0), nor are its pair kernels'.
+    pub(crate) coarse: bool,
 }
 
 impl Default for Steps {
@@ -1086,7 +1092,111 @@ impl Default for Steps {
             widen: 1.0,
             contact: 0.0,
             nodes: 0.0,
+            coarse: false,
         }
+    }
+}
+
+/// Bays per block of the wheel–rail stepping's far lags (`interaction::Blocks`): 4 where
+/// they leave at least 3/4 of the `lags` far, else none (0; slow wheels, short memories).
+pub(crate) fn block_bays(lags: usize, n: usize) -> usize {
+    if n == 0 || 16 * n > lags {
+        0
+    } else {
+        4
+    }
+}
+
+/// Lags over which the coarse lags of [`CoarseLags`] fade in and out (2.7 ms at 80 m/s, 2 kHz).
+pub(crate) const BLEND: usize = 64;
+
+/// The reach of the half-band filter the coarse lags meet (`interaction::Lags`), steps.
+pub(crate) const HALF_BAND: usize = 31;
+
+/// Every second lag is read from k1 on only where the step's Nyquist frequency is at least
+/// this many times the base band's stop (r = [`STEP_REFINE`] = 3; a run whose kernel work
+/// lowered r, and a preview, read every lag).
+const COARSE_NYQUIST: f64 = 2.9;
+
+/// Which lags of a kernel the wheel–rail stepping reads (`interaction::Lags` sums them): every
+/// lag 1 … k1 + [`BLEND`] − 1 and the last [`BLEND`], and every second one, k1 + 2m, from k1 to
+/// the memory, the coarse ones fading in over the [`BLEND`] lags after k1 and out over the
+/// last [`BLEND`] as the fine ones fade out and in. Beyond the widened window's lags
+/// ([`wide_cycles`]) the kernel rows carry only the base band, which the steps sample r times
+/// finer than it needs; between the fades only every second lag is read, and a kernel built
+/// for it ([`Steps::coarse`]) leaves the other ones out (zero), in its pair kernels too.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CoarseLags {
+    /// The memory L, steps.
+    pub lags: usize,
+    /// The first coarse lag (L + 1: none, every lag read).
+    pub k1: usize,
+}
+
+impl CoarseLags {
+    /// Every lag read.
+    pub(crate) fn none(lags: usize) -> Self {
+        CoarseLags { lags, k1: lags + 1 }
+    }
+
+    /// For a kernel of `n` receivers per bay at step `dt` over `lags`, base band to `f_stop`:
+    /// k1 after the widened lags and after the blocks' near lags (`block_bays`) plus the
+    /// filter's reach (the filtered history it meets is then all known).
+    pub(crate) fn new(n: usize, dt: f64, lags: usize, f_stop: f64) -> Self {
+        let near = block_bays(lags, n) * n;
+        let k1 = (wide_cycles(n, dt) * n).max(near + HALF_BAND + 1);
+        let fine_enough = 1.0 / (2.0 * dt) >= COARSE_NYQUIST * f_stop;
+        Self::with(lags, if fine_enough { k1 } else { lags + 1 })
+    }
+
+    /// Coarse from k1 on (none where the memory is too short for the fades).
+    pub(crate) fn with(lags: usize, k1: usize) -> Self {
+        if k1 + 4 * BLEND > lags {
+            Self::none(lags)
+        } else {
+            CoarseLags { lags, k1 }
+        }
+    }
+
+    /// The number of coarse lags k1 + 2m (0: none).
+    pub(crate) fn count(&self) -> usize {
+        if self.k1 > self.lags {
+            0
+        } else {
+            (self.lags - self.k1) / 2 + 1
+        }
+    }
+
+    /// The coarse part's share of lag j: 0 up to k1 and from L on, 1 between the fades.
+    pub(crate) fn share(&self, j: usize) -> f64 {
+        let fade = |d: usize| 0.5 * (1.0 - (PI * d as f64 / BLEND as f64).cos());
+        if self.count() == 0 || j <= self.k1 || j >= self.lags {
+            0.0
+        } else if j < self.k1 + BLEND {
+            fade(j - self.k1)
+        } else if j > self.lags - BLEND {
+            fade(self.lags - j)
+        } else {
+            1.0
+        }
+    }
+
+    /// What lag j weighs in the stepping's sums relative to its own weight: its fine part
+    /// 1 − share, and twice its share where it is a coarse lag.
+    pub(crate) fn multiplier(&self, j: usize) -> f64 {
+        let share = self.share(j);
+        let coarse = j >= self.k1 && (j - self.k1).is_multiple_of(2);
+        (1.0 - share) + if coarse { 2.0 * share } else { 0.0 }
+    }
+
+    /// [`CoarseLags::multiplier`] of every lag 0 … L.
+    pub(crate) fn multipliers(&self) -> Vec<f64> {
+        (0..=self.lags).map(|j| self.multiplier(j)).collect()
+    }
+
+    /// The lags read only every second one, [k1 + BLEND, L − BLEND], if any.
+    fn sparse(&self) -> Option<(usize, usize)> {
+        (self.count() > 0).then_some((self.k1 + BLEND, self.lags - BLEND))
     }
 }
 
@@ -1180,6 +1290,7 @@ pub(crate) fn kernel_and_plan(
         widen,
         contact,
         nodes,
+        coarse,
         ..
     } = alone.unwrap_or_default();
     let alone = alone.map(|s| s.scale);
@@ -1276,7 +1387,12 @@ pub(crate) fn kernel_and_plan(
     } else {
         1
     };
-    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, lags, v > 0.0, short, thin);
+    let read = if coarse && v > 0.0 {
+        CoarseLags::new(receivers, dt, lags, base.f_stop)
+    } else {
+        CoarseLags::none(lags)
+    };
+    let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, read, v > 0.0, short, thin);
     // The shear step taken out of the band limit and put back exactly (`shear_step_taps`).
     let decay = SHEAR_STEP_DECAY.max(40.0 / memory);
     let y_inf = crate::rail::shear_step(p);
@@ -1292,15 +1408,18 @@ pub(crate) fn kernel_and_plan(
     let (lag0, shear) = ([full.0, other.0], [full.1, other.1]);
     let q0 = Frequency::new(p, 0.0)?;
     let (mut alpha, mut compliance) = (vec![vec![]; 2], vec![vec![]; 2]);
+    let weighs = read.multipliers();
     for w in 0..2 {
         for (i, &xi) in locals.iter().enumerate() {
             let c = q0.driving_point(xi)?.re - hxx[w][i];
             let a = 0.5 * g[w][i][0] * dt + c + lag0[w];
             alpha[w].push(a);
+            // As the stepping weighs the lags (every one unless built for the coarse lags).
             let sum: f64 = g[w][i][1..]
                 .iter()
                 .zip(&shear[w][1..])
-                .map(|(g, s)| g * dt + s)
+                .enumerate()
+                .map(|(j, (g, s))| (g * dt + s) * weighs[j + 1])
                 .sum();
             compliance[w].push(sum + a);
         }
@@ -1330,6 +1449,7 @@ pub(crate) fn kernel_and_plan(
         tail: if peak > 0.0 { last / peak } else { 0.0 },
         window,
         base: short.map_or(window, |sh| sh.base),
+        read,
     };
     Ok((kernel, plan))
 }
@@ -1428,16 +1548,19 @@ fn kernel_matrix(
     wins: &[Window; 2],
     locals: &[f64],
     part: Partition,
-    lags: usize,
+    read: CoarseLags,
     moving: bool,
     short: Option<Short>,
     thin: usize,
 ) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>) {
     let n = locals.len();
+    let lags = read.lags;
     let own = Target {
         range: (0, lags),
         shift: 0,
-    };
+        sparse: None,
+    }
+    .reading(read, 1, 0);
     let weights = Weights { wins: *wins, short };
     let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0, thin);
     let rows = |gw: &[nalgebra::DMatrix<f64>]| -> Vec<Vec<f64>> {
@@ -1524,14 +1647,16 @@ fn pair_kernels_thinned(
         if st >= 0 {
             let sh = st as usize;
             let range = (sh, lags + sh);
-            behind.push((pair, Target { range, shift: st }));
+            let target = Target::new(range, st).reading(k.read, 1, st);
+            behind.push((pair, target));
         } else {
             if lags >= a {
                 let range = (0, lags - a);
-                behind.push((pair, Target { range, shift: st }));
+                let target = Target::new(range, st).reading(k.read, 1, st);
+                behind.push((pair, target));
             }
             let range = (a.saturating_sub(lags).max(1), a);
-            ahead.push((pair, Target { range, shift: st }));
+            ahead.push((pair, Target::new(range, st).reading(k.read, -1, a as i64)));
         }
     }
     let mut g = vec![vec![vec![0.0; lags + 1]; n]; steps.len()];
@@ -1604,6 +1729,7 @@ fn pair_kernels_thinned(
     }
     let waves0 = local_waves(&q0, &k.x, ds);
     let own = k.g[0].iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let weighs = k.read.multipliers();
     let mut out = Vec::with_capacity(steps.len());
     for ((g, sum), &st) in g.into_iter().zip(&sums).zip(steps) {
         let c: Vec<f64> = transfer(st, &q0, &waves0)
@@ -1617,10 +1743,17 @@ fn pair_kernels_thinned(
                 "a pair kernel of the wheels is not finite",
             ));
         }
+        // As the stepping weighs the lags (every one unless built for the coarse lags).
         let compliance = g
             .iter()
             .zip(&c)
-            .map(|(row, ci)| (row.iter().sum::<f64>() - 0.5 * row[0]) * k.dt + ci)
+            .map(|(row, ci)| {
+                let sum: f64 = match k.read.count() {
+                    0 => row.iter().sum(),
+                    _ => row.iter().zip(&weighs).map(|(g, w)| g * w).sum(),
+                };
+                (sum - 0.5 * row[0]) * k.dt + ci
+            })
             .collect();
         let peak = g.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs())) / own;
         out.push(PairKernel {
@@ -1666,6 +1799,43 @@ type Blocks = Vec<Vec<nalgebra::DMatrix<f64>>>;
 struct Target {
     range: (usize, usize),
     shift: i64,
+    /// [Jlo, Jhi] and a residue: there only the J ≡ residue (mod 2) are read (and built).
+    sparse: Option<(usize, usize, usize)>,
+}
+
+impl Target {
+    fn new(range: (usize, usize), shift: i64) -> Self {
+        Target {
+            range,
+            shift,
+            sparse: None,
+        }
+    }
+
+    /// The target whose kernel lag j is its J = `dir`·j + `off` (dir ±1), read as `read`
+    /// reads the lags: J ≡ k1·dir + off where only the coarse lags are.
+    fn reading(self, read: CoarseLags, dir: i64, off: i64) -> Self {
+        let Some((lo, hi)) = read.sparse() else {
+            return self;
+        };
+        let (a, b) = (dir * lo as i64 + off, dir * hi as i64 + off);
+        let (a, b) = (
+            a.min(b).max(self.range.0 as i64),
+            a.max(b).min(self.range.1 as i64),
+        );
+        let residue = (dir * read.k1 as i64 + off).rem_euclid(2) as usize;
+        Target {
+            sparse: (a <= b).then_some((a as usize, b as usize, residue)),
+            ..self
+        }
+    }
+
+    /// In bay cycle m (J = i − s + m·N, N receivers) only the J ≡ residue are read: every J
+    /// of the cycle lies in the sparse range.
+    fn half(&self, m: usize, n: usize) -> Option<usize> {
+        let (lo, hi, residue) = self.sparse?;
+        (m * n + 1 >= lo + n && m * n + n - 1 <= hi).then_some(residue)
+    }
 }
 
 /// The line weights of [`path_sums`]: two windows, and the first one's widening for early
@@ -1714,6 +1884,12 @@ fn path_sums(
     // along the diagonals, see `Thinned`).
     let thinned = Thinned::new(n, thin);
     let ns = thinned.rows.len();
+    // The summed sources (their places in `thinned.rows`) and the receivers by parity, for the
+    // cycles read every second lag (`Target::half`).
+    let any_half = targets.iter().any(|t| t.sparse.is_some());
+    let par_rows: [Vec<usize>; 2] =
+        [0, 1].map(|p| (0..ns).filter(|&k| thinned.rows[k] % 2 == p).collect());
+    let par_cols: [Vec<usize>; 2] = [0, 1].map(|p| (0..n).filter(|&i| i % 2 == p).collect());
     // A second window that is the first one gets no blocks (its callers read the first's).
     let narrow_any = wins[1] != wins[0];
     let dt = part.dt;
@@ -1774,6 +1950,30 @@ fn path_sums(
     // The sums over the blocks of one group of blocks.
     let sum_group = |group: &[usize]| -> (Vec<Blocks>, Vec<Blocks>, Vec<Vec<f64>>) {
         let (mut gm, mut ge, mut hsum) = zeros();
+        // Per target, window and cycle read every second lag (else empty): the sums of the
+        // sources of parity p with the receivers they meet ([`Target::half`]), put into the
+        // blocks at the end (the same sums the blocks would get, in the same order).
+        let mut halves: Vec<Vec<Vec<[DMatrix<f64>; 2]>>> = targets
+            .iter()
+            .enumerate()
+            .map(|(t, target)| {
+                (0..2)
+                    .map(|which| {
+                        (0..cycles[t])
+                            .map(|m| {
+                                [0, 1].map(|p| match target.half(m, n) {
+                                    Some(res) if gm[t][which][m].nrows() > 0 => DMatrix::zeros(
+                                        par_rows[p].len(),
+                                        par_cols[(p + res + m * n) % 2].len(),
+                                    ),
+                                    _ => DMatrix::zeros(0, 0),
+                                })
+                            })
+                            .collect()
+                    })
+                    .collect()
+            })
+            .collect();
         for block in group.iter().map(|&b| blocks[b]) {
             let nb = block.len();
             let wf: Vec<f64> = block.iter().map(|l| wins[0].w(l.k)).collect();
@@ -1860,6 +2060,15 @@ fn path_sums(
                 Vec::new()
             };
             let ut = if thin > 1 { &ut } else { &ut_all };
+            // Where a cycle is read only every second lag: each target's summed rows by their
+            // source's parity.
+            let ut_par: Vec<[DMatrix<f64>; 2]> = if any_half {
+                ut.iter()
+                    .map(|u| [0, 1].map(|p| u.select_rows(&par_rows[p])))
+                    .collect()
+            } else {
+                Vec::new()
+            };
             // Cycles where no target has a source add nothing (before the first one's, and
             // between far pairs): the amplitudes jump over them.
             let jump = |amp: &mut [[C64; 2]], by: usize| {
@@ -1907,33 +2116,50 @@ fn path_sums(
                     } else {
                         DMatrix::zeros(0, 0)
                     };
+                    // The receivers by parity, where a target reads this cycle every second lag.
+                    let bm_par = if targets.iter().any(|t| t.half(m, n).is_some()) {
+                        Some([0, 1].map(|p| bm.select_columns(&par_cols[p])))
+                    } else {
+                        None
+                    };
                     for (t, target) in targets.iter().enumerate() {
                         if m < first[t] || m >= cycles[t] {
                             continue;
                         }
+                        if let (Some(res), Some(bm_par)) = (target.half(m, n), &bm_par) {
+                            // J = i − s + m·N ≡ res: the sources of parity p meet the
+                            // receivers of parity p + res + m·N.
+                            for (p, c) in halves[t][which][m].iter_mut().enumerate() {
+                                let (rows, cols) = (c.nrows(), c.ncols());
+                                let b = &bm_par[(p + res + m * n) % 2];
+                                super::matmul::add_product(c, &ut_par[t][p], b, 0..rows, 0..cols);
+                            }
+                        }
                         let (jlo, jhi) = target.range;
-                        // Only the pairs with J = i − s + m·n in [jlo, jhi]: receivers in chunks,
-                        // sources s ∈ [i + m·n − jhi, i + m·n − jlo] (banded when n > lags, slow
-                        // loads).
-                        const CHUNK: usize = 64;
-                        for i0 in (0..n).step_by(CHUNK) {
-                            let i1 = (i0 + CHUNK).min(n);
-                            let lo = (i0 + m * n).saturating_sub(jhi);
-                            if i1 - 1 + m * n < jlo {
-                                continue;
+                        if target.half(m, n).is_none() {
+                            // Only the pairs with J = i − s + m·n in [jlo, jhi]: receivers in chunks,
+                            // sources s ∈ [i + m·n − jhi, i + m·n − jlo] (banded when n > lags, slow
+                            // loads).
+                            const CHUNK: usize = 64;
+                            for i0 in (0..n).step_by(CHUNK) {
+                                let i1 = (i0 + CHUNK).min(n);
+                                let lo = (i0 + m * n).saturating_sub(jhi);
+                                if i1 - 1 + m * n < jlo {
+                                    continue;
+                                }
+                                let hi = (i1 - 1 + m * n - jlo).min(n - 1);
+                                let rows = thinned.within(lo, hi);
+                                if rows.is_empty() {
+                                    continue;
+                                }
+                                super::matmul::add_product(
+                                    &mut gm[t][which][m],
+                                    &ut[t],
+                                    &bm,
+                                    rows,
+                                    i0..i1,
+                                );
                             }
-                            let hi = (i1 - 1 + m * n - jlo).min(n - 1);
-                            let rows = thinned.within(lo, hi);
-                            if rows.is_empty() {
-                                continue;
-                            }
-                            super::matmul::add_product(
-                                &mut gm[t][which][m],
-                                &ut[t],
-                                &bm,
-                                rows,
-                                i0..i1,
-                            );
                         }
                         // Thinned: the first and last receivers from all their sources.
                         // (The sources any of them needs: J = i − s + m·N in [jlo, jhi].)
@@ -1960,6 +2186,23 @@ fn path_sums(
                 m += 1;
             }
         }
+        for (t, g) in gm.iter_mut().enumerate() {
+            for (which, gw) in g.iter_mut().enumerate() {
+                for (m, block) in gw.iter_mut().enumerate() {
+                    let Some(res) = targets[t].half(m, n) else {
+                        continue;
+                    };
+                    for (p, c) in halves[t][which][m].iter().enumerate() {
+                        let cols = &par_cols[(p + res + m * n) % 2];
+                        for (b, &i) in cols.iter().enumerate().take(c.ncols()) {
+                            for (a, &k) in par_rows[p].iter().enumerate().take(c.nrows()) {
+                                block[(k, i)] = c[(a, b)];
+                            }
+                        }
+                    }
+                }
+            }
+        }
         (gm, ge, hsum)
     };
     // The full blocks from the summed rows (thinned: interpolated along the diagonals).
@@ -1981,7 +2224,7 @@ fn path_sums(
                                 if rows.nrows() == 0 {
                                     rows
                                 } else {
-                                    thinned.expand(&rows, &ends, m, target.range)
+                                    thinned.expand(&rows, &ends, m, target)
                                 }
                             })
                             .collect()
@@ -2112,9 +2355,10 @@ impl Thinned {
         rows: &nalgebra::DMatrix<f64>,
         ends: &nalgebra::DMatrix<f64>,
         m: usize,
-        range: (usize, usize),
+        target: &Target,
     ) -> nalgebra::DMatrix<f64> {
         let n = self.n;
+        let (range, half) = (target.range, target.half(m, n));
         let mut out = nalgebra::DMatrix::zeros(n, n);
         // Between evenly spaced nodes −h, 0, h, 2h: the weights at r = 1 … h − 1.
         let h = self.rows.get(1).copied().unwrap_or(1).max(1);
@@ -2132,6 +2376,10 @@ impl Thinned {
         for u in -(n as i64 - 1)..n as i64 {
             let j = u + (m * n) as i64;
             if j < range.0 as i64 || j > range.1 as i64 {
+                continue;
+            }
+            // Unread (and not built) in a cycle read every second lag.
+            if half.is_some_and(|res| j.rem_euclid(2) as usize != res) {
                 continue;
             }
             // The diagonal i = s + u, s ∈ [sa, sb]: its nodes are the summed sources and the
@@ -2346,6 +2594,83 @@ mod kernel_tests {
                 Thinned::every(OWN_NODES, v * k.dt)
             );
             assert!(worst < tol, "V = {v}: {worst}");
+        }
+    }
+
+    /// A kernel built for the wheel–rail stepping's coarse lags ([`Steps::coarse`]) has every
+    /// entry the stepping reads as the kernel built whole has it (the same sums: bit for bit),
+    /// and zeros where it reads none (between the fades, every other lag, in the bay cycles
+    /// that lie there; other cycles are built whole); its pair kernels the
+    /// same, for sources behind, ahead for part of the memory and ahead for all of it. The
+    /// steady compliances, weighed as the stepping weighs the lags, are the whole sums'
+    /// (the rows carry nothing at the step's Nyquist frequency).
+    #[test]
+    fn coarse_kernels_build_the_lags_read_and_only_those() {
+        let p = Params::default();
+        let steps = Steps {
+            widen: WINDOW_WIDEN,
+            nodes: OWN_NODES,
+            contact: 1.4e9,
+            ..Steps::default()
+        };
+        let build = |coarse: bool| {
+            let steps = Steps { coarse, ..steps };
+            kernel_and_plan(&p, 80.0, 0.17, 0.08, 2000.0, Some(steps)).unwrap()
+        };
+        let ((whole, plan), (part, _)) = (build(false), build(true));
+        let read = part.read;
+        println!(
+            "n {} lags {} k1 {} dt {:e}",
+            part.x.len(),
+            read.lags,
+            read.k1,
+            part.dt
+        );
+        assert_eq!(whole.read.count(), 0);
+        assert!(read.count() > 0 && read.k1 > BLEND && read.lags == whole.lags);
+        let offsets = [746, -746, -50, -5221, 3];
+        let pw = pair_kernels(&p, &whole, &plan, &offsets).unwrap();
+        let pp = pair_kernels(&p, &part, &plan, &offsets).unwrap();
+        let mut kernels = vec![(&whole.g[0], &part.g[0])];
+        kernels.extend(pw.iter().zip(&pp).map(|(w, p)| (&w.g, &p.g)));
+        for (k, (gw, gp)) in kernels.iter().enumerate() {
+            let (mut zeros, mut built) = (0, 0);
+            for (rw, rp) in gw.iter().zip(gp.iter()) {
+                for j in 0..=read.lags {
+                    let is_read = read.multiplier(j) != 0.0;
+                    if is_read {
+                        assert_eq!(rw[j], rp[j], "kernel {k}, lag {j}");
+                        built += 1;
+                    } else if rp[j] == 0.0 {
+                        zeros += 1;
+                    } else {
+                        // Unread, but in a bay cycle built whole (cycles cross the fades).
+                        assert_eq!(rw[j], rp[j], "kernel {k}, lag {j}");
+                    }
+                }
+            }
+            println!("kernel {k}: {built} entries built, {zeros} not read");
+            assert!(zeros > built / 5, "kernel {k}: {zeros} of {built}");
+        }
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+        let worst = whole.compliance[0]
+            .iter()
+            .zip(&part.compliance[0])
+            .fold(0.0f64, |a, (cw, cp)| a.max(rel(*cp, *cw)));
+        println!("own compliance: {worst:.1e}");
+        assert!(worst < 1e-7, "{worst}");
+        // The pairs' relative to the wheel's own (its static deflection per newton).
+        let scale = whole.compliance[0]
+            .iter()
+            .fold(0.0f64, |a, c| a.max(c.abs()));
+        for (k, (w, q)) in pw.iter().zip(&pp).enumerate() {
+            let worst = w
+                .compliance
+                .iter()
+                .zip(&q.compliance)
+                .fold(0.0f64, |a, (cw, cp)| a.max((cp - cw).abs() / scale));
+            println!("pair {k} compliance: {worst:.1e}");
+            assert!(worst < 1e-7, "{worst}");
         }
     }
 

@@ -18,8 +18,8 @@ use crate::error::Error;
 use crate::green::Resolution;
 use crate::impacts::Impact;
 use crate::moving::{
-    kernel_and_plan, moving_receptance, pair_kernels, Kernel, PairKernel, Steps, STEP_REFINE,
-    WINDOW_WIDEN,
+    kernel_and_plan, moving_receptance, pair_kernels, CoarseLags, Kernel, PairKernel, Steps, BLEND,
+    HALF_BAND, STEP_REFINE, WINDOW_WIDEN,
 };
 use crate::params::Params;
 use crate::roughness::Roughness;
@@ -464,7 +464,7 @@ fn run(
     // The far lags a block of bays ahead (see `Blocks`), from `Lags::k1` on every second one
     // (see `Lags`).
     let blocks = Blocks::new(lags, n_rec as usize);
-    let plan = Lags::new(k, blocks.q * blocks.n);
+    let plan = Lags::new(k);
     let rev = plan.rows(&k.g[0], dt, Some(&k.shear[0]));
     let pair_rev: Vec<Rows> = train
         .kernels
@@ -738,6 +738,8 @@ impl Carriage {
 /// fades out and in: no edge for the coarse rule, whose end error (the memory's cut met by an
 /// impact's steep force) moved forces by 24 N with the coarse part running to the cut.
 struct Lags {
+    /// Which lags are read ([`Kernel::read`]).
+    read: CoarseLags,
     /// The memory L, steps.
     lags: usize,
     /// The first coarse lag (L + 1: none).
@@ -751,32 +753,25 @@ struct Lags {
     taps: Vec<f64>,
 }
 
-/// Lags over which the coarse part fades in and out (2.7 ms at 80 m/s, 2 kHz).
-const BLEND: usize = 64;
-
-/// The half-band filter's reach, steps (Kaiser window, β = 9).
-const HALF_BAND: usize = 31;
-
-/// Every second lag is taken from k1 on only where the step's Nyquist frequency is at least
-/// this many times the base band's stop (r = [`STEP_REFINE`] = 3; a run whose kernel work
-/// lowered r, and a preview, sum every lag).
-const COARSE_NYQUIST: f64 = 2.9;
-
 impl Lags {
-    /// The lags for kernel `k`, with the first `near` lags summed every step (at least: the
-    /// coarse part starts there or after the widened lags).
-    fn new(k: &Kernel, near: usize) -> Self {
-        let (n, lags) = (k.x.len(), k.lags);
-        // The filtered history reaches HALF_BAND steps ahead: all known where it is used.
-        let k1 = (crate::moving::wide_cycles(n, k.dt) * n).max(near + HALF_BAND + 1);
-        let fine_enough = 1.0 / (2.0 * k.dt) >= COARSE_NYQUIST * k.base.f_stop;
-        Self::with(lags, if fine_enough { k1 } else { lags + 1 })
+    /// The lags kernel `k` is read at ([`Kernel::read`], the first lags summed every step
+    /// up to the block's near ones, [`Blocks`], and the filter's reach: see
+    /// [`CoarseLags::new`]).
+    fn new(k: &Kernel) -> Self {
+        Self::of(k.read)
     }
 
     /// Every lag up to k1, every second one after (none where the memory is too short).
+    #[cfg(test)]
     fn with(lags: usize, k1: usize) -> Self {
-        if k1 + 4 * BLEND > lags {
+        Self::of(CoarseLags::with(lags, k1))
+    }
+
+    fn of(read: CoarseLags) -> Self {
+        let (lags, k1) = (read.lags, read.k1);
+        if read.count() == 0 {
             return Lags {
+                read,
                 lags,
                 k1: lags + 1,
                 head: lags,
@@ -806,10 +801,11 @@ impl Lags {
         let sum: f64 = taps.iter().sum();
         taps.iter_mut().for_each(|t| *t *= 0.25 / sum);
         Lags {
+            read,
             lags,
             k1,
             head: k1 + BLEND - 1,
-            coarse: (lags - k1) / 2 + 1,
+            coarse: read.count(),
             taps,
         }
     }
@@ -832,18 +828,9 @@ impl Lags {
         }
     }
 
-    /// The coarse part's share of lag j: 0 up to k1 and from L on, 1 between the fades.
+    /// The coarse part's share of lag j ([`CoarseLags::share`]).
     fn share(&self, j: usize) -> f64 {
-        let fade = |d: usize| 0.5 * (1.0 - (PI * d as f64 / BLEND as f64).cos());
-        if self.coarse == 0 || j <= self.k1 || j >= self.lags {
-            0.0
-        } else if j < self.k1 + BLEND {
-            fade(j - self.k1)
-        } else if j > self.lags - BLEND {
-            fade(self.lags - j)
-        } else {
-            1.0
-        }
+        self.read.share(j)
     }
 
     /// Per receiver its weights w_j = G_ij dt + s_j (`shear`: s_j of a contact's own kernel,
@@ -908,11 +895,10 @@ impl Blocks {
     /// Q = 4 bays where they leave at least 3/4 of the lags far, else no blocking (slow
     /// wheels, short memories).
     fn new(lags: usize, n: usize) -> Self {
-        let q = 4;
-        if n == 0 || 4 * q * n > lags {
-            return Blocks { q: 0, n, len: 1 };
+        match crate::moving::block_bays(lags, n) {
+            0 => Blocks { q: 0, n, len: 1 },
+            q => Blocks { q, n, len: q * n },
         }
-        Blocks { q, n, len: q * n }
     }
 
     /// The history windows of the steps m, m + N, m + 2N, m + 3N (one receiver).
@@ -1465,6 +1451,7 @@ fn kernel_key(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> KernelK
             widen,
             contact: setup.wheel.contact_stiffness(),
             nodes: crate::moving::OWN_NODES,
+            coarse: true,
         },
         speed: setup.speed,
         axles: setup.axles.clone(),
