@@ -1555,12 +1555,7 @@ fn kernel_matrix(
 ) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>) {
     let n = locals.len();
     let lags = read.lags;
-    let own = Target {
-        range: (0, lags),
-        shift: 0,
-        sparse: None,
-    }
-    .reading(read, 1, 0);
+    let own = Target::new((0, lags), 0).reading(read, 1, 0);
     let weights = Weights { wins: *wins, short };
     let (gm, hsum) = path_sums(spectrum, weights, locals, part, &[own], moving, 1.0, thin);
     let rows = |gw: &[nalgebra::DMatrix<f64>]| -> Vec<Vec<f64>> {

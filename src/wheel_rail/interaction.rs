@@ -568,7 +568,7 @@ fn run(
                     let mut add = |row: &Rows, b: usize| {
                         let head = blocks
                             .dots(&row.head[i][..split], starts.map(|m| &hist[b][m + skip..]));
-                        let (coarse, tail) = match plan.coarse {
+                        let (coarse, tail) = match plan.coarse() {
                             0 => ([0.0; 4], [0.0; 4]),
                             _ => (
                                 blocks.dots(
@@ -595,7 +595,7 @@ fn run(
         // coarse ones and the tail too).
         let near = |row: &Rows, i: usize, b: usize| -> f64 {
             let head = dot(&row.head[i][split..], &hist[b][n + skip + split..n + lags]);
-            if blocks.q > 0 || plan.coarse == 0 {
+            if blocks.q > 0 || plan.coarse() == 0 {
                 head
             } else {
                 head + (dot(&row.coarse[i], plan.window(&phases[b], n))
@@ -693,7 +693,7 @@ fn run(
             let force = forces[a];
             let f = force - p;
             hist[a][lags + n] = f;
-            if plan.coarse > 0 {
+            if plan.coarse() > 0 {
                 // The filtered history as far as it is known (zero before, where the
                 // history is; lags > 4 BLEND > 2 HALF_BAND).
                 let j = lags + n - HALF_BAND;
@@ -723,8 +723,8 @@ impl Carriage {
 }
 
 /// The lags of the convolutions as the stepping sums them: every lag 1 … `head` and the last
-/// [`BLEND`] (`L − BLEND < j ≤ L`), and where `coarse` > 0 between them every second one,
-/// k1 + 2m (m < `coarse`), with twice the weight, against the force history low-passed by a
+/// [`BLEND`] (`L − BLEND < j ≤ L`), and where there are coarse lags between them every second
+/// one, k1 + 2m (m < [`Lags::coarse`]), with twice the weight, against the force history low-passed by a
 /// half-band filter ([`Lags::smooth`]). Beyond the widened window's lags
 /// ([`crate::moving::wide_cycles`]) the kernel rows carry only the base band (up to its
 /// f_stop), which the steps (1/(2 f_stop r), r = [`STEP_REFINE`]) sample r times finer than
@@ -738,16 +738,10 @@ impl Carriage {
 /// fades out and in: no edge for the coarse rule, whose end error (the memory's cut met by an
 /// impact's steep force) moved forces by 24 N with the coarse part running to the cut.
 struct Lags {
-    /// Which lags are read ([`Kernel::read`]).
+    /// Which lags are read ([`Kernel::read`]: the memory L, k1, the coarse lags).
     read: CoarseLags,
-    /// The memory L, steps.
-    lags: usize,
-    /// The first coarse lag (L + 1: none).
-    k1: usize,
-    /// The fine lags 1 … head.
+    /// The fine lags 1 … head (L without coarse lags; then no tail either).
     head: usize,
-    /// The coarse lags k1 + 2m, m < coarse (0: none; then `head` = L, and no tail).
-    coarse: usize,
     /// The half-band filter's taps at offsets ±1, ±3, … ±[`HALF_BAND`] (½ at 0, 0 at the
     /// other even offsets).
     taps: Vec<f64>,
@@ -768,14 +762,10 @@ impl Lags {
     }
 
     fn of(read: CoarseLags) -> Self {
-        let (lags, k1) = (read.lags, read.k1);
         if read.count() == 0 {
             return Lags {
                 read,
-                lags,
-                k1: lags + 1,
-                head: lags,
-                coarse: 0,
+                head: read.lags,
                 taps: Vec::new(),
             };
         }
@@ -802,12 +792,14 @@ impl Lags {
         taps.iter_mut().for_each(|t| *t *= 0.25 / sum);
         Lags {
             read,
-            lags,
-            k1,
-            head: k1 + BLEND - 1,
-            coarse: read.count(),
+            head: read.k1 + BLEND - 1,
             taps,
         }
+    }
+
+    /// The number of coarse lags (0: none).
+    fn coarse(&self) -> usize {
+        self.read.count()
     }
 
     /// The filtered history at entry j of `h` (needs j ± [`HALF_BAND`]).
@@ -821,7 +813,7 @@ impl Lags {
 
     /// The fine lags at the end, L − tail < j ≤ L (none without coarse lags).
     fn tail(&self) -> usize {
-        if self.coarse > 0 {
+        if self.coarse() > 0 {
             BLEND
         } else {
             0
@@ -839,22 +831,22 @@ impl Lags {
     fn rows(&self, g: &[Vec<f64>], dt: f64, shear: Option<&[f64]>) -> Rows {
         let wt = |row: &[f64], j: usize| row[j] * dt + shear.map_or(0.0, |s| s[j]);
         // The coarse part's share per lag, once for all rows.
-        let share: Vec<f64> = (0..=self.lags).map(|j| self.share(j)).collect();
+        let share: Vec<f64> = (0..=self.read.lags).map(|j| self.share(j)).collect();
         let fine = |row: &[f64], j: usize| wt(row, j) * (1.0 - share[j]);
         let per_row = |f: &dyn Fn(&[f64]) -> Vec<f64>| g.iter().map(|row| f(row)).collect();
         Rows {
             head: per_row(&|row| (1..=self.head).rev().map(|j| fine(row, j)).collect()),
             coarse: per_row(&|row| {
-                (0..self.coarse)
+                (0..self.coarse())
                     .rev()
                     .map(|m| {
-                        let j = self.k1 + 2 * m;
+                        let j = self.read.k1 + 2 * m;
                         2.0 * wt(row, j) * share[j]
                     })
                     .collect()
             }),
             tail: per_row(&|row| {
-                (self.lags + 1 - self.tail()..=self.lags)
+                (self.read.lags + 1 - self.tail()..=self.read.lags)
                     .rev()
                     .map(|j| fine(row, j))
                     .collect()
@@ -865,8 +857,8 @@ impl Lags {
     /// The filtered history a coarse row meets at step s (`phases`: its even and odd entries,
     /// see [`run`]): entries L + s − k1 − 2(coarse − 1) … L + s − k1 in steps of 2.
     fn window<'a>(&self, phases: &'a [Vec<f64>; 2], s: usize) -> &'a [f64] {
-        let b = self.lags + s - self.k1 - 2 * (self.coarse - 1);
-        &phases[b % 2][b / 2..b / 2 + self.coarse]
+        let b = self.read.lags + s - self.read.k1 - 2 * (self.coarse() - 1);
+        &phases[b % 2][b / 2..b / 2 + self.coarse()]
     }
 }
 
@@ -1994,7 +1986,7 @@ mod tests {
         use std::f64::consts::PI;
         let (lags, k1) = (1500, 300);
         let plan = Lags::with(lags, k1);
-        assert!(plan.coarse > 0 && plan.head == k1 + BLEND - 1);
+        assert!(plan.coarse() > 0 && plan.head == k1 + BLEND - 1);
         let w: Vec<f64> = (0..=lags)
             .map(|j| {
                 let j = j as f64;
