@@ -24,6 +24,11 @@ use std::f64::consts::PI;
 /// the waves in the subgrade (paper §2); 200 m/s = 720 km/h is well above service speeds.
 pub const V_MAX: f64 = 200.0;
 
+/// The samples t = 0, dt, 2dt, … up to `duration` (an end within round-off of a step is one).
+pub(crate) fn step_count(duration: f64, dt: f64) -> usize {
+    (duration / dt * (1.0 + 1e-12)).floor() as usize + 1
+}
+
 pub(crate) fn check_speed(v: f64) -> Result<(), Error> {
     if !(v.is_finite() && (0.0..=V_MAX).contains(&v)) {
         return Err(Error::input(
@@ -669,7 +674,7 @@ impl HistoryPlan {
             ));
         }
         let part = Partition::new(dt_max, v, p.d, est);
-        let steps = (duration / part.dt * (1.0 + 1e-12)).floor() as usize + 1;
+        let steps = step_count(duration, part.dt);
         // The cost grows as spectral lines × time steps, both ∝ T: bound it (about 30 s natively).
         crate::grid::check_work(
             spectrum.lines.len() * steps,

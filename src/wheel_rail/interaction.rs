@@ -18,8 +18,8 @@ use crate::error::Error;
 use crate::green::Resolution;
 use crate::impacts::Impact;
 use crate::moving::{
-    kernel_and_plan, moving_receptance, pair_kernels, CoarseLags, Kernel, PairKernel, Steps, BLEND,
-    HALF_BAND, STEP_REFINE, WINDOW_WIDEN,
+    kernel_and_plan, moving_receptance, pair_kernels, step_count, CoarseLags, Kernel, PairKernel,
+    Steps, BLEND, HALF_BAND, STEP_REFINE, WINDOW_WIDEN,
 };
 use crate::params::Params;
 use crate::roughness::Roughness;
@@ -820,18 +820,13 @@ impl Lags {
         }
     }
 
-    /// The coarse part's share of lag j ([`CoarseLags::share`]).
-    fn share(&self, j: usize) -> f64 {
-        self.read.share(j)
-    }
-
     /// Per receiver its weights w_j = G_ij dt + s_j (`shear`: s_j of a contact's own kernel,
     /// [`Kernel::shear`]) as reversed rows (for dot products with the history in time order):
     /// the head's lags `head` … 1, the coarse ones farthest first, the tail's L … L − tail + 1.
     fn rows(&self, g: &[Vec<f64>], dt: f64, shear: Option<&[f64]>) -> Rows {
         let wt = |row: &[f64], j: usize| row[j] * dt + shear.map_or(0.0, |s| s[j]);
         // The coarse part's share per lag, once for all rows.
-        let share: Vec<f64> = (0..=self.read.lags).map(|j| self.share(j)).collect();
+        let share: Vec<f64> = (0..=self.read.lags).map(|j| self.read.share(j)).collect();
         let fine = |row: &[f64], j: usize| wt(row, j) * (1.0 - share[j]);
         let per_row = |f: &dyn Fn(&[f64]) -> Vec<f64>| g.iter().map(|row| f(row)).collect();
         Rows {
@@ -1215,10 +1210,11 @@ fn interaction_with(
     let (p, setup) = as_rolled(p, setup)?;
     let (p, setup) = (&p, &setup);
     if let Figure::Given(e) = figure {
-        let n = (setup.duration / e.dt * (1.0 + 1e-12)).floor();
         if !(e.dt.is_finite() && e.dt > 0.0)
             || e.forces.len() != setup.axles.len() + 1
-            || e.forces.iter().any(|f| f.len() as f64 != n + 1.0)
+            || e.forces
+                .iter()
+                .any(|f| f.len() != step_count(setup.duration, e.dt))
         {
             return Err(Error::input(
                 "error_run",
@@ -1407,7 +1403,7 @@ fn roll(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> Result<Rolled
         plan,
         train,
     } = kernels(kernel_key(p, setup, scale, res))?;
-    let steps = (setup.duration / k.dt * (1.0 + 1e-12)).floor() as usize + 1;
+    let steps = step_count(setup.duration, k.dt);
     if steps > 2_000_000 {
         return Err(Error::input(
             "duration",
