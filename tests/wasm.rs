@@ -1,6 +1,6 @@
-//! wasm = native: the wasm API (as the web page calls it) computes the standard cases and
-//! must agree with the golden values written by the native build to 1e-12 relative. Runs in
-//! Node and, with WASM_BINDGEN_USE_BROWSER=1, in headless Chromium.
+//! wasm = native: every pinned output computed in wasm agrees with the native pins to round-off
+//! and is its own pin bit for bit, and the wasm API (as the web page calls it) returns them.
+//! Runs in Node and, with WASM_BINDGEN_USE_BROWSER=1, in headless Chromium.
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::{Array, Float64Array, Reflect};
@@ -9,9 +9,8 @@ use serde_json::Value;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-#[path = "common/interaction_golden.rs"]
-mod interaction_golden;
-use interaction_golden::{interaction_difference, peaks_difference};
+#[path = "common/pins.rs"]
+mod pins;
 
 fn to_js(v: &Value) -> JsValue {
     v.serialize(&serde_wasm_bindgen::Serializer::json_compatible())
@@ -30,30 +29,96 @@ fn rows(v: JsValue) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// The native pins (tests/golden/pins.json), by case id.
+fn pins() -> Value {
+    serde_json::from_str(include_str!("golden/pins.json")).unwrap()
+}
+
+/// The ids of the pin cases of one kind, with their requests.
+fn cases_of(kind: &str) -> Vec<(String, Value)> {
+    pins::cases()
+        .into_iter()
+        .filter(|c| c.1 == kind)
+        .map(|(id, _, request)| (id, request))
+        .collect()
+}
+
+fn numbers(v: &Value) -> Vec<f64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
+}
+
+/// Largest difference of `got` from the native `want`, relative to the largest |want|.
+fn off(got: &[f64], want: &[f64]) -> f64 {
+    assert_eq!(got.len(), want.len());
+    let peak = want.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    got.iter()
+        .zip(want)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs() / peak))
+}
+
+/// Every pinned output, computed by the library in wasm, agrees with the native build's to
+/// round-off (each number within 1e-12 of the largest value of its array, a scalar of itself;
+/// error figures and phases 1e-8: `pins::worst_relative`; a fit 1e-7),
+/// and is bit for bit the wasm build's own pin (tests/golden/pins_wasm.json: a fingerprint of
+/// each case's text, written by scripts/golden.sh from the lines printed here).
 #[wasm_bindgen_test]
-fn wasm_matches_native_golden_values() {
-    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/receptance.json")).unwrap();
-    let mut worst: f64 = 0.0;
-    for g in &golden {
-        let out = trackvib::wasm::receptance(to_js(&g["request"])).unwrap_or_else(|e| {
-            panic!("{}: {:?}", g["name"], e);
-        });
-        let f = get(&out, "f").dyn_into::<Float64Array>().unwrap().to_vec();
-        let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
-        let num = |v: &Value| v.as_f64().unwrap();
-        assert_eq!(f.len(), g["f"].as_array().unwrap().len());
-        for j in 0..re.len() {
-            for i in 0..f.len() {
-                let (gr, gi) = (num(&g["re"][j][i]), num(&g["im"][j][i]));
-                let err = (re[j][i] - gr).hypot(im[j][i] - gi) / gr.hypot(gi);
-                worst = worst.max(err);
-                assert!(err <= 1e-12, "{}: f={} j={j}: {err:e}", g["name"], f[i]);
-            }
+fn every_pinned_output_in_wasm_agrees_with_native_and_with_its_own_pin() {
+    let native = pins();
+    let own: Value = serde_json::from_str(include_str!("golden/pins_wasm.json")).unwrap();
+    let mut failures = Vec::new();
+    let mut worst = (0.0f64, String::new());
+    for (id, kind, request) in pins::cases() {
+        let out = pins::output(&kind, &request);
+        let print = pins::fingerprint(&(serde_json::to_string_pretty(&out).unwrap() + "\n"));
+        wasm_bindgen_test::console_log!("pin-fingerprint {id} {print}");
+        // A fit stops where its steps fall below the solver's tolerances (MINPACK's defaults,
+        // about 1.5e-8 relative): two builds' round-off ends it at points that far apart.
+        let bar = if kind == "fit" { 1e-7 } else { 1e-12 };
+        let (err, at) = pins::worst_relative(&out, &native[&id], &id, bar);
+        if err > 1.0 {
+            failures.push(format!("{at}: {err:.1} times the bar from native"));
+        }
+        if err > worst.0 {
+            worst = (err, at);
+        }
+        if own[&id].as_str() != Some(print.as_str()) {
+            failures.push(format!(
+                "{id}: not the wasm pin (scripts/golden.sh rewrites it)"
+            ));
         }
     }
     wasm_bindgen_test::console_log!(
-        "wasm vs native golden values: worst relative difference {worst:.1e}"
+        "wasm vs native pins: worst {:.1e} of the bar (1e-12 relative, derived fields 1e-8) at {}",
+        worst.0,
+        worst.1
     );
+    assert!(failures.is_empty(), "{}", failures.join("; "));
+}
+
+/// The wasm API (as the page calls it: JS objects of typed arrays) returns the pinned
+/// receptances to round-off of the native build.
+#[wasm_bindgen_test]
+fn wasm_api_receptance_matches_the_native_pins() {
+    let native = pins();
+    let mut worst: f64 = 0.0;
+    for (id, request) in cases_of("receptance") {
+        let out =
+            trackvib::wasm::receptance(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let f = get(&out, "f").dyn_into::<Float64Array>().unwrap().to_vec();
+        assert_eq!(f, numbers(&native[&id]["f"]), "{id}");
+        let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
+        for j in 0..re.len() {
+            let err = off(&re[j], &numbers(&native[&id]["re"][j]))
+                .max(off(&im[j], &numbers(&native[&id]["im"][j])));
+            worst = worst.max(err);
+            assert!(err <= 1e-12, "{id} position {j}: {err:e}");
+        }
+    }
+    wasm_bindgen_test::console_log!("wasm API receptance vs native pins: worst {worst:.1e}");
 }
 
 /// Bad input is a JS exception whose message names the parameter (never a trap).
@@ -98,119 +163,129 @@ fn errors_are_exceptions_naming_the_parameter() {
 }
 
 /// Moving loads: H_V and loading-point histories through the wasm API agree with the native
-/// golden values (H_V per value, histories relative to max |w|) to 1e-12.
+/// pins to round-off (each row relative to its largest value).
 #[wasm_bindgen_test]
-fn wasm_moving_loads_match_native_golden_values() {
-    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/moving.json")).unwrap();
-    let num = |v: &Value| v.as_f64().unwrap();
+fn wasm_api_moving_loads_match_the_native_pins() {
+    let native = pins();
     let mut worst: f64 = 0.0;
-    for g in &golden {
-        if let Some(m) = g.get("moving") {
-            let out =
-                trackvib::wasm::moving_receptance(to_js(m)).unwrap_or_else(|e| panic!("{:?}", e));
-            let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
-            for j in 0..re.len() {
-                for i in 0..re[j].len() {
-                    let (gr, gi) = (num(&g["re"][j][i]), num(&g["im"][j][i]));
-                    let err = (re[j][i] - gr).hypot(im[j][i] - gi) / gr.hypot(gi);
-                    worst = worst.max(err);
-                    assert!(err <= 1e-12, "{}: {err:e}", g["name"]);
-                }
-            }
-        } else {
-            let out =
-                trackvib::wasm::history(to_js(&g["history"])).unwrap_or_else(|e| panic!("{:?}", e));
-            let w = get(&out, "w").dyn_into::<Float64Array>().unwrap().to_vec();
-            let gw: Vec<f64> = g["w"].as_array().unwrap().iter().map(num).collect();
-            assert_eq!(w.len(), gw.len());
-            let peak = gw.iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            for (a, b) in w.iter().zip(&gw) {
-                let err = (a - b).abs() / peak;
-                worst = worst.max(err);
-                assert!(err <= 1e-12, "{}: {err:e}", g["name"]);
-            }
+    for (id, request) in cases_of("moving") {
+        let out = trackvib::wasm::moving_receptance(to_js(&request))
+            .unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
+        let table = &native[&id]["table"];
+        for j in 0..re.len() {
+            let err =
+                off(&re[j], &numbers(&table["re"][j])).max(off(&im[j], &numbers(&table["im"][j])));
+            worst = worst.max(err);
+            assert!(err <= 1e-12, "{id}: {err:e}");
         }
     }
-    wasm_bindgen_test::console_log!(
-        "wasm vs native moving-load golden values: worst relative difference {worst:.1e}"
-    );
+    for (id, request) in cases_of("history") {
+        let out =
+            trackvib::wasm::history(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let w = get(&out, "w").dyn_into::<Float64Array>().unwrap().to_vec();
+        let err = off(&w, &numbers(&native[&id]["w"]));
+        worst = worst.max(err);
+        assert!(err <= 1e-12, "{id}: {err:e}");
+    }
+    wasm_bindgen_test::console_log!("wasm API moving loads vs native pins: worst {worst:.1e}");
 }
 
-/// The support receptance (per value, relative to each dof's peak) and the notable frequencies
-/// through the wasm API agree with the native golden values.
+/// The support receptance (each row relative to its peak) and the notable frequencies through
+/// the wasm API agree with the native pins.
 #[wasm_bindgen_test]
-fn wasm_support_and_features_match_native_golden_values() {
-    let g: Value = serde_json::from_str(include_str!("golden/support.json")).unwrap();
-    let num = |v: &Value| v.as_f64().unwrap();
-    let out = trackvib::wasm::support_receptance(to_js(&g["request"]))
-        .unwrap_or_else(|e| panic!("{:?}", e));
+fn wasm_api_support_and_features_match_the_native_pins() {
+    let native = pins();
+    let (id, request) = cases_of("support_receptance").remove(0);
+    let out =
+        trackvib::wasm::support_receptance(to_js(&request)).unwrap_or_else(|e| panic!("{e:?}"));
     let (re, im) = (rows(get(&out, "re")), rows(get(&out, "im")));
     let mut worst: f64 = 0.0;
     for c in 0..re.len() {
-        let peak = (0..re[c].len()).fold(0.0f64, |a, i| a.max(re[c][i].hypot(im[c][i])));
-        for i in 0..re[c].len() {
-            let err = (re[c][i] - num(&g["re"][c][i])).hypot(im[c][i] - num(&g["im"][c][i])) / peak;
+        // num-complex serialises a value as [re, im].
+        let want: Vec<(f64, f64)> = native[&id]["rows"][c]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|z| (z[0].as_f64().unwrap(), z[1].as_f64().unwrap()))
+            .collect();
+        let peak = want.iter().fold(0.0f64, |m, z| m.max(z.0.hypot(z.1)));
+        for (i, z) in want.iter().enumerate() {
+            let err = (re[c][i] - z.0).hypot(im[c][i] - z.1) / peak;
             worst = worst.max(err);
             assert!(err <= 1e-12, "dof {c}: {err:e}");
         }
     }
-    let f: Vec<f64> = g["receptance_f"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(num)
-        .collect();
-    for feat in g["features"].as_array().unwrap() {
-        let mag: Vec<f64> = feat["mag"].as_array().unwrap().iter().map(num).collect();
-        let found = trackvib::wasm::notable(&f, &mag, num(&g["f_pp"]), 2.0).unwrap();
-        let found: Value = serde_wasm_bindgen::from_value(found).unwrap();
-        assert_eq!(
-            found.as_array().unwrap().len(),
-            feat["found"].as_array().unwrap().len()
-        );
-        for (a, b) in found
-            .as_array()
-            .unwrap()
-            .iter()
-            .zip(feat["found"].as_array().unwrap())
-        {
+    let (id, request) = cases_of("notable").remove(0);
+    let table = &native[&cases_of("receptance")[0].0];
+    assert_eq!(
+        request,
+        cases_of("receptance")[0].1,
+        "the notable case reads the first receptance case"
+    );
+    let f = numbers(&table["f"]);
+    let f_pp = native[&id]["f_pp"].as_f64().unwrap();
+    for (j, want) in native[&id]["found"].as_array().unwrap().iter().enumerate() {
+        let (re, im) = (numbers(&table["re"][j]), numbers(&table["im"][j]));
+        let mag: Vec<f64> = re.iter().zip(&im).map(|(a, b)| a.hypot(*b)).collect();
+        let found: Value =
+            serde_wasm_bindgen::from_value(trackvib::wasm::notable(&f, &mag, f_pp, 2.0).unwrap())
+                .unwrap();
+        let (found, want) = (found.as_array().unwrap(), want.as_array().unwrap());
+        assert_eq!(found.len(), want.len());
+        for (a, b) in found.iter().zip(want) {
             assert_eq!(a["kind"], b["kind"]);
-            assert!((num(&a["f"]) - num(&b["f"])).abs() <= 1e-9 * num(&b["f"]));
+            let (fa, fb) = (a["f"].as_f64().unwrap(), b["f"].as_f64().unwrap());
+            assert!((fa - fb).abs() <= 1e-9 * fb);
         }
     }
     let fpp = trackvib::wasm::pinned_pinned(to_js(&serde_json::json!({}))).unwrap();
-    assert!((fpp - num(&g["f_pp"])).abs() <= 1e-12 * fpp);
+    assert!((fpp - f_pp).abs() <= 1e-12 * fpp);
     wasm_bindgen_test::console_log!(
-        "wasm vs native support receptance: worst {worst:.1e} of each dof's peak; notable frequencies equal"
+        "wasm API support receptance vs native pins: worst {worst:.1e} of each dof's peak; notable frequencies equal"
     );
 }
 
-/// The wheel–rail interaction through the wasm API agrees with the native golden values
-/// (force, wheel and rail displacement, each relative to its largest value, and the impacts'
-/// P1 and P2) to 1e-12.
+/// The wheel–rail interaction through the wasm API agrees with the native pins (force, wheel
+/// and rail displacement of every wheel, each relative to its largest value, and every P1 and
+/// P2 relative to the largest P1) to round-off.
 #[wasm_bindgen_test]
-fn wasm_interaction_matches_native_golden_values() {
-    let golden: Vec<Value> = serde_json::from_str(include_str!("golden/interaction.json")).unwrap();
+fn wasm_api_interaction_matches_the_native_pins() {
+    let native = pins();
     let mut worst: f64 = 0.0;
-    for g in &golden {
-        let out = trackvib::wasm::interaction(to_js(&g["request"]))
-            .unwrap_or_else(|e| panic!("{}: {:?}", g["name"], e));
-        let arr = |k: &str| get(&out, k).dyn_into::<Float64Array>().unwrap().to_vec();
-        let err = interaction_difference(&arr("force"), &arr("wheel"), &arr("rail"), g);
-        worst = worst.max(err);
-        assert!(err <= 1e-12, "{}: {err:e}", g["name"]);
-        let peaks: Vec<(f64, f64)> = js_sys::Array::from(&get(&out, "peaks"))
+    for (id, request) in cases_of("interaction") {
+        let out =
+            trackvib::wasm::interaction(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let run = &native[&id]["run"];
+        let arr = |o: &JsValue, k: &str| get(o, k).dyn_into::<Float64Array>().unwrap().to_vec();
+        let mut err: f64 = 0.0;
+        for k in ["force", "wheel", "rail"] {
+            err = err.max(off(&arr(&out, k), &numbers(&run[k])));
+        }
+        for (a, axle) in Array::from(&get(&out, "axles"))
             .iter()
-            .map(|k| {
-                let num = |name: &str| get(&k, name).as_f64().unwrap();
-                (num("p1"), num("p2"))
-            })
-            .collect();
-        let err = peaks_difference(&peaks, g);
+            .zip(run["axles"].as_array().unwrap())
+        {
+            for k in ["force", "wheel", "rail"] {
+                err = err.max(off(&arr(&a, k), &numbers(&axle[k])));
+            }
+        }
+        let p1 = |k: &JsValue, name: &str| get(k, name).as_f64().unwrap();
+        let peaks = Array::from(&get(&out, "peaks"));
+        let want = run["peaks"].as_array().unwrap();
+        assert_eq!(peaks.length() as usize, want.len(), "{id}");
+        let top = want
+            .iter()
+            .fold(0.0f64, |m, k| m.max(k["p1"].as_f64().unwrap()));
+        for (k, w) in peaks.iter().zip(want) {
+            for name in ["p1", "p2"] {
+                err = err.max((p1(&k, name) - w[name].as_f64().unwrap()).abs() / top);
+            }
+        }
         worst = worst.max(err);
-        assert!(err <= 1e-12, "{} peaks: {err:e}", g["name"]);
+        assert!(err <= 1e-12, "{id}: {err:e}");
     }
     wasm_bindgen_test::console_log!(
-        "wasm vs native wheel-rail interaction: worst relative difference {worst:.1e}"
+        "wasm API wheel-rail interaction vs native pins: worst {worst:.1e}"
     );
 }

@@ -28,7 +28,7 @@ pub enum Quantity {
 }
 
 /// A measured curve as receptance: f (Hz, ascending), |H| (m/N), phase of H (degrees) if given.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Measured {
     pub f: Vec<f64>,
     pub mag: Vec<f64>,

@@ -38,7 +38,7 @@ pub struct ReceptanceRequest {
 }
 
 /// Receptance table: `re[j][i]`, `im[j][i]` for position j and frequency i, m/N.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct ReceptanceResult {
     pub f: Vec<f64>,
     pub at: Vec<f64>,
@@ -162,7 +162,7 @@ pub struct MovingRequest {
 }
 
 /// H_V table plus the accuracy report of the Green's functions behind it.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct MovingResult {
     pub table: ReceptanceResult,
     pub band_error: f64,
@@ -292,7 +292,7 @@ pub struct SupportRequest {
 
 /// `k[c][i]`: K_ww (c = 0) and K_θθ (c = 1) at frequency i (N/m, N m/rad; K is diagonal);
 /// `per_w[dof][i]`, `per_theta[dof][i]`: support dof (x, z, α, u, v) per unit w / per unit θ.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct SupportResult {
     pub f: Vec<f64>,
     pub k: [Vec<num_complex::Complex64>; 2],
@@ -347,7 +347,7 @@ pub struct SupportReceptanceRequest {
 
 /// `rows[c][i]`: row c of [`crate::support_forces::ROWS`] (rail w at the sleeper, the support
 /// dofs, pad and subgrade force) at frequency i, per newton at `source` (m/N, rad/N, N/N).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct SupportReceptanceResult {
     pub f: Vec<f64>,
     pub source: f64,
@@ -552,7 +552,7 @@ pub struct SweepRequest {
 }
 
 /// `re[v][i]`, `im[v][i]`: H(x, x, f_i) for value v, m/N.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct SweepResult {
     pub param: String,
     pub values: Vec<f64>,
@@ -640,7 +640,7 @@ pub struct ModelsRequest {
 }
 
 /// `re[m][i]`, `im[m][i]`: H(x, x, f_i) of model `names[m]`, m/N.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct ModelsResult {
     pub names: Vec<String>,
     pub f: Vec<f64>,

@@ -40,7 +40,7 @@ pub enum Resolution {
 pub const PREVIEW_MARGIN: f64 = 0.1;
 
 /// The frequency grid and window of the sampled Green's functions.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Window {
     /// Grid step ΔΩ/2π, Hz (= 1/T_g).
     pub df: f64,
@@ -427,7 +427,7 @@ pub const MAX_DURATION: f64 = 10.0;
 
 /// Time-domain Green's functions of the track for a unit impulse at ξ at t = 0: the rail w at
 /// x, and the dofs (x, z, α, u, v) of the support at the sleeper that starts x's bay.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct Green {
     pub t: Vec<f64>,
     pub w: Vec<f64>,

@@ -497,7 +497,7 @@ impl Force {
 }
 
 /// Loading-point displacement history.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct History {
     pub t: Vec<f64>,
     /// Load position x0 + V t, m.
@@ -961,7 +961,7 @@ fn lag0_correction(
 /// the loading point's response to the unit impulses the moving load gave t_j earlier.
 /// Band-limited like every sampled g (see [`History`] for the lag-0 correction it needs in a
 /// convolution).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct GreensMatrix {
     pub dt: f64,
     /// Receiver positions (one bay), m.

@@ -80,7 +80,7 @@ pub fn receptance(p: &Params, freqs: &[f64], source: f64) -> Result<Vec<[C64; 8]
 }
 
 /// The sleeper at x = 0 while a load P(t) moves from x0 at V (from rest at t = 0).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct SupportHistory {
     pub t: Vec<f64>,
     /// Load position x0 + V t, m.

@@ -15,7 +15,7 @@ use num_complex::Complex64 as C64;
 pub const DB_PER_NEPER: f64 = 8.685_889_638_065_036;
 
 /// The two right-going Floquet waves at one frequency, least attenuated first.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct Waves {
     pub f: f64,
     /// Attenuation α per bay, Np.
@@ -115,7 +115,7 @@ pub fn en15461_tdr(x: &[f64], a2: &[f64]) -> f64 {
 }
 
 /// Track decay rate in one third-octave band, two ways.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
 pub struct BandDecay {
     /// Exact centre 1000 · 10^{k/10}, Hz (the band's edges follow from it).
     pub fc: f64,

@@ -21,7 +21,7 @@ const RUN_UP: f64 = 3.0;
 const RUN_OUT: f64 = 1.5;
 
 /// The sleeper nearest the first impact's P1 and its support's response.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct SleeperLoads {
     /// Sleeper index n (at n·d in the run's rail positions) and its position, m.
     pub sleeper: i64,
