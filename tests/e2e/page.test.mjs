@@ -78,10 +78,10 @@ async function download(page, selector) {
   return { name: d.suggestedFilename(), path: await d.path() };
 }
 
-test('the default page is the paper\'s track: numbers equal the native golden values, notable frequencies are marked, nothing leaves the page', async () => {
+test('the default page is the paper\'s track: numbers equal the native pins, notable frequencies are marked, nothing leaves the page', async () => {
   const { page, errors, requests } = await open();
   const [res] = await lastResults(page);
-  const golden = JSON.parse(await readFile(`${root}tests/golden/receptance.json`, 'utf8'))[0];
+  const golden = JSON.parse(await readFile(`${root}tests/golden/pins.json`, 'utf8'))['receptance-paper'];
   assert.equal(res.f.length, 1600);
   let worst = 0;
   for (let j = 0; j < 2; j++) {
@@ -90,7 +90,7 @@ test('the default page is the paper\'s track: numbers equal the native golden va
       worst = Math.max(worst, Math.hypot(res.re[j][i] - gr, res.im[j][i] - gi) / Math.hypot(gr, gi));
     }
   }
-  console.log(`  page (wasm in a worker) vs native golden: worst relative difference ${worst.toExponential(1)}`);
+  console.log(`  page (wasm in a worker) vs native pins: worst relative difference ${worst.toExponential(1)}`);
   assert.ok(worst <= 1e-12);
   assert.equal(await page.locator('.uplot').count(), 2, 'magnitude and phase');
   // The curve's own features: the paper's ~120 / ~480 Hz resonances and the pinned-pinned peak.
