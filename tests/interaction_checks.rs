@@ -2,9 +2,12 @@
 //! direct time stepping of a finite beam-element track with the same wheel and contact, the
 //! linear limit against the frequency-domain solution, and the static limit.
 mod independent;
+#[path = "common/stored.rs"]
+mod stored;
 
 use independent as ind;
 use std::f64::consts::PI;
+use stored::stored;
 use trackvib::interaction::{interaction, Setup, DEFAULT_MEMORY};
 use trackvib::roughness::Roughness;
 use trackvib::wheel::Wheel;
@@ -109,26 +112,54 @@ fn fe_case(roughness: Roughness, defects: Vec<trackvib::defects::Defect>) -> Set
     }
 }
 
-fn compare_with_fe(p: &Params, s: &Setup, gf: &trackvib::interaction::Interaction) -> FeComparison {
+/// The FE part of [`compare_with_fe`]: each mesh's force low-passed on the grid of
+/// [`fe_step`] from 0.15 s, and the finest mesh's time without contact; kept as `fe-NAME`.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct FeRuns {
+    f: Vec<Vec<f64>>,
+    lost: f64,
+}
+
+fn fe_runs(name: &str, p: &Params, s: &Setup) -> FeRuns {
+    stored(&format!("fe-{name}"), &format!("{p:?}; {s:?}"), || {
+        let dt = fe_step(p, s);
+        let fc = 0.9 * s.band;
+        let meshes = [(24, 4), (48, 8), (96, 16), (192, 32)];
+        let runs: Vec<Vec<(f64, f64)>> = meshes
+            .iter()
+            .map(|&(ne, sub)| fe_force(p, s, ne, sub))
+            .collect();
+        let n = (s.duration / dt).floor() as usize - (0.01 / dt).ceil() as usize;
+        let s0 = (0.15 / dt).ceil() as usize;
+        let f = runs
+            .iter()
+            .zip(meshes.map(|m| m.1 as f64))
+            .map(|(r, sub)| {
+                let x: Vec<f64> = r.iter().map(|x| x.1).collect();
+                (s0..n)
+                    .map(|k| lowpass_at(&x, dt / sub, fc, k as f64 * dt))
+                    .collect()
+            })
+            .collect();
+        let finest = runs[3].iter().filter(|x| x.0 >= 0.15 && x.1 == 0.0).count();
+        FeRuns {
+            f,
+            lost: finest as f64 * dt / meshes[3].1 as f64,
+        }
+    })
+}
+
+fn compare_with_fe(
+    name: &str,
+    p: &Params,
+    s: &Setup,
+    gf: &trackvib::interaction::Interaction,
+) -> FeComparison {
     let dt = fe_step(p, s);
     let fc = 0.9 * s.band;
-    let meshes = [(24, 4), (48, 8), (96, 16)];
-    let runs: Vec<Vec<(f64, f64)>> = meshes
-        .iter()
-        .map(|&(ne, sub)| fe_force(p, s, ne, sub))
-        .collect();
+    let FeRuns { f, lost } = fe_runs(name, p, s);
     let n = (s.duration / dt).floor() as usize - (0.01 / dt).ceil() as usize;
     let s0 = (0.15 / dt).ceil() as usize;
-    let f: Vec<Vec<f64>> = runs
-        .iter()
-        .zip(meshes.map(|m| m.1 as f64))
-        .map(|(r, sub)| {
-            let x: Vec<f64> = r.iter().map(|x| x.1).collect();
-            (s0..n)
-                .map(|k| lowpass_at(&x, dt / sub, fc, k as f64 * dt))
-                .collect()
-        })
-        .collect();
     let fg: Vec<f64> = (s0..n)
         .map(|k| lowpass_at(&gf.force, gf.dt, fc, k as f64 * dt))
         .collect();
@@ -140,20 +171,19 @@ fn compare_with_fe(p: &Params, s: &Setup, gf: &trackvib::interaction::Interactio
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
             / amp
     };
-    let order = dmax(&f[0], &f[1]) / dmax(&f[1], &f[2]);
-    let rich: Vec<f64> = f[1]
+    // The finest three meshes: the observed ratio per halving, the extrapolation with it.
+    let order = dmax(&f[1], &f[2]) / dmax(&f[2], &f[3]);
+    let rich: Vec<f64> = f[2]
         .iter()
-        .zip(&f[2])
+        .zip(&f[3])
         .map(|(b, c)| c + (c - b) / (order - 1.0))
         .collect();
-    let fe_lost = runs[2].iter().filter(|x| x.0 >= 0.15 && x.1 == 0.0).count() as f64 * dt
-        / meshes[2].1 as f64;
     FeComparison {
         amp,
         diff: dmax(&fg, &rich),
-        fe_err: dmax(&f[2], &rich),
+        fe_err: dmax(&f[3], &rich),
         order,
-        lost: (gf.loss_time_window, fe_lost),
+        lost: (gf.loss_time_window, lost),
     }
 }
 
@@ -597,15 +627,22 @@ fn hill_wheels(
         }
     }
     let metres: Vec<f64> = offsets.iter().map(|&d| d as f64 * p.d).collect();
-    let mut ref_err = 0.0f64;
-    let bay: Vec<Vec<Vec<C>>> = freqs
-        .iter()
-        .map(|&f| {
-            let (h, e) = ind::moving_bay_harmonics(p, v, f, &metres, orders);
-            ref_err = ref_err.max(e);
-            h
-        })
-        .collect();
+    // The bay harmonics at every line (the track's part: the wavenumber integral, a minute of
+    // work; kept as `hill-Nw-V-λ`) and the quadrature's error.
+    let name = format!("hill-{nw}w-{v}-{lambda}");
+    let inputs = format!("{p:?}; {v} m/s; {freqs:?}; {metres:?}; {orders}");
+    let (bay, ref_err): (Vec<Vec<Vec<C>>>, f64) = stored(&name, &inputs, || {
+        let mut ref_err = 0.0f64;
+        let bay = freqs
+            .iter()
+            .map(|&f| {
+                let (h, e) = ind::moving_bay_harmonics(p, v, f, &metres, orders);
+                ref_err = ref_err.max(e);
+                h
+            })
+            .collect();
+        (bay, ref_err)
+    });
     let solve = |&(wheels, coupled, contact): &HillCase| -> Vec<Vec<C>> {
         let wheel_rec: Vec<DMatrix<C>> = freqs.iter().map(|&f| wheels(f)).collect();
         let mut m = DMatrix::<C>::zeros(nw * nl, nw * nl);
@@ -967,12 +1004,13 @@ fn wheels_far_apart_roll_as_lone_wheels() {
 /// Impacts (issue 15 (c)): a new 30 mm wheel flat (0.98 mm deep on a 0.46 m wheel) at 20 m/s,
 /// where the wheel keeps contact, and at 40 m/s, where it leaves the rail after the flat and
 /// lands, against the element-based direct FE ([`compare_with_fe`]) with the flat's geometry
-/// written out independently, 3 kHz band, both low-passed at 2.7 kHz. Within the FE's own
-/// error plus the reported bound and 3 % of the dynamic force; contact lost at 40 m/s in both,
-/// at 20 m/s in neither. The FE converges slowly under a flat (error ratio 1.5 per halving at
-/// 20 m/s on d/24 … d/96; on d/12 … d/48 it looked like 4.5, and its extrapolated error of
-/// 5e-3 was too small): the FE, not the Green's matrix, sets this check's resolution (the
-/// Green's-matrix force low-passed the same way moves by 1.9e-3 from 3 to 5 kHz).
+/// written out independently, 3 kHz band, both low-passed at 2.7 kHz, on h = d/24 … d/192
+/// (stored). The FE must converge at second order on the finest three (error ratio 3–4.5 per
+/// halving; on d/24 … d/96 it was still 1.5 at 20 m/s, before its asymptotic range); the
+/// force must lie within the FE's own error plus the reported bound, and within 2.5 % of the
+/// dynamic force (measured 1.8e-2 at 20 m/s and 6.4e-3 at 40 m/s, the FE's error 1e-3: the
+/// Green's matrix's own error here, which its bound, 2.8e-2 and 4.5e-2, covers); contact lost
+/// at 40 m/s in both, at 20 m/s in neither.
 #[test]
 fn wheel_flat_matches_direct_time_stepping() {
     let p = Params::default();
@@ -989,15 +1027,19 @@ fn wheel_flat_matches_direct_time_stepping() {
             first: 0.2 * v,
         }];
         let gf = interaction(&p, &s).unwrap();
-        let c = compare_with_fe(&p, &s, &gf);
+        let c = compare_with_fe(&format!("flat-{v}"), &p, &s, &gf);
         let band = gf.band_error * s.wheel.load / c.amp;
         println!(
             "  {v} m/s: dynamic {:.0} N, F {:.0}..{:.0} N; GF − FE {:.2e} (FE error {:.2e}, mesh ratio {:.2}, GF bound {band:.2e}); contact lost GF {:.3} ms, FE {:.3} ms",
             c.amp, gf.min_force, gf.max_force, c.diff, c.fe_err, c.order, c.lost.0 * 1e3, c.lost.1 * 1e3
         );
-        assert!(c.order > 1.5, "FE not converging: ratio {}", c.order);
         assert!(
-            c.diff <= c.fe_err + band && c.diff < 3e-2,
+            (3.0..4.5).contains(&c.order),
+            "FE not at second order: ratio {}",
+            c.order
+        );
+        assert!(
+            c.diff <= c.fe_err + band && c.diff < 2.5e-2,
             "{} vs {} + {band}",
             c.diff,
             c.fe_err
@@ -1057,7 +1099,7 @@ fn coach_against_the_node_aligned_fe_reference() {
     fe_setup.wheel.mass = car.wheelset_mass / 2.0;
     fe_setup.wheel.load = load;
     fe_setup.axles = behind.to_vec();
-    let refs = NodeReference::with_car(&p, &fe_setup, Some(&fe_vehicle));
+    let refs = NodeReference::with_car("coach", &p, &fe_setup, Some(&fe_vehicle));
     println!("coach (4 wheels, body and bogies), node-aligned FE reference, 80 m/s, default band; static wheel load {load:.0} N");
     assert!((gf.force[0] - load).abs() < 1e-9 * load);
     let forces = std::iter::once(&gf.force).chain(gf.axles.iter().map(|a| &a.force));
@@ -1089,7 +1131,7 @@ fn coach_against_the_node_aligned_fe_reference() {
     }
 }
 
-/// Literature (issue 15, reported, not a pass/fail bar): the P2 force of a dipped joint
+/// Literature (issue 15): the P2 force of a dipped joint
 /// against Jenkins' closed form (British Rail, 1974),
 ///   P2 = P0 + 2α V √(M_u/(M_u + M_t)) [1 − C_t π / (4 √(K_t (M_u + M_t)))] √(K_t M_u),
 /// with the track's equivalent stiffness, mass and damping from its exact point receptance at
@@ -1098,11 +1140,12 @@ fn coach_against_the_node_aligned_fe_reference() {
 /// mass: the track's dynamic stiffness there is above the static one).
 /// The simulated P1 and P2 are the interaction's own (`Interaction::peaks`: over the dip and
 /// 20 ms after it, P2 of the force low-passed at 200 Hz, which removes the short P1 peak;
-/// the definition is checked on an analytic signal in its unit test). Only a loose check (the dynamic parts within
-/// a factor 2: a one-mass track against the periodic Timoshenko track) keeps the comparison
-/// from drifting silently; the numbers are printed.
+/// the definition is checked on an analytic signal in its unit test). Jenkins' track is one
+/// mass, the model's the periodic Timoshenko track, so their values agree only in order (the
+/// dynamic parts within a factor 2; measured +32 … +58 %); their scaling with speed is
+/// Jenkins' to 5 % (the dynamic P2 ∝ V at a given angle).
 #[test]
-fn dipped_joint_p2_against_jenkins() {
+fn dipped_joint_p2_is_of_jenkins_order_and_scales_with_speed_as_his_formula() {
     let p = Params::default();
     let wheel = Wheel::default();
     let x_joint = 17.0 * p.d + 0.5 * p.d;
@@ -1130,6 +1173,7 @@ fn dipped_joint_p2_against_jenkins() {
         c_t / 1e3
     );
     let mu = wheel.mass;
+    let mut dynamic = Vec::new();
     for (two_alpha, v) in [(0.01, 20.0), (0.01, 40.0), (0.02, 30.0)] {
         let jenkins = wheel.load
             + two_alpha
@@ -1173,16 +1217,26 @@ fn dipped_joint_p2_against_jenkins() {
             ((p2 - jenkins) / (jenkins - wheel.load)).abs() < 1.0,
             "{p2} vs {jenkins}"
         );
+        dynamic.push(p2 - wheel.load);
     }
+    // Jenkins' dynamic P2 is proportional to 2α·V: at one angle, twice the speed gives twice
+    // the dynamic force. The periodic track's does so within 5 % (measured 1.97; the third
+    // case, twice the angle, is nonlinear in the contact and left out).
+    let doubling = dynamic[1] / dynamic[0];
+    println!("  dynamic P2 at 40 m/s over 20 m/s (2α = 0.01 rad): {doubling:.3} (Jenkins: 2)");
+    assert!((doubling / 2.0 - 1.0).abs() < 0.05, "{doubling}");
 }
 
-/// Literature (issue 15, reported): a new 50 mm wheel flat's largest contact force against
-/// speed, with the time the wheel flies after the flat; published simulations and
+/// Literature (issue 15, a trend, not a value): a new 50 mm wheel flat's largest contact force
+/// against speed, with the time the wheel flies after the flat; published simulations and
 /// measurements show the force rising with speed to a first maximum at low speed, and
-/// contact lost above some speed. The error figure is printed with each: where it exceeds
-/// 0.3 of the static load the band (2 kHz) does not resolve the landing impact.
+/// contact lost above some speed. Checked: the force at 10 m/s above the crawl's (3 m/s),
+/// contact kept at the crawl and lost at 30 m/s (the force's values are checked against the
+/// direct FE in `wheel_flat_matches_direct_time_stepping`). The error figure is printed with
+/// each: where it exceeds 0.3 of the static load the band (2 kHz) does not resolve the landing
+/// impact.
 #[test]
-fn wheel_flat_impact_against_speed() {
+fn wheel_flat_force_rises_from_a_crawl_and_contact_is_lost_at_speed() {
     let p = Params::default();
     println!("new 50 mm flat (0.68 mm deep), 2 kHz band: largest force, time without contact");
     let mut rows = Vec::new();
@@ -1223,11 +1277,12 @@ fn wheel_flat_impact_against_speed() {
 /// The forces a sleeper passes on near an impact (issue 15, outputs): the support history of
 /// the interaction's contact force at the sleeper nearest the P1 of a new 30 mm flat at
 /// 20 m/s (3 kHz band, first under the contact after 2.5 m), against the pad force at that
-/// sleeper in the direct FE (h = d/24, d/48, d/96, its own steps [`fe_step`]/4, /8, /16,
-/// extrapolated with the observed ratio), after the switch-on. Both are low-passed at 0.9 × the band (what the run resolves: the flat's edge
-/// has content far above it) on the FE's grid. The dynamic pad force (its largest departure
-/// from the force before the wheel came near) must agree within the FE's own error plus the
-/// GF's reported figures (interaction and support history), and within 3 % of it.
+/// sleeper in the direct FE (h = d/24 … d/192, its own steps [`fe_step`]/4 … /32, stored;
+/// the finest three extrapolated with the observed ratio), after the switch-on. Both are
+/// low-passed at 0.9 × the band (what the run resolves: the flat's edge has content far above
+/// it) on the FE's grid. The dynamic pad force (its largest departure from the force before
+/// the wheel came near) must agree within the FE's own error plus the GF's reported figures
+/// (interaction and support history), and within 2 % of it.
 #[test]
 fn sleeper_loads_near_a_flat_match_direct_time_stepping() {
     let p = Params::default();
@@ -1249,29 +1304,37 @@ fn sleeper_loads_near_a_flat_match_direct_time_stepping() {
     let w = &s.wheel;
     let rough = |dist: f64| new_flat(w.radius, 0.03, 2.5, dist);
     let (dt, fc) = (fe_step(&p, &s), 0.9 * s.band);
-    // The FE pad force, every step (of dt/sub).
-    let fe = |ne: usize, sub: usize| -> Vec<f64> {
-        ind::fe_wheels(
-            &p,
-            s.speed,
-            (w.mass, w.load, w.c_h),
-            &rough,
-            &[0.0],
-            80,
-            ne,
-            dt / sub as f64,
-            lead as f64 * p.d + s.x0,
-            s.duration,
-            1,
-            None,
-            None,
-            Some(probe as usize),
-        )
-        .into_iter()
-        .map(|(_, _, pad)| pad)
-        .collect()
-    };
-    let runs = [fe(24, 4), fe(48, 8), fe(96, 16)];
+    // The FE pad force of each mesh low-passed on the grid k·dt of the whole run (kept as
+    // `fe-sleeper-flat`).
+    let inputs = format!("{p:?}; {s:?}; sleeper {probe}");
+    let fe_all: Vec<Vec<f64>> = stored("fe-sleeper-flat", &inputs, || {
+        let run = |ne: usize, sub: usize| -> Vec<f64> {
+            let pad: Vec<f64> = ind::fe_wheels(
+                &p,
+                s.speed,
+                (w.mass, w.load, w.c_h),
+                &rough,
+                &[0.0],
+                80,
+                ne,
+                dt / sub as f64,
+                lead as f64 * p.d + s.x0,
+                s.duration,
+                1,
+                None,
+                None,
+                Some(probe as usize),
+            )
+            .into_iter()
+            .map(|(_, _, pad)| pad)
+            .collect();
+            let n = (s.duration / dt).floor() as usize;
+            (0..=n)
+                .map(|k| lowpass_at(&pad, dt / sub as f64, fc, k as f64 * dt))
+                .collect()
+        };
+        vec![run(24, 4), run(48, 8), run(96, 16), run(192, 32)]
+    });
     // The GF sleeper history (its own steps from sl.t[0]).
     let (pad, t_first) = (&sl.rows[6], sl.t[0]);
     let dt_sl = sl.t[1] - sl.t[0];
@@ -1279,11 +1342,7 @@ fn sleeper_loads_near_a_flat_match_direct_time_stepping() {
     let to = ((*sl.t.last().unwrap() - 0.01) / dt).floor() as usize;
     let low = |x: &[f64], step: f64, t0: f64, k: usize| lowpass_at(x, step, fc, k as f64 * dt - t0);
     let gf_pad: Vec<f64> = (from..=to).map(|k| low(pad, dt_sl, t_first, k)).collect();
-    let fe: Vec<Vec<f64>> = runs
-        .iter()
-        .zip([4.0, 8.0, 16.0])
-        .map(|(r, sub)| (from..=to).map(|k| low(r, dt / sub, 0.0, k)).collect())
-        .collect();
+    let fe: Vec<Vec<f64>> = fe_all.iter().map(|r| r[from..=to].to_vec()).collect();
     let base = gf_pad[0];
     let dynamic = gf_pad.iter().map(|x| (x - base).abs()).fold(0.0, f64::max);
     let gap = |x: &[f64], y: &[f64]| {
@@ -1293,21 +1352,25 @@ fn sleeper_loads_near_a_flat_match_direct_time_stepping() {
             .fold(0.0, f64::max)
             / dynamic
     };
-    // Richardson with the observed ratio (the FE converges slowly under a flat).
-    let ratio = gap(&fe[0], &fe[1]) / gap(&fe[1], &fe[2]);
-    let rich: Vec<f64> = fe[1]
+    // Richardson on the finest three meshes with the observed ratio (the FE converges slowly
+    // under a flat).
+    let ratio = gap(&fe[1], &fe[2]) / gap(&fe[2], &fe[3]);
+    let rich: Vec<f64> = fe[2]
         .iter()
-        .zip(&fe[2])
+        .zip(&fe[3])
         .map(|(b, c)| c + (c - b) / (ratio - 1.0))
         .collect();
-    let (diff, fe_err) = (gap(&gf_pad, &rich), gap(&fe[2], &rich));
+    let (diff, fe_err) = (gap(&gf_pad, &rich), gap(&fe[3], &rich));
     let figures = sl.band_error + gf.band_error * w.load / dynamic;
     println!(
         "sleeper {} at {:.2} m under a 30 mm flat at 20 m/s: dynamic pad force {:.0} N (from {:.0} N); GF − FE {diff:.2e} (FE error ratio {ratio:.2}, finest mesh {fe_err:.2e}; GF figures {figures:.2e})",
         sl.sleeper, sl.x, dynamic, base
     );
-    assert!(ratio > 1.2, "the FE does not converge: ratio {ratio}");
-    assert!(diff <= fe_err + figures && diff < 3e-2, "{diff:e}");
+    // At least second order on the finest three meshes (measured 7.7: the pad force converges
+    // faster than the contact force), within 2 % of the dynamic pad force (measured 1.3e-2, the
+    // FE's own error 9e-5: the Green's matrix's, which its figures cover).
+    assert!(ratio > 3.0, "the FE does not converge: ratio {ratio}");
+    assert!(diff <= fe_err + figures && diff < 2e-2, "{diff:e}");
 }
 
 /// Zero-phase windowed-sinc low-pass (Blackman window, ±10 ms: flat to ~1.7 kHz and ≈ 0 above
@@ -1341,6 +1404,8 @@ fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
 /// `s` (x0 at a node) on the grid of its Green's-matrix run `gf` (low-passed at 1.9 kHz,
 /// Richardson over h = d/120, d/240, d/480), with the error ratio per halving and the finest
 /// mesh's distance from the extrapolation; distances relative to gf's dynamic force after the settle time (0.15 s unless the setup says).
+/// Computed once and kept in tests/reference/node-NAME.json (see tests/common/stored.rs).
+#[derive(serde::Serialize, serde::Deserialize)]
 struct NodeReference {
     dt: f64,
     force: Vec<f64>,
@@ -1354,19 +1419,27 @@ struct NodeReference {
 impl NodeReference {
     /// On the grid t_k = k·dt, dt = d/(60 V) (one sample per 1 cm at 80 m/s), over the
     /// setup's duration.
-    fn new(p: &Params, s: &Setup) -> Self {
-        Self::wheels(p, s).remove(0)
+    fn new(name: &str, p: &Params, s: &Setup) -> Self {
+        Self::wheels(name, p, s).remove(0)
     }
 
     /// One reference per wheel of `s` (the first and `s.axles`, each on a node at every step:
     /// their distances must be whole elements of every mesh), from the same FE runs.
-    fn wheels(p: &Params, s: &Setup) -> Vec<Self> {
-        Self::with_car(p, s, None)
+    fn wheels(name: &str, p: &Params, s: &Setup) -> Vec<Self> {
+        Self::with_car(name, p, s, None)
     }
 
     /// As [`Self::wheels`] with a car above four wheels (`s.wheel` then gives each wheel's
-    /// unsprung mass and static load, `s.axles` their places).
-    fn with_car(p: &Params, s: &Setup, car: Option<&ind::FeCar>) -> Vec<Self> {
+    /// unsprung mass and static load, `s.axles` their places), kept as `node-NAME`.
+    fn with_car(name: &str, p: &Params, s: &Setup, car: Option<&ind::FeCar>) -> Vec<Self> {
+        let inputs = format!("{p:?}; {s:?}; {:?}", car.map(|c| (c.m, c.c, c.k)));
+        stored(&format!("node-{name}"), &inputs, || {
+            Self::computed(p, s, car)
+        })
+    }
+
+    /// [`Self::with_car`] computed: the three FE runs and their extrapolation.
+    fn computed(p: &Params, s: &Setup, car: Option<&ind::FeCar>) -> Vec<Self> {
         let dt = p.d / (60.0 * s.speed);
         let n = (s.duration / dt).round() as usize + 1;
         let rail = harmonic_profile(s);
@@ -1501,7 +1574,7 @@ fn contact_force_against_a_node_aligned_fe_reference() {
             ..fe_case(rough, vec![])
         };
         let gf = interaction(&p, &s).unwrap();
-        let r = NodeReference::new(&p, &s);
+        let r = NodeReference::new(&name(&s.roughness), &p, &s);
         let (order, fe_err, amp) = (r.order, r.fe_err, r.amp);
         let diff = r.diff(&r.at(&gf));
         let bound = gf.band_error * s.wheel.load / amp;
@@ -1552,7 +1625,7 @@ fn hanging_sleeper_against_the_node_aligned_fe_reference() {
             )
         };
         let gf = interaction(&p, &s).unwrap();
-        let r = NodeReference::new(&p, &s);
+        let r = NodeReference::new(&format!("hanging-{}", name(&s.roughness)), &p, &s);
         let diff = r.diff(&r.at(&gf));
         let bound = gf.band_error * s.wheel.load / r.amp;
         println!(
@@ -1597,7 +1670,7 @@ fn two_wheels_over_a_hanging_sleeper_against_the_node_aligned_fe_reference() {
         };
         let gf = interaction(&p, &s).unwrap();
         assert!((gf.axles[0].behind - 2.4).abs() < 1e-12);
-        let refs = NodeReference::wheels(&p, &s);
+        let refs = NodeReference::wheels(&format!("two-hanging-{}", name(&s.roughness)), &p, &s);
         let bound = gf.band_error * s.wheel.load;
         let mut amps = Vec::new();
         for (a, (r, force)) in refs.iter().zip([&gf.force, &gf.axles[0].force]).enumerate() {
@@ -1647,7 +1720,7 @@ fn two_wheels_against_the_node_aligned_fe_reference() {
             "the GF rounds the axle: {}",
             gf.axles[0].behind
         );
-        let refs = NodeReference::wheels(&p, &s);
+        let refs = NodeReference::wheels(&format!("two-{}", name(&s.roughness)), &p, &s);
         let bound = gf.band_error * s.wheel.load;
         for (a, (r, force)) in refs.iter().zip([&gf.force, &gf.axles[0].force]).enumerate() {
             let diff = r.diff(&r.at_force(force, gf.dt));
@@ -1683,6 +1756,18 @@ fn harmonic_profile(s: &Setup) -> impl Fn(f64) -> f64 + '_ {
     }
 }
 
+/// A stored reference's name for a smooth or harmonic rail: `smooth`, `60um-0.2m`.
+fn name(r: &Roughness) -> String {
+    match r {
+        Roughness::Harmonic {
+            wavelength,
+            amplitude,
+            ..
+        } => format!("{:.0}um-{wavelength}m", amplitude * 1e6),
+        _ => "smooth".into(),
+    }
+}
+
 fn harmonic(wavelength: f64, amplitude: f64) -> Roughness {
     Roughness::Harmonic {
         wavelength,
@@ -1691,15 +1776,13 @@ fn harmonic(wavelength: f64, amplitude: f64) -> Roughness {
     }
 }
 
-/// Issue 14's band study, too slow for every run (~2 min: `cargo test --release --test
-/// interaction_checks -- --ignored`): the node-aligned reference for the smooth rail and for
-/// 130 µm at 0.1 m (contact lost once per wavelength), the GF at bands 1.6–4 kHz. Measured
-/// 2026-12-18 (of the dynamic force, at 1.6, 2, 2.5, 3, 4 kHz), before the shear-step split and
-/// the finer step: smooth 3.2e-2, 2.4e-2, 1.7e-2, 1.2e-2, 7.4e-3; with contact loss 3.0e-2,
-/// 2.3e-2, 1.5e-2, 1.2e-2, 8.0e-3. Asserts that the reference converges at second order and
-/// that the figure bounds the difference at every band.
+/// Issue 14's band study (the only check of bands other than the default, and of contact loss
+/// off it): the node-aligned reference for the smooth rail and for 130 µm at 0.1 m (contact
+/// lost once per wavelength; both stored, shared with
+/// [`contact_force_against_a_node_aligned_fe_reference`]), the GF at bands 1.6–4 kHz. Asserts
+/// that the reference converges at second order and that the figure bounds the difference at
+/// every band (measured numbers: docs/validation.md).
 #[test]
-#[ignore]
 fn band_convergence_against_the_node_aligned_fe() {
     let p = Params::default();
     for rough in [Roughness::Smooth, harmonic(0.1, 130e-6)] {
@@ -1707,7 +1790,7 @@ fn band_convergence_against_the_node_aligned_fe() {
             x0: 0.0,
             ..fe_case(rough, vec![])
         };
-        let r = NodeReference::new(&p, &s);
+        let r = NodeReference::new(&name(&s.roughness), &p, &s);
         let order = r.order;
         println!(
             "{:?}: FE ratio {order:.2}, finest mesh {:.2e}",

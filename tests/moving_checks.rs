@@ -2,9 +2,12 @@
 //! time-stepping simulation, limits, and the paper's observations (§3, Fig. 3.3–3.4).
 
 mod independent;
+#[path = "common/stored.rs"]
+mod stored;
 
 use independent as ind;
 use num_complex::Complex64 as C;
+use stored::stored;
 use trackvib::moving::{self, Force};
 use trackvib::Params;
 
@@ -42,16 +45,39 @@ fn fe_hv(
         .collect()
 }
 
+/// Largest H_V difference to the beam-element reference, relative to |H_V|: what the
+/// reference itself resolves (140 bays, a 40 ms ramp, four bays averaged after settling: its
+/// finest meshes agree to 2e-4 but carry up to 3e-3 of start-up, measured worst 4.5e-3 above
+/// the sleeper at 1145 Hz where |H_V| is 14× smaller than at mid-span). H_V's own 1e-3 bar is
+/// the exact steady state's (`moving_receptance_matches_the_exact_wavenumber_integral`).
+const HV_FE_CAP: f64 = 6e-3;
+/// Largest history difference to the beam-element reference, relative to max |w| (measured
+/// 9.6e-4, 1.1e-3 and 3.8e-3, the last near pinned-pinned where the reference is least sure).
+const HISTORY_FE_CAP: f64 = 5e-3;
+
+/// The wavenumber integral's H_V and its own error at each (track, V, f, x) of `points`, the
+/// track an index into `tracks` (minutes of work for a table: kept as `NAME`).
+fn exact_hvs(name: &str, tracks: &[&Params], points: &[(usize, f64, f64, f64)]) -> Vec<(C, f64)> {
+    let inputs = format!("{tracks:?}; {points:?}");
+    stored(name, &inputs, || {
+        points
+            .iter()
+            .map(|&(t, v, f, x)| ind::moving_receptance_exact(tracks[t], v, f, x))
+            .collect()
+    })
+}
+
 /// The independent check: a long finite track of beam elements with a moving harmonic force,
-/// integrated directly in time (Newmark, supports condensed), run on two meshes/time steps and
-/// Richardson-extrapolated, against H_V of the Green's-function route, at mid-span and above
-/// a sleeper, for several speeds and frequencies including the pinned-pinned range. The two
-/// must agree within their own error estimates (GF: its reported band bound; FE: Richardson
-/// correction plus the bay-to-bay spread of the not fully settled run), and within 1 %.
+/// integrated directly in time (Newmark, supports condensed), run on three meshes/time steps
+/// (h = d/24, d/48, d/96, stored) and Richardson-extrapolated, against H_V of the
+/// Green's-function route, at mid-span and above a sleeper, for several speeds and frequencies
+/// including the pinned-pinned range. The two must agree within their own error estimates
+/// (GF: its reported band bound; FE: the change of its extrapolation from the coarser pair plus
+/// the bay-to-bay spread of the not fully settled run), and within [`HV_FE_CAP`].
 #[test]
 fn moving_receptance_matches_direct_time_stepping() {
     let p = Params::default();
-    println!("H_V: Green's functions vs direct time stepping (Richardson of h = d/24, d/48):");
+    println!("H_V: Green's functions vs direct time stepping (Richardson of h = d/48, d/96):");
     let mut worst: f64 = 0.0;
     for (v, f) in [
         (80.0, 1011.0),
@@ -61,28 +87,41 @@ fn moving_receptance_matches_direct_time_stepping() {
     ] {
         let gf = moving::moving_receptance(&p, v, &[f], &[0.0, p.d / 2.0]).unwrap();
         let per_bay = (p.d / (v * 2.0e-5)).round() as usize / 2 * 2;
-        let coarse = fe_hv(&p, v, f, 24, per_bay, &[0, per_bay / 2]);
-        let fine = fe_hv(&p, v, f, 48, 2 * per_bay, &[0, per_bay]);
+        // The two meshes' H_V (kept as `fe-hv-V-F`).
+        let inputs = format!("{p:?}; {v} m/s, {f} Hz, {per_bay} steps per bay");
+        let [coarse, fine, finest] = stored(&format!("fe-hv-{v}-{f}"), &inputs, || {
+            [
+                fe_hv(&p, v, f, 24, per_bay, &[0, per_bay / 2]),
+                fe_hv(&p, v, f, 48, 2 * per_bay, &[0, per_bay]),
+                fe_hv(&p, v, f, 96, 4 * per_bay, &[0, 2 * per_bay]),
+            ]
+        });
         for (j, name) in ["above sleeper", "mid-span"].iter().enumerate() {
-            let rich = (fine[j].0 * 4.0 - coarse[j].0) / 3.0;
+            // Richardson on d/48, d/96; its error at most the change from the one on d/24,
+            // d/48 (that one's own error, the larger), plus the bay-to-bay spread.
+            let rich = (finest[j].0 * 4.0 - fine[j].0) / 3.0;
+            let rich0 = (fine[j].0 * 4.0 - coarse[j].0) / 3.0;
             let h = gf.h[j][0];
             let (e_c, e_f, e_r) = (
                 ind::rel(coarse[j].0, h),
-                ind::rel(fine[j].0, h),
+                ind::rel(finest[j].0, h),
                 ind::rel(rich, h),
             );
             println!(
                 "  V = {v} m/s, f = {f} Hz, {name:13}: |H_V| = {:.4e}, FE {e_c:.1e} -> {e_f:.1e}, Richardson {e_r:.1e} (bay-to-bay spread {:.1e}; GF band estimate {:.1e})",
-                h.norm(), fine[j].1, gf.band_error
+                h.norm(), finest[j].1, gf.band_error
             );
             worst = worst.max(e_r);
-            let fe_err = ind::rel(rich, fine[j].0) + fine[j].1;
+            let fe_err = ind::rel(rich0, rich) + finest[j].1;
             let bar = gf.band_error + fe_err;
             assert!(
                 e_r <= bar,
                 "V={v} f={f} {name}: {e_r:e} outside the error bars {bar:e}"
             );
-            assert!(e_r < 1e-2, "V={v} f={f} {name}: methods differ by {e_r:e}");
+            assert!(
+                e_r < HV_FE_CAP,
+                "V={v} f={f} {name}: methods differ by {e_r:e}"
+            );
         }
     }
     println!("  worst difference: {worst:.1e}");
@@ -91,10 +130,11 @@ fn moving_receptance_matches_direct_time_stepping() {
 /// The history's reported error figure bounds its measured error. A harmonic force moving at
 /// V: the Green's-function history (P = cos 2πFt switched on at t = 0, the track at rest)
 /// against the independent beam-element time stepping (the same force ramped on over 40 ms,
-/// h = d/24 and d/48, Richardson), compared at the common time steps after both have settled to
-/// the steady moving response (the start-up transients differ). The largest difference,
-/// relative to max |w|, must be within the history's reported band error plus the FE's own
-/// error (its Richardson correction).
+/// h = d/24, d/48, d/96, stored; Richardson on the finer two), compared at the common time
+/// steps after both have settled to the steady moving response (the start-up transients
+/// differ). The largest difference, relative to max |w|, must be within the history's
+/// reported band error plus the FE's own error (the change of its extrapolation from the
+/// coarser pair), and within [`HISTORY_FE_CAP`].
 #[test]
 fn history_error_figure_bounds_the_difference_to_time_stepping() {
     let p = Params::default();
@@ -124,14 +164,29 @@ fn history_error_figure_bounds_the_difference_to_time_stepping() {
             }
             w
         };
-        let (coarse, fine) = (fe(24, 10), fe(48, 20));
+        // The two meshes' w at the GF samples (kept as `fe-history-V-F`).
+        let inputs = format!("{p:?}; {v} m/s, {f} Hz, {per_bay} steps per bay, {t_end} s");
+        // (Samples no FE step falls on are NaN: kept as null.)
+        let kept = |w: Vec<f64>| -> Vec<Option<f64>> {
+            w.into_iter().map(|x| (!x.is_nan()).then_some(x)).collect()
+        };
+        let back = |w: Vec<Option<f64>>| -> Vec<f64> {
+            w.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect()
+        };
+        let meshes = stored(&format!("fe-history-{v}-{f}"), &inputs, || {
+            [kept(fe(24, 10)), kept(fe(48, 20)), kept(fe(96, 40))]
+        });
+        let [coarse, fine, finest] = meshes.map(back);
         let settled: Vec<usize> = (0..gf.t.len()).filter(|&n| gf.t[n] > t_settle).collect();
         let peak = settled.iter().fold(0.0f64, |a, &n| a.max(gf.w[n].abs()));
         let (mut diff, mut fe_err) = (0.0f64, 0.0f64);
         for &n in &settled {
-            let rich = (4.0 * fine[n] - coarse[n]) / 3.0;
+            // Richardson on d/48, d/96; its error at most the change from the one on d/24,
+            // d/48 (that one's own error, the larger).
+            let rich = (4.0 * finest[n] - fine[n]) / 3.0;
+            let rich0 = (4.0 * fine[n] - coarse[n]) / 3.0;
             diff = diff.max((gf.w[n] - rich).abs() / peak);
-            fe_err = fe_err.max((fine[n] - rich).abs() / peak);
+            fe_err = fe_err.max((rich0 - rich).abs() / peak);
         }
         println!(
             "  V = {v} m/s, F = {f} Hz: max |w| {peak:.3e} m; GF - FE {diff:.1e} of it (FE error {fe_err:.1e}); reported band error {:.1e}",
@@ -142,11 +197,15 @@ fn history_error_figure_bounds_the_difference_to_time_stepping() {
             "V = {v}, F = {f}: difference {diff:e} above the reported error {:e} + FE {fe_err:e}",
             gf.band_error
         );
+        assert!(diff < HISTORY_FE_CAP, "V = {v}, F = {f}: {diff:e}");
     }
 }
 
-/// H_V → H as V → 0: the moving receptance approaches the stationary one continuously
-/// (the difference shrinks with the speed), and V = 0 is exactly the stationary receptance.
+/// H_V → H as V → 0: the moving receptance (the Green's functions along the load's path)
+/// approaches the stationary one (the periodic track's frequency-domain solve) continuously,
+/// the difference at least halving with each quartering of the speed, to below 1 % at
+/// 0.625 m/s. (V = 0 itself is checked against the independent wavenumber integral in
+/// `moving_receptance_matches_the_exact_wavenumber_integral`.)
 #[test]
 fn moving_receptance_tends_to_the_stationary_one() {
     let p = Params::default();
@@ -156,12 +215,6 @@ fn moving_receptance_tends_to_the_stationary_one() {
         .iter()
         .map(|&f| trackvib::periodic::Frequency::new(&p, f).unwrap())
         .collect();
-    let h0 = moving::moving_receptance(&p, 0.0, &freqs, &at).unwrap();
-    for (j, &x) in at.iter().enumerate() {
-        for (i, qi) in q.iter().enumerate() {
-            assert_eq!(h0.h[j][i], qi.driving_point(x).unwrap());
-        }
-    }
     let mut last = f64::INFINITY;
     println!("max |H_V - H| / |H| over 100, 480, 1000, 1074 Hz:");
     for v in [10.0, 2.5, 0.625] {
@@ -287,7 +340,9 @@ fn doppler_splitting_of_the_pinned_pinned_peak() {
             "V = {v} m/s: peaks {} Hz and {} Hz (expected pp -/+ V/2d = {:.1} / {:.1} Hz; paper at 80 m/s: 1007 / 1141 Hz), levels {:.3e} / {:.3e} m/N",
             l.0, u.0, pp.0 - split, pp.0 + split, l.1, u.1
         );
-        assert!((l.0 - (pp.0 - split)).abs() < 8.0 && (u.0 - (pp.0 + split)).abs() < 8.0);
+        // Within 1 Hz (four steps of the 0.25 Hz grid: the two damped peaks' flanks overlap
+        // and move each maximum by a fraction of a hertz; measured 0.4 Hz at most).
+        assert!((l.0 - (pp.0 - split)).abs() < 1.0 && (u.0 - (pp.0 + split)).abs() < 1.0);
         assert!(l.1.max(u.1) < last_level, "levels fall as the speed rises");
         last_level = l.1.max(u.1);
         // "Practically unchanged" above the sleeper, next to the mid-span change: compare the
@@ -638,10 +693,31 @@ fn moving_receptance_matches_the_exact_wavenumber_integral() {
     let fs = [50.0, 300.0, 700.0, 1011.0, 1145.0, 1500.0, 2000.0];
     let at = [0.0, p.d / 2.0];
     let stationary = moving::moving_receptance(&p, 0.0, &fs, &at).unwrap();
+    // The paper's track at three speeds, and its soft-pad variant (Fig. 3.2) at two.
+    let soft = Params::softpad();
+    let runs = [
+        (&p, "mazilu2010", 20.0),
+        (&p, "mazilu2010", 40.0),
+        (&p, "mazilu2010", 80.0),
+        (&soft, "softpad", 20.0),
+        (&soft, "softpad", 80.0),
+    ];
+    // Every reference value, in the order the loops below read them.
+    let mut points = Vec::new();
+    for (t, v) in
+        std::iter::once((0, 0.0)).chain(runs.iter().map(|r| (usize::from(r.1 == "softpad"), r.2)))
+    {
+        for &f in &fs {
+            for &x in &at {
+                points.push((t, v, f, x));
+            }
+        }
+    }
+    let mut exact = exact_hvs("wavenumber-hv", &[&p, &soft], &points).into_iter();
     let mut worst0: f64 = 0.0;
     for (i, &f) in fs.iter().enumerate() {
         for (j, &x) in at.iter().enumerate() {
-            let (h, e) = ind::moving_receptance_exact(&p, 0.0, f, x);
+            let (h, e) = exact.next().unwrap();
             let r = ind::rel(h, stationary.h[j][i]);
             assert!(
                 r < 1e-5 && e < 1e-4,
@@ -654,21 +730,13 @@ fn moving_receptance_matches_the_exact_wavenumber_integral() {
     println!(
         "H_V vs the exact wavenumber integral, |difference| / |H_V| (above sleeper / mid-span):"
     );
-    // The paper's track at three speeds, and its soft-pad variant (Fig. 3.2) at two.
-    let soft = Params::softpad();
-    for (p, name, v) in [
-        (&p, "mazilu2010", 20.0),
-        (&p, "mazilu2010", 40.0),
-        (&p, "mazilu2010", 80.0),
-        (&soft, "softpad", 20.0),
-        (&soft, "softpad", 80.0),
-    ] {
+    for (p, name, v) in runs {
         let gf = moving::moving_receptance(p, v, &fs, &at).unwrap();
         let mut row = String::new();
         for (i, &f) in fs.iter().enumerate() {
             let mut cell = Vec::new();
             for (j, &x) in at.iter().enumerate() {
-                let (h, e) = ind::moving_receptance_exact(p, v, f, x);
+                let (h, e) = exact.next().unwrap();
                 let r = ind::rel(gf.h[j][i], h);
                 assert!(
                     e < 3e-4,
@@ -700,6 +768,14 @@ fn moving_receptance_matches_the_exact_wavenumber_integral() {
 fn harmonic_history_matches_the_exact_steady_state() {
     let p = Params::default();
     println!("history vs the exact steady state (wavenumber integral), relative to max |w|:");
+    let mut points = Vec::new();
+    for v in [20.0, 40.0, 80.0] {
+        for f in [480.0, 1074.0] {
+            points.extend([(0, v, f, 0.0), (0, v, f, p.d / 2.0)]);
+        }
+    }
+    let exact_all = exact_hvs("wavenumber-history", &[&p], &points);
+    let mut exact_pairs = exact_all.chunks(2);
     for v in [20.0, 40.0, 80.0] {
         for f in [480.0, 1074.0] {
             let force = Force::Harmonic {
@@ -710,10 +786,7 @@ fn harmonic_history_matches_the_exact_steady_state() {
             };
             let h = moving::history(&p, v, 0.0, &force, 0.4, None).unwrap();
             let om = 2.0 * std::f64::consts::PI * f;
-            let exact: Vec<(C, f64)> = [0.0, p.d / 2.0]
-                .iter()
-                .map(|&x| ind::moving_receptance_exact(&p, v, f, x))
-                .collect();
+            let exact = exact_pairs.next().unwrap();
             let settled: Vec<usize> = (0..h.t.len()).filter(|&n| h.t[n] > 0.2).collect();
             let peak = settled.iter().map(|&n| h.w[n].abs()).fold(0.0, f64::max);
             let (mut worst, mut count, mut ref_err) = (0.0f64, 0, 0.0f64);
