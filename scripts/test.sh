@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every test on a fresh machine (installs what is missing first):
-# formatting and lints, native tests (unit, independent cross-checks, the paper's
-# observations, golden values, property test), wasm = native in Node and headless Chromium,
+# formatting and lints, native tests (unit, independent cross-checks against stored
+# references, the paper's observations, every output pinned bit for bit, property test),
+# wasm = native (and the wasm build's own pins) in Node and headless Chromium,
 # and the page end-to-end in headless Chromium.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,9 +15,13 @@ cargo clippy --all-targets -- -D warnings
 cargo clippy --target wasm32-unknown-unknown --lib -- -D warnings
 cargo clippy --target wasm32-unknown-unknown --lib --tests --features full -- -D warnings
 
-section "native tests (release) and the property test with overflow checks and debug assertions (profile checked)"
+# The independent references (beam-element time steppings, wavenumber integrals) are read
+# from tests/reference/ (scripts/references.sh check recomputes them on demand); the property
+# test runs once, with overflow checks and debug assertions (profile checked: release
+# optimisation, and every check release has).
+section "native tests (release) and the property test (profile checked)"
 cargo test --release -- --show-output
-cargo test --profile checked --test no_panic
+cargo test --profile checked --test no_panic -- --show-output
 
 # The wasm tests run optimised (a debug wasm build is ~30x slower: a golden case kept the page
 # busy past the runner's webdriver timeout on a loaded machine); each takes seconds, and the

@@ -1,15 +1,70 @@
 //! Property test of the API every front end calls (the wasm functions only convert to and
 //! from JS around it): on any input it returns finite numbers or an error naming something,
-//! never a panic (a panic in wasm kills the page) and never NaN.
-#![cfg(not(target_arch = "wasm32"))]
+//! never a panic (a panic in wasm kills the page) and never NaN. Each test also counts, per
+//! call, the inputs that reached a result and those refused by name, and fails if too few
+//! reached the solver (a test that passes because every input is refused proves nothing).
+//!
+//! Built only with debug assertions: scripts/test.sh runs it once, in the `checked` profile
+//! (release optimisation with overflow checks and debug assertions), which checks all that
+//! the release profile would and more.
+#![cfg(all(not(target_arch = "wasm32"), debug_assertions))]
 
 use proptest::prelude::*;
 use serde_json::{json, Map, Value};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::collections::BTreeMap;
+use std::sync::Mutex;
 use trackvib::api::ReceptanceRequest;
 use trackvib::params::PARAMS;
+use trackvib::Params;
 
-static OK: AtomicUsize = AtomicUsize::new(0);
+/// Per call: (results, named errors).
+static COUNTS: Mutex<BTreeMap<&'static str, (usize, usize)>> = Mutex::new(BTreeMap::new());
+
+/// Counts one answer of `call` and checks it: finite numbers (`finite`) or a named error.
+fn answer<T>(
+    call: &'static str,
+    r: Result<T, trackvib::Error>,
+    finite: impl Fn(&T) -> bool,
+) -> Result<(), TestCaseError> {
+    let ok = r.is_ok();
+    let refusal = r.as_ref().map(|_| ()).map_err(|e| e.to_string());
+    match r {
+        Ok(v) => prop_assert!(finite(&v), "{call}: a non-finite result"),
+        Err(e) => prop_assert!(
+            !e.param.is_empty() && !e.message.is_empty(),
+            "{call}: an error naming nothing"
+        ),
+    }
+    if std::env::var("NO_PANIC_DEBUG").is_ok() {
+        // NO_PANIC_DEBUG=1: every refusal printed (which check the random inputs meet).
+        if let Err(e) = &refusal {
+            eprintln!("{call}: {e}");
+        }
+    }
+    let mut c = COUNTS.lock().unwrap_or_else(|e| e.into_inner());
+    let entry = c.entry(call).or_default();
+    if ok {
+        entry.0 += 1;
+    } else {
+        entry.1 += 1;
+    }
+    Ok(())
+}
+
+/// After a property test: each of `calls` reached a result in at least `least` of its cases.
+fn reached(calls: &[&'static str], least: f64) {
+    let c = COUNTS.lock().unwrap_or_else(|e| e.into_inner()).clone();
+    for call in calls {
+        let (ok, refused) = c.get(call).copied().unwrap_or_default();
+        println!("{call}: {ok} results, {refused} named errors");
+        let share = ok as f64 / (ok + refused).max(1) as f64;
+        assert!(
+            share >= least,
+            "{call}: only {ok} of {} random inputs reached the solver",
+            ok + refused
+        );
+    }
+}
 
 fn value() -> impl Strategy<Value = Value> {
     prop_oneof![
@@ -55,7 +110,6 @@ fn num() -> impl Strategy<Value = f64> {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
 
-    #[test]
     fn receptance_never_panics(
         model in prop::option::of(model()),
         fmin in prop_oneof![3 => 0.0f64..2000.0, 1 => num()],
@@ -66,47 +120,60 @@ proptest! {
         bays in prop::option::of(0usize..60),
         source in prop::option::of(prop_oneof![-3.0f64..3.0, num()]),
         defect in prop::option::of((-3i64..3, prop::sample::select(vec!["kr", "kb", "cb", "Ms", "E", "bogus"]), prop_oneof![3 => 0.0f64..2.0, 1 => num()])),
+        wild in any::<bool>(),
     ) {
+        // Half as drawn, half in range (see `interaction_never_panics`).
+        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let model = if wild { model } else { None };
+        let (fmin, df) = (keep(fmin, 0.0, 2000.0), keep(df, 0.1, 500.0));
+        let mut at: Vec<f64> = at.iter().map(|&x| keep(x, -5.0, 5.0)).collect();
+        if !wild && at.is_empty() {
+            at.push(0.3);
+        }
+        let source = source.map(|x| keep(x, -3.0, 3.0));
+        // A finite track has its bays (and no source or defects), a periodic one none.
+        let (method, bays) = match (wild, method) {
+            (true, m) => (m, bays),
+            (false, Some("finite")) => (Some("finite"), Some(bays.unwrap_or(10).max(1))),
+            (false, _) => (None, None),
+        };
+        let finite = method == Some("finite") && !wild;
+        let source = if finite { None } else { source };
+        let defect = match defect {
+            Some((n, name, f)) if !wild => (!finite && !matches!(name, "E" | "bogus")).then_some((n, name, keep(f, 0.01, 2.0))),
+            d => d,
+        };
         let fmax = fmin + steps as f64 * df;
         let defects: Vec<trackvib::defects::Defect> = defect
             .map(|(n, name, f)| trackvib::defects::Defect { sleeper: n, scale: [(name.to_string(), f)].into(), ..Default::default() })
             .into_iter()
             .collect();
         let sup = trackvib::api::SupportRequest { model: model.clone(), fmin, fmax, df };
-        match sup.run() {
-            Ok(r) => prop_assert!(r.k.iter().flatten().all(|v| v.is_finite())),
-            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-        }
+        answer("support", sup.run(), |r| r.k.iter().flatten().all(|v| v.is_finite()))?;
         let req = ReceptanceRequest {
             model, fmin, fmax, df, at,
             method: method.map(String::from), bays, source, defects,
         };
-        match req.run() {
-            Ok(r) => {
-                OK.fetch_add(1, Ordering::Relaxed);
-                for row in r.re.iter().chain(&r.im) {
-                    prop_assert!(row.iter().all(|v| v.is_finite()), "non-finite result for {req:?}");
-                }
-            }
-            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-        }
+        answer("receptance", req.run(), |r| r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite()))?;
     }
 }
 
 #[test]
-fn property_test_reaches_the_solver() {
-    // Run after (or alongside) the property test: make sure it is not all validation errors.
+fn receptance_requests_never_panic_and_reach_the_solver() {
     receptance_never_panics();
-    let ok = OK.load(Ordering::Relaxed);
-    println!("requests that computed a result: {ok}");
-    assert!(ok > 20, "only {ok} random requests reached the solver");
+    reached(&["support", "receptance"], MIN_REACHED);
 }
+
+/// The share of random inputs each call must answer with a result (the rest are refused by
+/// name): half the cases are drawn in range (measured 36–96 % of each call's inputs answered;
+/// before the in-range half, the wheel–rail interaction answered 1 of 33 and the fit none, and
+/// the overflow this test then found in the coarse lags' range had gone unseen).
+const MIN_REACHED: f64 = 0.25;
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
     /// Moving-load requests: the same guarantee (finite numbers or a named error).
-    #[test]
     fn moving_loads_never_panic(
         model in prop::option::of(model()),
         speed in prop_oneof![4 => -10.0f64..250.0, 1 => num()],
@@ -121,41 +188,48 @@ proptest! {
         x0 in prop_oneof![4 => -1.0f64..1.0, 1 => num()],
         dt in prop::option::of(prop_oneof![3 => 1e-5f64..1e-2, 1 => num()]),
         preview in any::<bool>(),
+        wild in any::<bool>(),
     ) {
+        // Half as drawn, half in range (see `interaction_never_panics`).
+        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let model = if wild { model } else { None };
+        let (speed, fmin, df) = (keep(speed, 1.0, 200.0), keep(fmin, 0.0, 300.0), keep(df, 1.0, 60.0));
+        let mut at: Vec<f64> = at.iter().map(|&x| keep(x, -2.0, 2.0)).collect();
+        if !wild && at.is_empty() {
+            at.push(0.3);
+        }
+        let (duration, freq, x0) = (keep(duration, 0.005, 0.08), keep(freq, 0.0, 400.0), keep(x0, -1.0, 1.0));
+        let samples = samples.map(|(sdt, v)| (keep(sdt, 5e-4, 0.01), v.iter().map(|&x| keep(x, -2.0, 2.0)).collect::<Vec<_>>()));
+        let dt = dt.map(|h| keep(h, 1e-5, 1e-2));
         // Full results and the page's previews alike.
         let resolution = if preview { trackvib::green::Resolution::Preview } else { Default::default() };
         let req = trackvib::api::MovingRequest {
             model: model.clone(), speed, fmin, fmax: fmin + steps as f64 * df, df, at, resolution,
         };
-        match req.run() {
-            Ok(r) => {
-                for row in r.table.re.iter().chain(&r.table.im) {
-                    prop_assert!(row.iter().all(|v| v.is_finite()), "non-finite H_V for {req:?}");
-                }
-                prop_assert!(r.band_error.is_finite() && r.tail.is_finite());
-            }
-            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-        }
+        answer("moving", req.run(), |r| {
+            r.table.re.iter().chain(&r.table.im).flatten().all(|v| v.is_finite())
+                && r.band_error.is_finite() && r.tail.is_finite()
+        })?;
         let force = match samples {
             Some((sdt, values)) => trackvib::api::Force::Samples { dt: sdt, values },
             None => trackvib::api::Force::Harmonic { freq, amplitude: 1.0, static_: 0.5, phase: 0.0 },
         };
         let g = trackvib::api::GreenRequest { model: model.clone(), at: x0, source: fmin * 0.01, duration: duration.min(0.02), band: freq.max(1.0) };
-        match g.run() {
-            Ok(g) => prop_assert!(g.w.iter().chain(g.support.iter().flatten()).all(|v| v.is_finite())),
-            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-        }
+        answer("green", g.run(), |g| g.w.iter().chain(g.support.iter().flatten()).all(|v| v.is_finite()))?;
         let m = trackvib::api::GreensMatrixRequest { model: model.clone(), speed, x0, duration: duration.min(0.005), band: freq.max(1.0) };
-        match m.run() {
-            Ok(m) => prop_assert!(m.g.iter().flatten().all(|v| v.is_finite())),
-            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-        }
+        answer("greens_matrix", m.run(), |m| m.g.iter().flatten().all(|v| v.is_finite()))?;
         let req = trackvib::api::HistoryRequest { model, speed: speed.min(100.0), force, duration, x0, dt, resolution };
-        match req.run() {
-            Ok(h) => prop_assert!(h.w.iter().all(|v| v.is_finite()) && h.band_error.is_finite(), "non-finite history for {req:?}"),
-            Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-        }
+        answer("history", req.run(), |h| h.w.iter().all(|v| v.is_finite()) && h.band_error.is_finite())?;
     }
+}
+
+#[test]
+fn moving_load_requests_never_panic_and_reach_the_solver() {
+    moving_loads_never_panic();
+    reached(
+        &["moving", "green", "greens_matrix", "history"],
+        MIN_REACHED,
+    );
 }
 
 proptest! {
@@ -163,7 +237,6 @@ proptest! {
 
     /// The computations beyond the paper: dispersion, decay rates, sweeps, simpler models,
     /// support histories and fits give finite numbers or a named error on any input.
-    #[test]
     fn insight_requests_never_panic(
         model in prop::option::of(model()),
         fmin in prop_oneof![3 => 0.0f64..1500.0, 1 => num()],
@@ -182,40 +255,59 @@ proptest! {
         data in prop::collection::vec((prop_oneof![4 => 1.0f64..2000.0, 1 => num()], prop_oneof![4 => 1e-10f64..1e-8, 1 => num()]), 0..12),
         lo in prop_oneof![3 => 0.0f64..5e8, 1 => num()],
         hi in prop_oneof![3 => 1e6f64..2e9, 1 => num()],
+        wild in any::<bool>(),
     ) {
         use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, Force, ModelsRequest, SupportHistoryRequest, SweepRequest};
+        // Half the cases as drawn, half with every number in its allowed range (and the
+        // measured points in ascending frequency, the fitted parameter a real one around its
+        // default), so that each computation meets random valid input too.
+        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let model = if wild { model } else { None };
+        let (fmin, df, x) = (keep(fmin, 0.0, 1500.0), keep(df, 1.0, 200.0), keep(x, -2.0, 2.0));
+        let param = if wild || param != "bogus" { param } else { "kr" };
+        let (from, to) = (keep(from, 1e6, 1e9), keep(to, 1e6, 1e9));
+        let (from, to, n) = if wild { (from, to, n) } else { (from.min(to), from.max(to) * 1.5, n.max(2)) };
+        let bands = (keep(bands.0, 50.0, 3000.0), keep(bands.1, 50.0, 6000.0));
+        let bands = if wild { bands } else { (bands.0.min(bands.1), bands.0.max(bands.1)) };
+        let (speed, freq, duration) = (keep(speed, 0.0, 200.0), keep(freq, 0.0, 600.0), keep(duration, 0.005, 0.05));
+        let mut data: Vec<(f64, f64)> = data.iter().map(|&(f, m)| (keep(f, 1.0, 2000.0), keep(m, 1e-10, 1e-8))).collect();
+        if !wild {
+            data.sort_by(|p, q| p.0.total_cmp(&q.0));
+            data.dedup_by(|p, q| p.0 - q.0 < 1e-6);
+        }
+        let default = Params::default().get(param).unwrap_or(1.0);
+        let (lo, hi) = if wild { (lo, hi) } else { (default / 10.0, default * 10.0) };
         let fmax = fmin + steps as f64 * df;
-        let named = |e: &trackvib::Error| !e.param.is_empty() && !e.message.is_empty();
-        match (DispersionRequest { model: model.clone(), fmin, fmax, df }).run() {
-            Ok((_, w)) => prop_assert!(w.iter().all(|w| w.alpha.iter().chain(&w.beta).all(|v| v.is_finite()))),
-            Err(e) => prop_assert!(named(&e)),
-        }
+        answer("dispersion", (DispersionRequest { model: model.clone(), fmin, fmax, df }).run(),
+            |(_, w)| w.iter().all(|w| w.alpha.iter().chain(&w.beta).all(|v| v.is_finite())))?;
         let decay = DecayRequest { model: model.clone(), fmin: Some(bands.0), fmax: Some(bands.1), spans: None, per_band: Some(2) };
-        match decay.run() {
-            Ok(r) => prop_assert!(r.iter().all(|b| b.tdr.is_finite() && b.tdr_wave.is_finite())),
-            Err(e) => prop_assert!(named(&e)),
-        }
+        answer("decay", decay.run(), |r| r.iter().all(|b| b.tdr.is_finite() && b.tdr_wave.is_finite()))?;
         let sweep = SweepRequest { model: model.clone(), param: param.to_string(), values: None, from: Some(from), to: Some(to), n: Some(n), log, fmin, fmax, df, x };
-        match sweep.run(2) {
-            Ok(r) => prop_assert!(r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite())),
-            Err(e) => prop_assert!(named(&e)),
-        }
-        match (ModelsRequest { model: model.clone(), fmin, fmax, df, x, models: None }).run() {
-            Ok(r) => prop_assert!(r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite())),
-            Err(e) => prop_assert!(named(&e)),
-        }
+        answer("sweep", sweep.run(2), |r| r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite()))?;
+        answer("models", (ModelsRequest { model: model.clone(), fmin, fmax, df, x, models: None }).run(),
+            |r| r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite()))?;
         let sh = SupportHistoryRequest { model: model.clone(), speed, force: Force::Harmonic { freq, amplitude: 1.0, static_: 0.0, phase: 0.0 }, duration, x0: x, resolution: Default::default() };
-        match sh.run() {
-            Ok(h) => prop_assert!(h.rows.iter().flatten().all(|v| v.is_finite())),
-            Err(e) => prop_assert!(named(&e)),
-        }
+        answer("support_history", sh.run(), |h| h.rows.iter().flatten().all(|v| v.is_finite()))?;
         let (f, mag): (Vec<f64>, Vec<f64>) = data.into_iter().unzip();
         let fit = FitRequest { model, data: DataSpec::Arrays { f, mag }, x, free: vec![trackvib::fit::Free { name: param.to_string(), lo, hi }] };
-        match fit.run() {
-            Ok((_, r)) => prop_assert!(r.values.iter().all(|v| v.is_finite()) && r.rms_db.is_finite()),
-            Err(e) => prop_assert!(named(&e)),
-        }
+        answer("fit", fit.run(), |(_, r)| r.values.iter().all(|v| v.is_finite()) && r.rms_db.is_finite())?;
     }
+}
+
+#[test]
+fn insight_requests_never_panic_and_reach_the_solver() {
+    insight_requests_never_panic();
+    reached(
+        &[
+            "dispersion",
+            "decay",
+            "sweep",
+            "models",
+            "support_history",
+            "fit",
+        ],
+        MIN_REACHED,
+    );
 }
 
 proptest! {
@@ -223,7 +315,6 @@ proptest! {
 
     /// The wheel–rail interaction gives finite histories or a named error on any wheel,
     /// roughness and speed (including contact loss and absurd values).
-    #[test]
     fn interaction_never_panics(
         model in prop::option::of(model()),
         speed in prop_oneof![4 => 20.0f64..220.0, 1 => num()],
@@ -241,11 +332,35 @@ proptest! {
         axles in prop::collection::vec(prop_oneof![4 => -1.0f64..30.0, 1 => num()], 0..3),
         hit in prop::option::of((0usize..5, prop_oneof![4 => -0.1f64..0.6, 1 => num()], prop_oneof![4 => -0.01f64..0.01, 1 => num()])),
         car in prop::option::of((prop_oneof![4 => 0.0f64..3.0, 1 => num()], 0usize..4)),
+        wild in any::<bool>(),
     ) {
+        // Half the cases as drawn (mostly nonsense somewhere: each field is out of range a
+        // fifth of the time), half with every number brought into its allowed range, so that
+        // the solver itself meets random wheels, roughness, impacts, trains and vehicles.
+        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let model = if wild { model } else { None };
+        let (speed, duration, band, memory) = (keep(speed, 20.0, 200.0), keep(duration, 0.005, 0.03), keep(band, 500.0, 3000.0), keep(memory, 0.01, 0.2));
+        let (mass, load, c_h) = (keep(mass, 100.0, 3000.0), keep(load, 1e3, 3e5), keep(c_h, 1e10, 1e12));
+        let mode = mode.map(|(f, m, z)| (keep(f, 5.0, 3000.0), keep(m, 1.0, 500.0), keep(z, 0.0, 0.5)));
+        let (a, l) = (keep(a, -1e-3, 1e-3), keep(l, 0.01, 2.0));
+        let class = if wild { (l * 4.0) as i64 } else { ((l * 4.0) as i64).clamp(1, 6) };
+        let mut samples: Vec<(f64, f64)> = samples.iter().map(|&(x, r)| (keep(x, -1.0, 10.0), keep(r, -1e-4, 1e-4))).collect();
+        let mut axles: Vec<f64> = axles.iter().map(|&x| keep(x, 0.3, 30.0)).collect();
+        if !wild {
+            // Ascending, distinct places (as a profile and a train have them).
+            // A measured profile covers the run: from before the start to past its end.
+            samples.extend([(-100.0, 0.0), (100.0, 0.0)]);
+            samples.sort_by(|p, q| p.0.total_cmp(&q.0));
+            samples.dedup_by(|p, q| p.0 - q.0 < 1e-3);
+            axles.sort_by(f64::total_cmp);
+            axles.dedup_by(|p, q| *p - *q < 0.1);
+        }
+        let hit = hit.map(|(k, a, b)| (k, keep(a, 0.05, 0.6), if wild { b } else { keep(b.abs(), 1e-4, 0.01) }));
+        let car = car.map(|(scale, cars)| (keep(scale, 0.5, 2.0), if wild { cars } else { cars.max(1) }));
         let roughness = match kind {
             0 => json!({"kind": "smooth"}),
             1 => json!({"kind": "harmonic", "wavelength": l, "amplitude": a}),
-            2 => json!({"kind": "random", "seed": 5, "spectrum": {"kind": "fra", "class": (l * 4.0) as i64}}),
+            2 => json!({"kind": "random", "seed": 5, "spectrum": {"kind": "fra", "class": class}}),
             3 => json!({"kind": "random", "seed": 5, "spectrum": {"kind": "bands", "wavelength": [l, l / 2.0], "level": [a * 1e5, 3.0]}}),
             _ => json!({"kind": "samples", "x": samples.iter().map(|s| s.0).collect::<Vec<_>>(), "r": samples.iter().map(|s| s.1).collect::<Vec<_>>()}),
         };
@@ -281,18 +396,26 @@ proptest! {
             setup["vehicle"] = v;
             setup["axles"] = json!([]);
             setup["impacts"] = json!([]);
+            if !wild {
+                // A vehicle's wheelsets are its own (no modes of a lone wheel).
+                setup["wheel"]["modes"] = json!([]);
+            }
         }
         let req = json!({"model": model, "setup": setup, "resolution": resolution});
-        // Non-finite numbers are not JSON: they become null and must be refused by name.
-        match serde_json::from_value::<trackvib::api::InteractionRequest>(req) {
-            Err(_) => {}
-            Ok(r) => match r.run() {
-                Ok(out) => prop_assert!(out.force.iter().chain(&out.wheel).chain(&out.rail).chain(&out.spectra.force)
-                    .chain(out.axles.iter().flat_map(|a| a.force.iter().chain(&a.wheel).chain(&a.rail))).all(|v| v.is_finite())),
-                Err(e) => prop_assert!(!e.param.is_empty() && !e.message.is_empty()),
-            },
+        // Non-finite numbers are not JSON: they become null, which the request's types refuse
+        // (the page cannot send them either); any other request must parse.
+        match serde_json::from_value::<trackvib::api::InteractionRequest>(req.clone()) {
+            Err(e) => prop_assert!(req.to_string().contains("null"), "a request without null refused: {e}"),
+            Ok(r) => answer("interaction", r.run(), |out| out.force.iter().chain(&out.wheel).chain(&out.rail).chain(&out.spectra.force)
+                    .chain(out.axles.iter().flat_map(|a| a.force.iter().chain(&a.wheel).chain(&a.rail))).all(|v| v.is_finite()))?,
         }
     }
+}
+
+#[test]
+fn interaction_requests_never_panic_and_reach_the_solver() {
+    interaction_never_panics();
+    reached(&["interaction"], MIN_REACHED);
 }
 
 /// Every parameter at the top of its range still gives a finite receptance (the model table's

@@ -1201,7 +1201,8 @@ impl CoarseLags {
 
     /// The lags read only every second one, [k1 + BLEND, L − BLEND], if any.
     fn sparse(&self) -> Option<(usize, usize)> {
-        (self.count() > 0).then_some((self.k1 + BLEND, self.lags - BLEND))
+        // Lazily: without coarse lags the memory may be shorter than a fade.
+        (self.count() > 0).then(|| (self.k1 + BLEND, self.lags - BLEND))
     }
 }
 
@@ -2727,18 +2728,18 @@ mod kernel_tests {
                     worst = worst.max((g - pk.g[i][j]).abs() / peak);
                 }
             }
-            // The static correction by point solves of the transfer receptance.
+            // The static correction from its definition: the static transfer receptance less
+            // the kernel's sum over its lags of the band-limited g (a point solve of g at
+            // every lag, summed here with the kernel's weights: ½ at lag 0, 1 after), not the
+            // closed-form phasor sums the kernel uses.
             let pq = p.for_time_domain();
             let q0 = Frequency::new(&pq, 0.0).unwrap();
+            let lags: Vec<f64> = (0..=k.lags).map(|j| j as f64 * k.dt).collect();
             let mut worst_c: f64 = 0.0;
             for i in [0, n / 2, n - 1] {
                 let src = k.x[i] - steps as f64 * ds;
-                let mut sum = 0.0;
-                for line in &plan.spectrum.lines {
-                    let h = line.q.receptance(k.x[i], src).unwrap();
-                    let ks = trapezoid_phasor_sum(line.om, k.dt, k.lags as f64);
-                    sum += k.base.w(line.k) * (h * ks).re;
-                }
+                let g = green_at(&p, k.x[i], src, &lags, k.base).unwrap();
+                let sum = k.dt * (g.iter().sum::<f64>() - 0.5 * g[0]);
                 let c = q0.receptance(k.x[i], src).unwrap().re - sum;
                 let h0 = q0.driving_point(k.x[i]).unwrap().re;
                 worst_c = worst_c.max((c - pk.c[i]).abs() / h0);
