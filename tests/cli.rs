@@ -359,7 +359,25 @@ fn hysteretic_loss_factors_run_in_the_time_domain_in_causal_form() {
     ] {
         let (code, out, err) = trackvib(&args, None);
         assert_eq!(code, 0, "{args:?}: {err}");
-        assert!(out.lines().count() > 5, "{args:?}");
+        // Every number of the CSV is finite (a growing, undamped response would not be).
+        let rows: Vec<Vec<f64>> = out
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse::<f64>().unwrap()).collect())
+            .collect();
+        assert!(rows.len() > 5, "{args:?}");
+        assert!(rows.iter().flatten().all(|v| v.is_finite()), "{args:?}");
+        if args[0] == "interaction" {
+            // On a smooth rail the mean contact force is the wheel's static load.
+            let load = trackvib::wheel::Wheel::default().load;
+            let after: Vec<f64> = rows.iter().filter(|r| r[0] >= 0.1).map(|r| r[2]).collect();
+            let mean = after.iter().sum::<f64>() / after.len() as f64;
+            assert!(
+                (mean / load - 1.0).abs() < 1e-2,
+                "mean force {mean} N, load {load} N"
+            );
+        }
         for needle in [
             "eta_kb = 1",
             "causal form, exact at f_eta = 300 Hz",

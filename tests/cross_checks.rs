@@ -104,24 +104,6 @@ fn beam_finite_elements_agree_with_the_exact_solution() {
     println!("  worst Richardson-extrapolated difference: {worst:.1e}");
 }
 
-/// Lower pinned-pinned frequency of a Timoshenko span of length d: the standing wave
-/// w ∝ sin(πx/d) solves m ρI ω⁴ − ω² (k² (κGS ρI + m EI) + m κGS) + κGS EI k⁴ = 0, k = π/d.
-fn pinned_pinned_hz(p: &Params) -> f64 {
-    let (kgs, ei, ri, k2) = (
-        p.kappa * p.G * p.S,
-        p.E * p.I,
-        p.rho * p.I,
-        (PI / p.d).powi(2),
-    );
-    let (a, b, c) = (
-        p.m * ri,
-        -(k2 * (kgs * ri + p.m * ei) + p.m * kgs),
-        kgs * ei * k2 * k2,
-    );
-    let w2 = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
-    w2.sqrt() / (2.0 * PI)
-}
-
 /// (c1) Rail pinned at every sleeper (rigid vertical supports, no rotational restraint): the
 /// mid-span receptance peaks at the pinned-pinned frequency of a free span, and the rail above
 /// the sleeper does not move.
@@ -138,7 +120,7 @@ fn pinned_pinned_frequency_of_a_free_span() {
     ] {
         p.set_str(s).unwrap();
     }
-    let fpp = pinned_pinned_hz(&p);
+    let fpp = ind::span_pinned_pinned_hz(&p);
     let mag = |f: f64| h_exact(&p, f, p.d / 2.0, p.d / 2.0).norm();
     // Golden-section search for the peak within ±5 %.
     let (mut a, mut b) = (0.95 * fpp, 1.05 * fpp);

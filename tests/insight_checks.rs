@@ -1,6 +1,9 @@
 //! Checks of the "beyond the paper" computations (dispersion, decay rates, support forces,
 //! sweeps, fitting, simpler models) against independent references.
 
+mod independent;
+
+use independent as ind;
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
 use trackvib::dispersion::{decay_rates, dispersion, third_octave_bands, EN15461_SPANS};
@@ -78,12 +81,14 @@ fn pinned_pinned_frequency_ends_a_pass_band() {
     assert!(w[2].alpha[0] > 0.01 && (w[2].beta[0].abs() / PI - 1.0).abs() < 1e-9);
 }
 
-/// EN 15461's TDR from the model's transfer receptances and the decay of the least attenuated
-/// Floquet wave: where one propagating wave carries the vibration (≥ 3 kHz, the evanescent
-/// wave's near field gone within a few centimetres) they agree within 5 %; lower down the near
-/// field and the standard's coarse grid at high decay make them differ, but not by 2×.
+/// EN 15461's TDR from the model's transfer receptances (band energies at the standard's
+/// receiver grid) and the decay of the least attenuated Floquet wave (the multipliers of one
+/// bay's transfer matrix): where one propagating wave carries the vibration (≥ 3 kHz, the
+/// evanescent wave's near field gone within a few centimetres) they agree within 5 %. Lower
+/// down they are not expected to agree (the near field and the standard's coarse grid at high
+/// decay); there only their order is checked (within 0.75–2×), so that neither drifts far.
 #[test]
-fn decay_rate_from_receptances_matches_the_floquet_wave() {
+fn decay_rate_is_the_floquet_waves_where_one_wave_carries_the_vibration() {
     let p = Params::mazilu2010();
     let bands = third_octave_bands(100.0, 5000.0);
     let r = decay_rates(&p, &bands, &EN15461_SPANS, 10).unwrap();
@@ -262,7 +267,8 @@ mod support {
 /// The continuous-support model with an Euler–Bernoulli rail is the textbook infinite beam on
 /// a Winkler foundation: H = 1/(8 EI λ³), λ⁴ = (k_f − mω²)/4EI with k_f = K_ww/d the support's
 /// dynamic stiffness per metre, λ the root with Re λ > |Im λ| (both waves decay) — closed form,
-/// no transfer matrices. (Pad rotation off so the foundation has no rotational part.)
+/// no transfer matrices, k_f from the support's element energies written out independently.
+/// (Pad rotation off so the foundation has no rotational part.)
 #[test]
 fn continuous_euler_bernoulli_model_is_the_beam_on_winkler_foundation() {
     let mut p = Params::mazilu2010();
@@ -273,11 +279,9 @@ fn continuous_euler_bernoulli_model_is_the_beam_on_winkler_foundation() {
     let mut worst: f64 = 0.0;
     for f in [0.0, 30.0, 120.0, 480.0, 1074.0, 1500.0] {
         let om = 2.0 * PI * f;
-        let k =
-            trackvib::support::Support::new(&p, C::new(om, 0.0), if f > 0.0 { 1.0 } else { 0.0 })
-                .unwrap()
-                .k[(0, 0)]
-                / p.d;
+        // The support's dynamic stiffness from its element energies (tests/independent), not
+        // from the solver's support matrices.
+        let k = ind::support_stiffness(&p, f)[0] / p.d;
         let l4 = (k - p.m * om * om) / (4.0 * p.E * p.I);
         let lam = (0..4)
             .map(|j| l4.powf(0.25) * C::from_polar(1.0, f64::from(j) * PI / 2.0))
@@ -294,7 +298,8 @@ fn continuous_euler_bernoulli_model_is_the_beam_on_winkler_foundation() {
 
 /// A sweep is the receptance of each model in turn, in order, also when split across threads;
 /// and its map shows the physics: the track-on-pad resonance (~480 Hz) rises with the pad
-/// stiffness, the pinned-pinned peak (~1075 Hz, a rail resonance) stays within 2 %.
+/// stiffness, the pinned-pinned peak (a rail resonance of the span between sleepers) stays
+/// within 2 % of the free span's lower pinned-pinned frequency while kr changes eightfold.
 #[test]
 fn sweep_rows_are_the_receptances_and_show_the_pad_resonance_moving() {
     use trackvib::sweep::{sweep, values};
@@ -317,6 +322,7 @@ fn sweep_rows_are_the_receptances_and_show_the_pad_resonance_moving() {
         }
         at
     };
+    let f_pp = ind::span_pinned_pinned_hz(&p);
     let mut last = 0.0;
     for (kr, row) in v.iter().zip(&one) {
         let mut q = p.clone();
@@ -333,7 +339,10 @@ fn sweep_rows_are_the_receptances_and_show_the_pad_resonance_moving() {
             kr / 1e6
         );
         assert!(res > last, "the pad resonance rises with kr");
-        assert!((pp / 1077.0 - 1.0).abs() < 0.02);
+        assert!(
+            (pp / f_pp - 1.0).abs() < 0.02,
+            "pinned-pinned {pp} Hz, span {f_pp} Hz"
+        );
         last = res;
     }
 }

@@ -492,8 +492,9 @@ mod tests {
                 .sum::<C64>()
                 / n as f64;
             let err = (mean - expect).norm() / expect;
+            println!("x = {x}: mean iωH over 0.25–1 MHz is {err:.1e} from its limit");
             assert!(
-                err < 2.5e-2,
+                err < 2e-2,
                 "x = {x}: mean iωH = {mean}, expected {expect:.4e} ({err:.1e})"
             );
         }

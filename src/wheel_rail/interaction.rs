@@ -2266,14 +2266,42 @@ mod tests {
     }
 
     /// The sleeper-passing lines up to the band edge, the edge included: at 80 m/s over 0.6 m
-    /// bays (133.3 Hz) a 2 kHz band holds n = 0…15 (15 · 133.3 = 2000 Hz), not 0…14.
+    /// bays (133.3 Hz) a 2 kHz band holds n = 0…15 (15 · 133.3 = 2000 Hz), not 0…14; each
+    /// line is the signal's own: a force of known harmonics n·fp (n = 0…15, amplitudes and
+    /// phases chosen here) is given back line by line, the edge's line too.
     #[test]
     fn the_line_at_the_band_edge_is_kept() {
         let fp = 80.0 / 0.6;
         assert_eq!(harmonics_in_band(2000.0, fp), 15);
         assert_eq!(harmonics_in_band(1999.0, fp), 14);
-        let force: Vec<f64> = (0..4000).map(|j| (j as f64).sin()).collect();
-        let h = sleeper_harmonics(&force, 0.6 / 80.0 / 60.0, 0, 60, fp, 2000.0);
-        assert_eq!(h.last().map(|h| h.n), Some(15));
+        let dt = 0.6 / 80.0 / 60.0;
+        let line = |n: usize| (100.0 + 7.0 * n as f64, 0.3 * n as f64 - 2.0);
+        let force: Vec<f64> = (0..4000)
+            .map(|j| {
+                let t = j as f64 * dt;
+                5e4 + (1..=15)
+                    .map(|n| {
+                        let (a, phi) = line(n);
+                        a * (2.0 * PI * n as f64 * fp * t + phi).cos()
+                    })
+                    .sum::<f64>()
+            })
+            .collect();
+        let h = sleeper_harmonics(&force, dt, 0, 60, fp, 2000.0);
+        assert_eq!(h.len(), 16);
+        assert!((h[0].amplitude - 5e4).abs() < 1e-9 * 5e4, "{:?}", h[0]);
+        for k in &h[1..] {
+            let (a, phi) = line(k.n);
+            // Phases are of t = 0 (the lines are taken over whole bays at the end).
+            let want = C64::from_polar(a, phi);
+            let got = C64::from_polar(k.amplitude, k.phase);
+            assert!(
+                (got - want).norm() < 1e-9 * a,
+                "line {}: {got} vs {want}",
+                k.n
+            );
+        }
+        let h = sleeper_harmonics(&force, dt, 0, 60, fp, 1999.0);
+        assert_eq!(h.last().map(|h| h.n), Some(14));
     }
 }

@@ -4,6 +4,7 @@
 
 use num_complex::Complex64 as C;
 use std::f64::consts::PI;
+use trackvib::Params;
 
 use super::*;
 
@@ -58,4 +59,22 @@ pub fn levinson(t: &[C], y: &[C]) -> Vec<C> {
         }
     }
     x
+}
+
+/// Lower pinned-pinned frequency of a Timoshenko span of length d: the standing wave
+/// w ∝ sin(πx/d) solves m ρI ω⁴ − ω² (k² (κGS ρI + m EI) + m κGS) + κGS EI k⁴ = 0, k = π/d.
+pub fn span_pinned_pinned_hz(p: &Params) -> f64 {
+    let (kgs, ei, ri, k2) = (
+        p.kappa * p.G * p.S,
+        p.E * p.I,
+        p.rho * p.I,
+        (PI / p.d).powi(2),
+    );
+    let (a, b, c) = (
+        p.m * ri,
+        -(k2 * (kgs * ri + p.m * ei) + p.m * kgs),
+        kgs * ei * k2 * k2,
+    );
+    let w2 = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    w2.sqrt() / (2.0 * PI)
 }
