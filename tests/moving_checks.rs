@@ -235,7 +235,8 @@ fn moving_receptance_tends_to_the_stationary_one() {
 /// A harmonic force switched on at rest: after the transient the loading-point displacement is
 /// Re[H_V(x(t), f) e^{iωt}], i.e. |H_V| modulated with the sleeper-passing period d/V. The time
 /// history (convolution with the Green's matrix) and H_V (Fourier transform of the Green's
-/// function along the load path) are computed by different code.
+/// function along the load path) are computed by different code from the same Green's
+/// functions: a consistency check, within the history's error figure.
 #[test]
 fn harmonic_history_settles_to_the_moving_receptance() {
     let p = Params::default();
@@ -266,7 +267,14 @@ fn harmonic_history_settles_to_the_moving_receptance() {
             env.iter().cloned().fold(0.0, f64::max),
         );
         println!("V = {v} m/s, f = {f} Hz: history vs Re[H_V e^(iwt)] after 0.2 s: {worst:.1e} of max |w|; |H_V| envelope {lo:.3e} .. {hi:.3e} m/N (history band estimate {:.1e})", h.band_error);
-        assert!(worst < 1e-2, "{worst}");
+        // Two routes through the same Green's functions: they must agree within the history's
+        // own error figure (measured 8.8e-5 and 6.0e-4 against 4.7e-4 and 3.3e-3; the exact
+        // steady state checks both, `harmonic_history_matches_the_exact_steady_state`).
+        assert!(
+            worst <= h.band_error,
+            "{worst} beyond the figure {}",
+            h.band_error
+        );
     }
 }
 
