@@ -24,7 +24,6 @@ fn fe_step(p: &Params, s: &Setup) -> f64 {
 /// end, on `ne` elements per bay with `sub` steps per [`fe_step`], every step.
 fn fe_force(p: &Params, s: &Setup, ne: usize, sub: usize) -> Vec<(f64, f64)> {
     assert!(s.axles.is_empty() && s.vehicle.is_none() && s.defects.is_empty());
-    let lead = 20;
     let rail = harmonic_profile(s);
     let radius = s.wheel.radius;
     let flat = |dist: f64| -> f64 {
@@ -39,26 +38,39 @@ fn fe_force(p: &Params, s: &Setup, ne: usize, sub: usize) -> Vec<(f64, f64)> {
             .sum()
     };
     let rough = |dist: f64| rail(dist) + flat(dist);
+    fe_lone_wheel(p, s, &rough, ne, sub, None)
+        .into_iter()
+        .map(|(t, w, _)| (t, w[0].1))
+        .collect()
+}
+
+/// The FE run of [`fe_force`] on the profile `rough` (every step: t, the wheel's samples, the
+/// pad force at sleeper `probe`).
+fn fe_lone_wheel(
+    p: &Params,
+    s: &Setup,
+    rough: &dyn Fn(f64) -> f64,
+    ne: usize,
+    sub: usize,
+    probe: Option<usize>,
+) -> Vec<(f64, Vec<ind::WheelSample>, f64)> {
     let w = &s.wheel;
     ind::fe_wheels(
         p,
         s.speed,
         (w.mass, w.load, w.c_h),
-        &rough,
+        rough,
         &[0.0],
         80,
         ne,
         fe_step(p, s) / sub as f64,
-        lead as f64 * p.d + s.x0,
+        20.0 * p.d + s.x0,
         s.duration,
         1,
         None,
         None,
-        None,
+        probe,
     )
-    .into_iter()
-    .map(|(t, w, _)| (t, w[0].1))
-    .collect()
 }
 
 /// A new wheel flat of `length` on a wheel of `radius`, first under the contact after `first`
@@ -1309,25 +1321,10 @@ fn sleeper_loads_near_a_flat_match_direct_time_stepping() {
     let inputs = format!("{p:?}; {s:?}; sleeper {probe}");
     let fe_all: Vec<Vec<f64>> = stored("fe-sleeper-flat", &inputs, || {
         let run = |ne: usize, sub: usize| -> Vec<f64> {
-            let pad: Vec<f64> = ind::fe_wheels(
-                &p,
-                s.speed,
-                (w.mass, w.load, w.c_h),
-                &rough,
-                &[0.0],
-                80,
-                ne,
-                dt / sub as f64,
-                lead as f64 * p.d + s.x0,
-                s.duration,
-                1,
-                None,
-                None,
-                Some(probe as usize),
-            )
-            .into_iter()
-            .map(|(_, _, pad)| pad)
-            .collect();
+            let pad: Vec<f64> = fe_lone_wheel(&p, &s, &rough, ne, sub, Some(probe as usize))
+                .into_iter()
+                .map(|(_, _, pad)| pad)
+                .collect();
             let n = (s.duration / dt).floor() as usize;
             (0..=n)
                 .map(|k| lowpass_at(&pad, dt / sub as f64, fc, k as f64 * dt))
