@@ -179,6 +179,24 @@ pub fn decay_rates(
 mod tests {
     use super::*;
 
+    /// Receiver grids that are not distances from the excitation (one point, not starting at
+    /// 0, not increasing) are refused naming `spans`; EN 15461's own grid is taken.
+    #[test]
+    fn spans_must_start_at_the_excitation_and_increase() {
+        let p = Params::default();
+        let bands = [1000.0];
+        for bad in [
+            &[0.0][..],
+            &[0.5, 1.0, 2.0],
+            &[0.0, 2.0, 1.0],
+            &[0.0, 1.0, 1.0],
+        ] {
+            let e = decay_rates(&p, &bands, bad, 2).expect_err("refused");
+            assert_eq!(e.param, "spans", "{bad:?}: {e}");
+        }
+        assert!(decay_rates(&p, &bands, &EN15461_SPANS, 2).is_ok());
+    }
+
     /// The EN 15461 sum on an exact exponential decay |A|² = e^{−2ax}: the trapezoid-like sum
     /// tends to 10 lg(e)·2a/2 = 8.686 a dB/m, up to the grid's quadrature error and the
     /// truncation at the last point (both computed here in closed form).

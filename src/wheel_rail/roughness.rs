@@ -439,6 +439,31 @@ pub(crate) fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64
 mod tests {
     use super::*;
 
+    /// The FRA classes' vertical-profile density as the US Federal Railroad Administration's
+    /// track classes state it, transcribed here again in its own units: S(Ω) = κ A_v Ω_c² /
+    /// (Ω² (Ω² + Ω_c²)) cm²/(rad/m), κ = 0.25, Ω_c = 0.8245 rad/m, A_v = 1.2107 (class 1) …
+    /// 0.0339 (class 6) cm²·rad/m; at wavelengths over the whole stated range 1.5–300 m, in m².
+    /// (The random profile's variance checks the sampling of whatever `density` says, not the
+    /// density itself.)
+    #[test]
+    fn fra_densities_are_the_published_spectra() {
+        let a_v = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
+        for (c, a) in a_v.iter().enumerate() {
+            let spectrum = RoughnessSpectrum::Fra { class: c as u8 + 1 };
+            for wavelength in [1.5, 5.0, 20.0, 100.0, 300.0] {
+                let om = 2.0 * PI / wavelength;
+                let cm2 = 0.25 * a * 0.8245f64.powi(2) / (om * om * (om * om + 0.8245f64.powi(2)));
+                let m2 = cm2 * 1e-4;
+                let got = spectrum.density(om);
+                assert!(
+                    (got / m2 - 1.0).abs() < 1e-12,
+                    "class {}, {wavelength} m: {got} vs {m2}",
+                    c + 1
+                );
+            }
+        }
+    }
+
     /// The random profile's mean square equals ∫ S dk over the resolved band (Parseval), and
     /// the same seed gives the same profile.
     #[test]
