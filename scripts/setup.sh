@@ -22,7 +22,7 @@ fi
 want=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
 have=$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)
 if [ "$have" != "$want" ]; then
-  step "compiling wasm-bindgen-cli $want, found '${have:-none}'" "5 minutes"
+  step "compiling wasm-bindgen-cli $want, found '${have:-none}'" "2 to 4 minutes"
   # Without its default TLS feature (rustls on a C crypto library): the CLI needs TLS only to
   # download browser drivers, and the tests give it Debian's chromedriver. Without --locked:
   # one locked dependency of the CLI is missing from the registry.
