@@ -1547,7 +1547,9 @@ impl NodeReference {
 /// from a sleeper at 80 m/s: smooth rail, 10 µm at 0.1 m, 60 µm at 0.2 m, 130 µm at 0.1 m (the
 /// wheel loses contact). The FE must converge at second order (error ratio 3.5–4.5 per halving);
 /// the Green's-matrix force at the default 2 kHz band (low-passed the same way) must lie within
-/// its reported bound of the reference, and, on the smooth rail, come closer as --band rises.
+/// its reported bound of the reference (and that bound within 4 × the difference plus the
+/// reference's error: a figure that bounds by being huge would pass the first test alone),
+/// and, on the smooth rail, come closer as --band rises.
 /// Measured (of the dynamic force; FE finest mesh 5.2e-4, 1.2e-3, 3.7e-4, 2.0e-3 from its
 /// extrapolation): 6.5e-3, 2.0e-3, 1.7e-3, 2.0e-3 (reported 1.4e-2, 5.0e-3, 2.9e-3, 6.8e-3);
 /// before the shear-step split and the finer step (December 2026) 2.4e-2, 1.7e-2, 7.6e-3,
@@ -1585,6 +1587,13 @@ fn contact_force_against_a_node_aligned_fe_reference() {
         );
         assert!(diff <= bound + fe_err, "{diff} > {bound} + {fe_err}");
         assert!(diff < limit, "{:?}: {diff} ≥ {limit}", s.roughness);
+        // The figure bounds the difference without hiding it: at most 4 × the difference plus
+        // the reference's error (measured 2.2, 0.7, 1.6, 0.8 times).
+        assert!(
+            bound <= 4.0 * (diff + fe_err),
+            "{:?}: the figure {bound} is far above the error {diff} (+ {fe_err})",
+            s.roughness
+        );
         if c > 0 {
             continue;
         }

@@ -439,6 +439,30 @@ pub(crate) fn parse_columns(text: &str, what: &str) -> Result<(Vec<f64>, Vec<f64
 mod tests {
     use super::*;
 
+    /// A harmonic roughness is refused naming `roughness` where its wavelength is not
+    /// positive, its amplitude above 10 mm or not finite, or its phase not finite; the paper's
+    /// corrugation (10 µm at 0.1 m) and the 10 mm edge are taken.
+    #[test]
+    fn harmonic_roughness_outside_its_range_is_refused() {
+        let h = |wavelength: f64, amplitude: f64, phase: f64| Roughness::Harmonic {
+            wavelength,
+            amplitude,
+            phase,
+        };
+        for bad in [
+            h(0.0, 1e-5, 0.0),
+            h(0.1, 0.02, 0.0),
+            h(0.1, -0.02, 0.0),
+            h(0.1, f64::NAN, 0.0),
+            h(0.1, 1e-5, f64::NAN),
+            h(0.1, 1e-5, f64::INFINITY),
+        ] {
+            let e = bad.validate().expect_err("refused");
+            assert_eq!(e.param, "roughness", "{bad:?}: {e}");
+        }
+        assert!(h(0.1, 1e-5, 0.3).validate().is_ok() && h(0.1, 0.01, 0.0).validate().is_ok());
+    }
+
     /// The FRA classes' vertical-profile density as the US Federal Railroad Administration's
     /// track classes state it, transcribed here again in its own units: S(Ω) = κ A_v Ω_c² /
     /// (Ω² (Ω² + Ω_c²)) cm²/(rad/m), κ = 0.25, Ω_c = 0.8245 rad/m, A_v = 1.2107 (class 1) …

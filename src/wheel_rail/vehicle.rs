@@ -623,6 +623,19 @@ impl VehicleState {
 mod tests {
     use super::*;
 
+    /// The number of cars is a whole, non-negative, finite number: 2.5, −1, NaN and ∞ are
+    /// refused naming `vehicle`; 2 is taken.
+    #[test]
+    fn cars_are_a_whole_number() {
+        for v in [2.5, -1.0, f64::NAN, f64::INFINITY] {
+            let e = Vehicle::coach().set("cars", v).expect_err("refused");
+            assert_eq!(e.param, "vehicle", "{v}: {e}");
+        }
+        let mut car = Vehicle::coach();
+        car.set("cars", 2.0).unwrap();
+        assert_eq!(car.cars, 2);
+    }
+
     /// The car's stiffness matrix: symmetric, no force for rigid motion of the whole car
     /// (bounce and pitch: nothing but the rail holds it), and with the wheelsets held a
     /// newton on the body lowers it by 1/(2k₂) + 1/(4k₁) (two secondaries, then four axle

@@ -277,6 +277,32 @@ pub(crate) fn solve_contact(delta_star: f64, c: f64, c_h: f64, p: f64) -> f64 {
 mod tests {
     use super::*;
 
+    /// A static wheel load above 10 MN (no railway wheel carries a thousand tonnes) is refused
+    /// naming `load`; 10 MN itself and the default load are taken.
+    #[test]
+    fn a_wheel_load_above_ten_meganewtons_is_refused() {
+        for load in [1.0000001e7, 2e7, 1e9] {
+            let e = Wheel {
+                load,
+                ..Wheel::default()
+            }
+            .validate()
+            .expect_err("refused");
+            assert_eq!(e.param, "load", "{load}: {e}");
+        }
+        for load in [1e7, Wheel::default().load] {
+            assert!(
+                Wheel {
+                    load,
+                    ..Wheel::default()
+                }
+                .validate()
+                .is_ok(),
+                "{load}"
+            );
+        }
+    }
+
     #[test]
     fn contact_root_satisfies_the_equation() {
         let (ch, p) = (1e11, 1e5);
