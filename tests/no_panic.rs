@@ -17,6 +17,18 @@ use trackvib::api::ReceptanceRequest;
 use trackvib::params::PARAMS;
 use trackvib::Params;
 
+/// A drawn number as the case takes it: as drawn (`wild`), else brought into [lo, hi] (a
+/// non-finite one to lo).
+fn in_range(wild: bool, v: f64, lo: f64, hi: f64) -> f64 {
+    if wild {
+        v
+    } else if v.is_finite() {
+        v.clamp(lo, hi)
+    } else {
+        lo
+    }
+}
+
 /// Per call: (results, named errors).
 static COUNTS: Mutex<BTreeMap<&'static str, (usize, usize)>> = Mutex::new(BTreeMap::new());
 
@@ -123,7 +135,7 @@ proptest! {
         wild in any::<bool>(),
     ) {
         // Half as drawn, half in range (see `interaction_never_panics`).
-        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let keep = |v: f64, lo: f64, hi: f64| in_range(wild, v, lo, hi);
         let model = if wild { model } else { None };
         let (fmin, df) = (keep(fmin, 0.0, 2000.0), keep(df, 0.1, 500.0));
         let mut at: Vec<f64> = at.iter().map(|&x| keep(x, -5.0, 5.0)).collect();
@@ -191,7 +203,7 @@ proptest! {
         wild in any::<bool>(),
     ) {
         // Half as drawn, half in range (see `interaction_never_panics`).
-        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let keep = |v: f64, lo: f64, hi: f64| in_range(wild, v, lo, hi);
         let model = if wild { model } else { None };
         let (speed, fmin, df) = (keep(speed, 1.0, 200.0), keep(fmin, 0.0, 300.0), keep(df, 1.0, 60.0));
         let mut at: Vec<f64> = at.iter().map(|&x| keep(x, -2.0, 2.0)).collect();
@@ -261,7 +273,7 @@ proptest! {
         // Half the cases as drawn, half with every number in its allowed range (and the
         // measured points in ascending frequency, the fitted parameter a real one around its
         // default), so that each computation meets random valid input too.
-        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let keep = |v: f64, lo: f64, hi: f64| in_range(wild, v, lo, hi);
         let model = if wild { model } else { None };
         let (fmin, df, x) = (keep(fmin, 0.0, 1500.0), keep(df, 1.0, 200.0), keep(x, -2.0, 2.0));
         let param = if wild || param != "bogus" { param } else { "kr" };
@@ -337,7 +349,7 @@ proptest! {
         // Half the cases as drawn (mostly nonsense somewhere: each field is out of range a
         // fifth of the time), half with every number brought into its allowed range, so that
         // the solver itself meets random wheels, roughness, impacts, trains and vehicles.
-        let keep = |v: f64, lo: f64, hi: f64| if wild { v } else if v.is_finite() { v.clamp(lo, hi) } else { lo };
+        let keep = |v: f64, lo: f64, hi: f64| in_range(wild, v, lo, hi);
         let model = if wild { model } else { None };
         let (speed, duration, band, memory) = (keep(speed, 20.0, 200.0), keep(duration, 0.005, 0.03), keep(band, 500.0, 3000.0), keep(memory, 0.01, 0.2));
         let (mass, load, c_h) = (keep(mass, 100.0, 3000.0), keep(load, 1e3, 3e5), keep(c_h, 1e10, 1e12));

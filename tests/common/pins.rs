@@ -122,7 +122,7 @@ pub const DERIVED: f64 = 1e-8;
 /// [`DERIVED_FIELDS`] field as said there. Non-numbers must be
 /// equal (else infinite).
 pub fn worst_relative(a: &Value, b: &Value, path: &str, bar: f64) -> (f64, String) {
-    compare(a, b, path, bar, 0.0)
+    compare(a, b, path, bar, 0.0, false)
 }
 
 fn worse(x: (f64, String), y: (f64, String)) -> (f64, String) {
@@ -143,9 +143,18 @@ fn peak(v: &Value) -> f64 {
         .unwrap_or(0.0)
 }
 
-fn compare(a: &Value, b: &Value, path: &str, bar: f64, siblings: f64) -> (f64, String) {
+/// [`worst_relative`] below `path`; `siblings`: the largest magnitude of the arrays beside this
+/// one; `derived`: inside a [`DERIVED_FIELDS`] field.
+fn compare(
+    a: &Value,
+    b: &Value,
+    path: &str,
+    bar: f64,
+    siblings: f64,
+    derived: bool,
+) -> (f64, String) {
     match (a, b) {
-        (Value::Object(x), Value::Object(y)) => fields(x, y, path, bar, &|_| 0.0),
+        (Value::Object(x), Value::Object(y)) => fields(x, y, path, bar, &|_| 0.0, derived),
         (Value::Array(x), Value::Array(y)) if x.len() == y.len() => {
             if let Some(rows) = y.iter().map(Value::as_object).collect::<Option<Vec<_>>>() {
                 // Rows (harmonics, peaks, bands): each column on its largest magnitude.
@@ -154,9 +163,12 @@ fn compare(a: &Value, b: &Value, path: &str, bar: f64, siblings: f64) -> (f64, S
                         .filter_map(|r| r.get(k).and_then(Value::as_f64))
                         .fold(0.0f64, |m, v| m.max(v.abs()))
                 };
-                return (0..x.len()).fold((0.0, String::new()), |w, i| match x[i].as_object() {
-                    Some(r) => worse(w, fields(r, rows[i], &format!("{path}[{i}]"), bar, &column)),
-                    None => worse(w, (f64::INFINITY, format!("{path}[{i}]"))),
+                return (0..x.len()).fold((0.0, String::new()), |w, i| {
+                    let here = format!("{path}[{i}]");
+                    match x[i].as_object() {
+                        Some(r) => worse(w, fields(r, rows[i], &here, bar, &column, derived)),
+                        None => worse(w, (f64::INFINITY, here)),
+                    }
                 });
             }
             let largest = y.iter().map(peak).fold(0.0, f64::max);
@@ -165,14 +177,20 @@ fn compare(a: &Value, b: &Value, path: &str, bar: f64, siblings: f64) -> (f64, S
             (0..x.len()).fold((0.0, String::new()), |w, i| {
                 let here = format!("{path}[{i}]");
                 match (x[i].as_f64(), y[i].as_f64()) {
-                    (Some(p), Some(q)) => worse(w, (off(p, q, scale, bar, siblings), here)),
-                    _ => worse(w, compare(&x[i], &y[i], &here, bar, largest)),
+                    (Some(p), Some(q)) if derived => worse(w, (derived_off(p, q), here)),
+                    (Some(p), Some(q)) => worse(w, (off(p, q, scale, bar), here)),
+                    _ => worse(w, compare(&x[i], &y[i], &here, bar, largest, derived)),
                 }
             })
         }
         (Value::Number(_), Value::Number(_)) => {
             let (p, q) = (a.as_f64().unwrap(), b.as_f64().unwrap());
-            (off(p, q, q.abs(), bar, siblings), path.to_string())
+            let d = if derived {
+                derived_off(p, q)
+            } else {
+                off(p, q, q.abs(), bar)
+            };
+            (d, path.to_string())
         }
         _ if a == b => (0.0, String::new()),
         _ => (f64::INFINITY, path.to_string()),
@@ -186,34 +204,31 @@ fn fields(
     path: &str,
     bar: f64,
     column: &dyn Fn(&str) -> f64,
+    derived: bool,
 ) -> (f64, String) {
     x.iter().fold((0.0, String::new()), |w, (k, v)| {
         let here = format!("{path}.{k}");
-        let derived = DERIVED_FIELDS.contains(&k.as_str());
+        let derived = derived || DERIVED_FIELDS.contains(&k.as_str());
         match (y.get(k), v.as_f64(), y.get(k).and_then(Value::as_f64)) {
             (None, ..) => worse(w, (f64::INFINITY, here)),
-            (Some(_), Some(p), Some(q)) => {
-                let siblings = if derived { f64::NAN } else { 0.0 };
-                let bar = if derived { DERIVED } else { bar };
-                worse(w, (off(p, q, q.abs().max(column(k)), bar, siblings), here))
-            }
-            (Some(u), ..) if derived => worse(w, compare(v, u, &here, DERIVED, f64::NAN)),
-            (Some(u), ..) => worse(w, compare(v, u, &here, bar, 0.0)),
+            (Some(_), Some(p), Some(q)) if derived => worse(w, (derived_off(p, q), here)),
+            (Some(_), Some(p), Some(q)) => worse(w, (off(p, q, q.abs().max(column(k)), bar), here)),
+            (Some(u), ..) => worse(w, compare(v, u, &here, bar, 0.0, derived)),
         }
     })
 }
 
-/// |a − b| / (scale · bar); a derived field (siblings NaN) on max(|b|, 1).
-fn off(a: f64, b: f64, scale: f64, bar: f64, siblings: f64) -> f64 {
-    let scale = if siblings.is_nan() {
-        b.abs().max(1.0)
-    } else {
-        scale
-    };
+/// |a − b| / (scale · bar) (0 where equal).
+fn off(a: f64, b: f64, scale: f64, bar: f64) -> f64 {
     match (a - b).abs() {
         0.0 => 0.0,
         d => d / (scale * bar),
     }
+}
+
+/// A [`DERIVED_FIELDS`] number: |a − b| / ([`DERIVED`] · max(|b|, 1)).
+fn derived_off(a: f64, b: f64) -> f64 {
+    off(a, b, b.abs().max(1.0), DERIVED)
 }
 
 /// A fingerprint of a pin's text (64-bit FNV-1a): the wasm build's own pins, whose last bits
