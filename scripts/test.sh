@@ -21,7 +21,9 @@ cargo clippy --target wasm32-unknown-unknown --lib --tests --features full -- -D
 # optimisation, and every check release has).
 section "native tests (release) and the property test (profile checked)"
 cargo test --release -- --show-output
-cargo test --profile checked --test no_panic -- --show-output
+# A fixed seed, so that every run of this script draws the same cases (by hand the seed is
+# random; failures found either way are kept in tests/no_panic.proptest-regressions).
+PROPTEST_RNG_SEED=${PROPTEST_RNG_SEED:-20261224} cargo test --profile checked --test no_panic -- --show-output
 
 # The wasm tests run optimised (a debug wasm build is ~30x slower: a golden case kept the page
 # busy past the runner's webdriver timeout on a loaded machine); each takes seconds, and the

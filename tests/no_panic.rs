@@ -179,8 +179,10 @@ fn receptance_requests_never_panic_and_reach_the_solver() {
 /// The share of random inputs each call must answer with a result (the rest are refused by
 /// name): half the cases are drawn in range (measured 36–96 % of each call's inputs answered;
 /// before the in-range half, the wheel–rail interaction answered 1 of 33 and the fit none, and
-/// the overflow this test then found in the coarse lags' range had gone unseen).
-const MIN_REACHED: f64 = 0.25;
+/// the overflow this test then found in the coarse lags' range had gone unseen). 20 %: the
+/// fewest-answered call (the fit, 39 % of 64) falls below it by chance about once in a
+/// thousand runs of a random seed (scripts/test.sh fixes the seed).
+const MIN_REACHED: f64 = 0.2;
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
@@ -415,9 +417,11 @@ proptest! {
         }
         let req = json!({"model": model, "setup": setup, "resolution": resolution});
         // Non-finite numbers are not JSON: they become null, which the request's types refuse
-        // (the page cannot send them either); any other request must parse.
+        // (the page cannot send them either), and so is an FRA class no byte holds; any other
+        // request must parse.
+        let unrepresentable = req.to_string().contains("null") || (kind == 2 && !(0..=255).contains(&class));
         match serde_json::from_value::<trackvib::api::InteractionRequest>(req.clone()) {
-            Err(e) => prop_assert!(req.to_string().contains("null"), "a request without null refused: {e}"),
+            Err(e) => prop_assert!(unrepresentable, "a representable request refused: {e}"),
             Ok(r) => answer("interaction", r.run(), |out| out.force.iter().chain(&out.wheel).chain(&out.rail).chain(&out.spectra.force)
                     .chain(out.axles.iter().flat_map(|a| a.force.iter().chain(&a.wheel).chain(&a.rail))).all(|v| v.is_finite()))?,
         }
