@@ -4,17 +4,26 @@
 //! - [`green`]: the Green's functions g(x, ξ, t), the plan every time-domain result shares
 //!   ([`green::Plan`]: window, its narrowed twin for the band error, the solved spectrum), the time
 //!   partition, and g along a moving load's path.
-//! - [`moving`]: the moving-load receptance H_V (eq. 2.8), loading-point histories, the Green's
-//!   matrix and the moving-contact kernel of the wheel–rail interaction.
+//! - [`samples`]: the speeds accepted and the samples a duration holds.
+//! - [`force`]: the force history P(t) a request gives, and its harmonic components.
+//! - [`fourier`]: Fourier integrals of sampled functions (chirp-z, trapezoid sums).
+//! - [`moving`]: the moving-load receptance H_V (eq. 2.8), loading-point histories and the
+//!   Green's matrix.
+//! - [`kernel`]: the moving-contact kernel of the wheel–rail interaction (own and pair
+//!   kernels, the lags the stepping reads, the sums over the lines behind them).
 //! - [`defect_path`]: the track defects' correction along a moving contact's path.
 //! - `matmul`: the dense product of the Green's-function sums (an own simd128 kernel in wasm).
 //! - [`support_forces`]: what a support passes on (rail, sleeper, ballast, pad and subgrade
 //!   forces), stationary and under a moving load.
 //!
 //! Uses [`crate::track`] and the bottom layer; the loss factors enter in causal form
-//! ([`crate::loss`]).
+//! ([`crate::track::loss`]).
 pub mod defect_path;
+pub mod force;
+pub mod fourier;
 pub mod green;
+pub mod kernel;
 mod matmul;
 pub mod moving;
+pub mod samples;
 pub mod support_forces;

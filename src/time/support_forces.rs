@@ -9,10 +9,10 @@
 
 use crate::error::Error;
 use crate::green::{check_duration, Plan, Resolution, Spectrum, Window};
-use crate::moving::Force;
 use crate::params::Params;
 use crate::periodic::{mat_pow, split, Frequency};
 use crate::rail::M2;
+use crate::time::force::Force;
 use num_complex::Complex64 as C64;
 
 /// The rows, in order: rail w at the sleeper, the support dofs, the two forces.
@@ -139,7 +139,7 @@ pub fn moving_history_as(
     // Loss factors in causal form (the hysteretic one has no impulse response).
     let p = &p.for_time_domain();
     p.validate()?;
-    crate::moving::check_speed(v)?;
+    crate::time::samples::check_speed(v)?;
     force.check()?;
     check_duration(duration)?;
     if !x0.is_finite() || x0.abs() > crate::grid::MAX_ABS_POSITION {

@@ -17,12 +17,14 @@ use crate::defects::Defect;
 use crate::error::Error;
 use crate::green::Resolution;
 use crate::impacts::Impact;
-use crate::moving::{
-    kernel_and_plan, moving_receptance, pair_kernels, step_count, CoarseLags, Kernel, PairKernel,
-    Steps, BLEND, HALF_BAND, STEP_REFINE, WINDOW_WIDEN,
-};
 use crate::params::Params;
 use crate::roughness::Roughness;
+use crate::time::kernel::read::{CoarseLags, BLEND, HALF_BAND};
+use crate::time::kernel::{
+    kernel_and_plan, pair_kernels, Kernel, PairKernel, Steps, STEP_REFINE, WINDOW_WIDEN,
+};
+use crate::time::moving::receptance::moving_receptance;
+use crate::time::samples::step_count;
 use crate::vehicle::{Vehicle, VehicleState};
 use crate::wheel::{hertz, solve_contact, Wheel, WheelState};
 use num_complex::Complex64 as C64;
@@ -888,7 +890,7 @@ impl Blocks {
     /// Q = 4 bays where they leave at least 3/4 of the lags far, else no blocking (slow
     /// wheels, short memories).
     fn new(lags: usize, n: usize) -> Self {
-        match crate::moving::block_bays(lags, n) {
+        match crate::time::kernel::read::block_bays(lags, n) {
             0 => Blocks { q: 0, n, len: 1 },
             q => Blocks { q, n, len: q * n },
         }
@@ -1455,7 +1457,7 @@ fn kernel_key(p: &Params, setup: &Setup, scale: f64, res: Resolution) -> KernelK
             refine,
             widen,
             contact: setup.wheel.contact_stiffness(),
-            nodes: crate::moving::OWN_NODES,
+            nodes: crate::time::kernel::OWN_NODES,
             coarse: true,
         },
         speed: setup.speed,
