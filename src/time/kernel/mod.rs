@@ -3,12 +3,14 @@
 //! validation chose), and its parts:
 //!
 //! - [`read`]: which lags the stepping reads and how it lays out and sums them;
+//! - `blocks`: the far lags a block of bays at a time, and the stepping's dot products;
 //! - `own`: the contact's own kernel, stage by stage;
 //! - `shear_step`: the rail's shear step taken out of the band limit and put back exactly;
 //! - `pair`: the kernels between two contacts on one path (wheels of a train);
 //! - `sums`: the sums over the spectral lines behind both (the path-sum engine);
 //! - `thinned`: the sources summed when they are thinned, the rest interpolated.
 
+pub(crate) mod blocks;
 pub(crate) mod own;
 pub(crate) mod pair;
 pub mod read;

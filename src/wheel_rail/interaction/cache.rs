@@ -1,0 +1,110 @@
+//! What the interaction keeps between requests, in one value ([`Kept`], behind one lock):
+//!
+//! - the kernels of the last [`KERNELS_KEPT`] runs, by everything they depend on
+//!   ([`KernelKey`]): a request that changes only the roughness, impacts, defects, vehicle or
+//!   duration rolls on the kernels of the one before (a preview, the run and the error figure's
+//!   run each have their own). Bit-identical to building them again (tested);
+//! - the one run [`super::prepare`] rolled, with its model and setup as rolled: the page rolls it
+//!   in one worker while a second one rolls the error figure's run, and the request that
+//!   follows on the same model and setup only adds the error figure.
+//!
+//! Rules: a key or a model and setup equal in every field reuses what is kept; the newest
+//! kernel set replaces the oldest; [`forget_kernels`] drops the kernels (not the prepared run);
+//! the lock is held only to look up and to store, never while building.
+
+use super::roll::Rolled;
+use super::setup::Setup;
+use super::train::Train;
+use crate::error::Error;
+use crate::params::Params;
+use crate::time::green::Plan;
+use crate::time::kernel::{kernel_and_plan, Kernel, Steps};
+use std::sync::{Arc, Mutex, MutexGuard};
+
+/// Everything a run's kernels depend on: the track, the start position, memory, band, the
+/// discretisation (with the contact's stiffness), the speed and the wheels' spacing. Not the
+/// roughness, impacts, defects, vehicle, duration.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) struct KernelKey {
+    pub(super) p: Params,
+    pub(super) x0: f64,
+    pub(super) memory: f64,
+    pub(super) band: f64,
+    pub(super) steps: Steps,
+    pub(super) speed: f64,
+    pub(super) axles: Vec<f64>,
+}
+
+/// A run's kernels: the contact's own, its plan (the solved lines), the wheels' pair kernels.
+#[derive(Clone)]
+pub(super) struct Kernels {
+    pub(super) kernel: Arc<Kernel>,
+    pub(super) plan: Arc<Plan>,
+    pub(super) train: Arc<Train>,
+}
+
+/// Kernel sets kept: a preview's, a run's and its error figure's.
+pub(super) const KERNELS_KEPT: usize = 3;
+
+/// What is kept (see the module's rules).
+struct Kept {
+    /// Newest last.
+    kernels: Vec<(KernelKey, Kernels)>,
+    /// The run [`super::prepare`] rolled, with its model and setup (both as rolled).
+    run: Option<(Params, Setup, Rolled)>,
+}
+
+static KEPT: Mutex<Kept> = Mutex::new(Kept {
+    kernels: Vec::new(),
+    run: None,
+});
+
+fn kept() -> MutexGuard<'static, Kept> {
+    KEPT.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Keeps the run [`super::prepare`] rolled (the one kept before is dropped).
+pub(super) fn keep_run(p: Params, setup: Setup, rolled: Rolled) {
+    kept().run = Some((p, setup, rolled));
+}
+
+/// The kept run of `p` and `setup` (as rolled), if it is theirs.
+pub(super) fn kept_run(p: &Params, setup: &Setup) -> Option<Rolled> {
+    match &kept().run {
+        Some((kp, ks, r)) if kp == p && ks == setup => Some(r.clone()),
+        _ => None,
+    }
+}
+
+/// The kernels for `key`: kept, or built (and kept).
+pub(super) fn kernels(key: KernelKey) -> Result<Kernels, Error> {
+    if let Some((_, k)) = kept().kernels.iter().find(|(k, _)| *k == key) {
+        return Ok(k.clone());
+    }
+    let (k, plan) = kernel_and_plan(
+        &key.p,
+        key.speed,
+        key.x0,
+        key.memory,
+        key.band,
+        Some(key.steps),
+    )?;
+    let train = Train::new(&key.p, key.speed, &key.axles, &k, &plan)?;
+    let built = Kernels {
+        kernel: Arc::new(k),
+        plan: Arc::new(plan),
+        train: Arc::new(train),
+    };
+    let kernels = &mut kept().kernels;
+    kernels.retain(|(k, _)| *k != key);
+    kernels.push((key, built.clone()));
+    if kernels.len() > KERNELS_KEPT {
+        kernels.remove(0);
+    }
+    Ok(built)
+}
+
+/// Forgets the kept kernels (benchmarks of a fresh build, tests that compare one).
+pub fn forget_kernels() {
+    kept().kernels.clear();
+}

@@ -1,0 +1,61 @@
+//! The error figure: each wheel's force against the consistent coarser run's, low-passed to
+//! the band both resolve.
+
+use super::lowpass::{lowpass_taps, Taps, LOWPASS_ZEROS};
+
+/// Per wheel, the band-error rule ([`crate::green::band_error`]) between the run and the
+/// coarser one (step dt_c; wheel k compared at the same time and `shifts[k]` s later, where it
+/// is at the run's place: the smaller of the two), both low-passed to the band `f_band` they
+/// resolve (as the force is compared with a reference: near the sleepers' kinks unfiltered
+/// samples of two resolutions differ by what neither resolves), at the coarse samples from
+/// `settle` on, relative to the static load. The wheels share the filters' taps.
+pub(super) fn coarse_errors(
+    fine: &[&[f64]],
+    dt: f64,
+    coarse: &[&[f64]],
+    (dt_c, shifts): (f64, &[f64]),
+    settle: f64,
+    f_band: f64,
+    load: f64,
+) -> Vec<f64> {
+    let (nf, nc) = (fine[0].len(), coarse[0].len());
+    let half = LOWPASS_ZEROS as f64 / (2.0 * f_band);
+    let reach = shifts.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+    let t_end = ((nf - 1) as f64 * dt).min((nc - 1) as f64 * dt_c) - reach;
+    let w = fine.len();
+    let (mut a, mut b, mut c) = (
+        vec![Vec::new(); w],
+        vec![Vec::new(); w],
+        vec![Vec::new(); w],
+    );
+    let inside = |n: usize| {
+        let t = n as f64 * dt_c;
+        t >= settle.max(half + reach) && t <= t_end - half
+    };
+    // On the coarse run's own grid the taps at n·dt_c + s are those at the first sample's,
+    // moved by whole samples: computed once, at the same time and per wheel's shift (the
+    // run's grid needs them per sample).
+    let first = (0..nc).find(|&n| inside(n)).unwrap_or(nc);
+    let taps_at = |s: f64| lowpass_taps(nc, dt_c, f_band, first as f64 * dt_c + s);
+    let same = taps_at(0.0);
+    let placed: Vec<Taps> = shifts.iter().map(|&s| taps_at(s)).collect();
+    for n in (first..nc).filter(|&n| inside(n)) {
+        let tf = lowpass_taps(nf, dt, f_band, n as f64 * dt_c);
+        let by = n - first;
+        for k in 0..w {
+            a[k].push(tf.apply(fine[k]));
+            b[k].push(placed[k].apply_from(coarse[k], by));
+            c[k].push(same.apply_from(coarse[k], by));
+        }
+    }
+    (0..w)
+        .map(|k| {
+            if coarse[k].iter().all(|x| x.is_finite()) {
+                let placed = crate::green::band_error(&a[k], &b[k], load);
+                placed.min(crate::green::band_error(&a[k], &c[k], load))
+            } else {
+                f64::INFINITY
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,135 @@
+//! Wheel–rail interaction in the time domain on the Green's matrix of the track (paper §1–2:
+//! the reason the Green's matrix is built).
+//!
+//! The rail under the moving contact is the convolution of eq. 2.8 with the moving kernel
+//! ([`crate::time::kernel`]); the wheel ([`crate::wheel_rail::wheel`]) is integrated by the
+//! trapezoidal rule; at each step the Hertz contact is solved exactly (one scalar monotone
+//! equation), contact loss included. Everything is written for the deviation f = F − P from
+//! the static load, starting from the steady state of the constant load P moving at V (static
+//! equilibrium: no start-up transient from switching the load on).
+//!
+//! Independent of the periodic-track machinery: the frequency-domain linear limit
+//! ([`linear_harmonic`], Hill's method over the sleeper-passing harmonics with H_V) and, in the
+//! tests, direct time stepping of a finite beam-element track with the same wheel and contact.
+//!
+//! The public entry points are here; the stages each have a file:
+//!
+//! - [`setup`]: what to roll, its defaults and checks; [`result`]: what a run gives;
+//! - `roll`: one run (kernels, roughness, defects, stepping); `cache`: the kernels and the
+//!   run kept between requests; `train`: the wheels and their pair kernels;
+//! - `step`: the time stepping;
+//! - `assemble`: the result from the runs; `figure`: the error figure; `summary`: extremes,
+//!   contact loss, impact peaks, harmonics, spectra; `lowpass`: the windowed-sinc low-pass;
+//! - [`linear`]: the linear limit (Hill's method).
+
+mod assemble;
+mod cache;
+mod figure;
+pub mod linear;
+mod lowpass;
+pub mod result;
+mod roll;
+pub mod setup;
+mod step;
+mod summary;
+#[cfg(test)]
+mod tests;
+mod train;
+
+pub use cache::forget_kernels;
+pub use linear::linear_harmonic;
+pub use result::{Axle, Body, Harmonic, Interaction, Peak, Spectra, P2_CUTOFF, PEAK_AFTER};
+pub use setup::{Setup, DEFAULT_MEMORY, MAX_AXLES, MAX_ROLLING, MAX_TRAIN, MIN_BAND};
+pub use train::PAIR_CUT;
+
+use crate::error::Error;
+use crate::params::Params;
+use crate::time::green::Resolution;
+use assemble::interaction_with;
+use roll::roll;
+use serde::{Deserialize, Serialize};
+
+/// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.
+pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
+    interaction_as(p, setup, Resolution::Full)
+}
+
+/// As [`interaction`] at a given [`Resolution`]: a preview resolves half the band (at least
+/// [`MIN_BAND`]) and skips the error figure's second run (its `band_error` is infinite).
+pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Interaction, Error> {
+    interaction_given(p, setup, res, None)
+}
+
+/// The error figure's run ([`error_run`]): per wheel its contact forces, one per step of `dt`, N.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ErrorRun {
+    pub dt: f64,
+    pub forces: Vec<Vec<f64>>,
+}
+
+/// The error figure's run of a full-resolution [`interaction`] alone (band and time step
+/// narrowed to [`crate::green::NARROW`]): the page rolls it in a second worker beside the run
+/// and hands its forces to [`interaction_given`] (natively it has a thread of its own).
+pub fn error_run(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
+    let (p, setup) = as_rolled(p, setup)?;
+    coarse_roll(&p, &setup)
+}
+
+/// The error figure's run on a model and setup as rolled ([`as_rolled`]).
+fn coarse_roll(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
+    let c = roll(p, setup, crate::green::NARROW, Resolution::Full)?;
+    Ok(ErrorRun {
+        dt: c.kernel.dt,
+        forces: c.runs.into_iter().map(|r| r.force).collect(),
+    })
+}
+
+/// The model and setup as rolled: the loss factors in causal form (the hysteretic one has no
+/// impulse response), the vehicle's wheels in the setup, both checked.
+fn as_rolled(p: &Params, setup: &Setup) -> Result<(Params, Setup), Error> {
+    let setup = setup.resolved()?;
+    setup.validate()?;
+    Ok((p.for_time_domain(), setup))
+}
+
+/// Rolls a full-resolution run without its error figure's run and keeps it (and its kernels):
+/// [`interaction_given`] on the same model and setup then only adds the error figure. The page
+/// does this in one worker while a second one rolls the [`error_run`].
+pub fn prepare(p: &Params, setup: &Setup) -> Result<(), Error> {
+    let (p, setup) = as_rolled(p, setup)?;
+    let rolled = roll(&p, &setup, 1.0, Resolution::Full)?;
+    cache::keep_run(p, setup, rolled);
+    Ok(())
+}
+
+/// [`interaction_as`] with the error figure's run done elsewhere (`given`, from [`error_run`]
+/// on the same model and setup; none: rolled here). Identical to rolling it here.
+pub fn interaction_given(
+    p: &Params,
+    setup: &Setup,
+    res: Resolution,
+    given: Option<&ErrorRun>,
+) -> Result<Interaction, Error> {
+    let figure = match given {
+        Some(e) => Figure::Given(e),
+        None => Figure::Here,
+    };
+    interaction_with(p, setup, res, figure)
+}
+
+/// The full-resolution run without its error figure (`band_error` infinite, as a preview's):
+/// what a CSV of the histories needs, on the run [`prepare`] kept where it fits.
+pub fn interaction_alone(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
+    interaction_with(p, setup, Resolution::Full, Figure::Skip)
+}
+
+/// Where a full-resolution run's error figure comes from.
+enum Figure<'a> {
+    /// Its run rolled here.
+    Here,
+    /// Its run rolled elsewhere ([`error_run`]).
+    Given(&'a ErrorRun),
+    /// None (infinite).
+    Skip,
+}
