@@ -2,8 +2,11 @@
 //! print CSV. Errors go to stderr with exit code 2 and name the offending flag or parameter.
 //! clap parses the flags (a well-kept parser instead of a hand-written one).
 
+use crate::error::Error;
+use crate::grid;
+use crate::params::Params;
+use crate::request::api;
 use crate::request::specs;
-use crate::{api, grid, Error, Params};
 use clap::{ArgAction, Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -274,7 +277,7 @@ struct InteractionArgs {
     #[arg(long, value_name = "F", default_value_t = 2000.0)]
     band: f64,
     /// Memory of the track's Green's function in s (lags kept in the convolution)
-    #[arg(long, value_name = "S", default_value_t = crate::interaction::DEFAULT_MEMORY)]
+    #[arg(long, value_name = "S", default_value_t = crate::wheel_rail::interaction::DEFAULT_MEMORY)]
     memory: f64,
     /// Start of the analysis window (extremes, spectra, harmonics) in s [default: 0.1]
     #[arg(long, value_name = "S")]
@@ -447,7 +450,7 @@ fn unit_harmonic(freq: f64, static_force: f64) -> api::Force {
     }
 }
 
-fn defects(specs: &[String]) -> Result<Vec<crate::defects::Defect>, Error> {
+fn defects(specs: &[String]) -> Result<Vec<crate::track::defects::Defect>, Error> {
     specs.iter().map(|s| specs::defect(s)).collect()
 }
 
@@ -495,7 +498,7 @@ fn load_model(args: &ModelArgs) -> Result<Params, Error> {
 /// For a time-domain command on a model with loss factors: what their causal form is and how
 /// close its receptance is to the hysteretic one, up to `f_hi` Hz.
 fn note_loss(p: &Params, f_hi: f64) {
-    if let Some(n) = crate::loss::time_domain_note(p, f_hi) {
+    if let Some(n) = crate::track::loss::time_domain_note(p, f_hi) {
         eprintln!("trackvib: note: {n}");
     }
 }
@@ -796,14 +799,14 @@ fn interaction(a: InteractionArgs) -> Result<String, Error> {
     }
     let request = api::InteractionRequest {
         model: Some(p.to_json()),
-        setup: crate::interaction::Setup {
+        setup: crate::wheel_rail::interaction::Setup {
             speed,
             x0,
             duration,
             band,
             memory,
             settle,
-            wheel: crate::wheel::Wheel {
+            wheel: crate::wheel_rail::wheel::Wheel {
                 mass: wheel_mass,
                 load,
                 c_h: hertz,

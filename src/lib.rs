@@ -10,13 +10,16 @@
 //! 2. [`track`]: the track in the frequency domain (eq. 2.1–2.5) — [`rail`], [`support`],
 //!    [`loss`], [`periodic`], [`finite`], [`defects`], [`receptance`], [`dispersion`];
 //! 3. [`time`]: time-domain Green's functions and moving loads (eq. 2.6–2.8) — [`green`],
-//!    [`moving`], [`support_forces`];
+//!    [`moving`], the interaction's kernel ([`time::kernel`]), [`support_forces`];
 //! 4. [`wheel_rail`]: the rolling wheel — [`wheel`], [`roughness`], [`interaction`];
 //! 5. [`analysis`]: [`features`], [`models`], [`sweep`], [`fit`];
 //! 6. [`request`]: [`api`], the requests both front ends send;
 //! 7. the front ends: the CLI (`cli`) and the wasm API (`wasm`), thin layers on top.
 //!
-//! Every module is also reachable at the top (`trackvib::moving`, …), as before the layers.
+//! Every module is also reachable at the top (`trackvib::moving`, …), as before the layers: those
+//! flat names are for callers outside the crate. Inside it, every path names its layer
+//! (`crate::time::moving`), so the tree shows where code is used (`tests/layers.rs` reads the
+//! layers from the folders and the list above, and checks both).
 //!
 //! Conventions (docs/model.md): complex amplitudes for exp(+i 2π f t); w positive along the force;
 //! SI units throughout.

@@ -7,11 +7,11 @@
 //! interaction and the fitting: `interaction`, `interactionCsv`, `parseRoughness`,
 //! `parseMeasured`, `fit`, `fitCsv`), fetched when the Wheel–rail or Measured & fit view opens.
 
-use crate::api::{
-    HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult, SupportReceptanceRequest,
-};
 use crate::error::Error;
 use crate::params::{Params, PARAMS, PRESETS};
+use crate::request::api::{
+    HistoryRequest, MovingRequest, ReceptanceRequest, ReceptanceResult, SupportReceptanceRequest,
+};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -103,7 +103,7 @@ pub fn history(request: JsValue) -> Result<JsValue, JsValue> {
 pub fn support_receptance(request: JsValue) -> Result<JsValue, JsValue> {
     let req: SupportReceptanceRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
-    let (re, im) = crate::api::split_complex(&r.rows);
+    let (re, im) = crate::request::api::split_complex(&r.rows);
     let obj = Object::new();
     set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
     set(&obj, "source", &r.source.into())?;
@@ -115,7 +115,7 @@ pub fn support_receptance(request: JsValue) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = supportReceptanceCsv)]
 pub fn support_receptance_csv(request: JsValue) -> Result<String, JsValue> {
     let req: SupportReceptanceRequest = from_js(request, "request")?;
-    Ok(crate::api::support_receptance_csv(
+    Ok(crate::request::api::support_receptance_csv(
         &req.run().map_err(js_err)?,
     ))
 }
@@ -129,24 +129,29 @@ pub fn notable(
     f_pp: f64,
     min_prominence_db: f64,
 ) -> Result<JsValue, JsValue> {
-    to_js(&crate::features::notable(f, mag, f_pp, min_prominence_db))
+    to_js(&crate::analysis::features::notable(
+        f,
+        mag,
+        f_pp,
+        min_prominence_db,
+    ))
 }
 
 /// The rail's lower pinned-pinned frequency (Hz) for a model object.
 #[wasm_bindgen(js_name = pinnedPinned)]
 pub fn pinned_pinned(model: JsValue) -> Result<f64, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
-    let p = crate::api::model(Some(&v)).map_err(js_err)?;
-    Ok(crate::rail::pinned_pinned_hz(&p))
+    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
+    Ok(crate::track::rail::pinned_pinned_hz(&p))
 }
 
 /// `dispersion({model, fmin, fmax, df})` → `{f, alpha: [wave 1, wave 2], beta: [...],
 /// decay: [...] (dB/m)}`: Floquet propagation constants per bay, least attenuated first.
 #[wasm_bindgen]
 pub fn dispersion(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::DispersionRequest = from_js(request, "request")?;
+    let req: crate::request::api::DispersionRequest = from_js(request, "request")?;
     let (p, waves) = req.run().map_err(js_err)?;
-    let col = |g: &dyn Fn(&crate::dispersion::Waves) -> [f64; 2], i: usize| -> Vec<f64> {
+    let col = |g: &dyn Fn(&crate::track::dispersion::Waves) -> [f64; 2], i: usize| -> Vec<f64> {
         waves.iter().map(|w| g(w)[i]).collect()
     };
     let obj = Object::new();
@@ -158,11 +163,11 @@ pub fn dispersion(request: JsValue) -> Result<JsValue, JsValue> {
     for (name, g) in [
         (
             "alpha",
-            &(|w: &crate::dispersion::Waves| w.alpha)
-                as &dyn Fn(&crate::dispersion::Waves) -> [f64; 2],
+            &(|w: &crate::track::dispersion::Waves| w.alpha)
+                as &dyn Fn(&crate::track::dispersion::Waves) -> [f64; 2],
         ),
-        ("beta", &|w: &crate::dispersion::Waves| w.beta),
-        ("decay", &|w: &crate::dispersion::Waves| {
+        ("beta", &|w: &crate::track::dispersion::Waves| w.beta),
+        ("decay", &|w: &crate::track::dispersion::Waves| {
             w.decay_db_per_m(p.d)
         }),
     ] {
@@ -175,7 +180,7 @@ pub fn dispersion(request: JsValue) -> Result<JsValue, JsValue> {
 /// (exact and nominal band centres in Hz, decay rates in dB/m).
 #[wasm_bindgen(js_name = decayRates)]
 pub fn decay_rates(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::DecayRequest = from_js(request, "request")?;
+    let req: crate::request::api::DecayRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = Object::new();
     set(
@@ -205,7 +210,7 @@ pub fn decay_rates(request: JsValue) -> Result<JsValue, JsValue> {
 /// u, v, f_pad, f_subgrade], bandError, fStop}`.
 #[wasm_bindgen(js_name = supportHistory)]
 pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::SupportHistoryRequest = from_js(request, "request")?;
+    let req: crate::request::api::SupportHistoryRequest = from_js(request, "request")?;
     let h = req.run().map_err(js_err)?;
     let obj = Object::new();
     set(&obj, "t", &Float64Array::from(h.t.as_slice()).into())?;
@@ -217,7 +222,7 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
 }
 
 /// `interaction({model, setup, resolution?, error_run?})` (setup as
-/// [`crate::interaction::Setup`]; `error_run` from `interactionErrorRun`) → `{dt, t, x,
+/// [`crate::wheel_rail::interaction::Setup`]; `error_run` from `interactionErrorRun`) → `{dt, t, x,
 /// force, wheel, rail, roughness, spectra: {f, force, wheel, rail}, harmonics: [{n, f,
 /// amplitude, phase}], minForce, maxForce, lossTime, firstLoss, staticCompression,
 /// contactStiffness, settle, bandError, tail, axles, bodies, peaks: [{wheel, impact, kind,
@@ -225,7 +230,7 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen]
 pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = Object::new();
     for (name, v) in [
@@ -340,7 +345,11 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
         peaks.push(&o);
     }
     set(&obj, "peaks", &peaks.into())?;
-    set(&obj, "summary", &crate::api::interaction_summary(&r).into())?;
+    set(
+        &obj,
+        "summary",
+        &crate::request::api::interaction_summary(&r).into(),
+    )?;
     Ok(obj.into())
 }
 
@@ -350,7 +359,7 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = interactionErrorRun)]
 pub fn interaction_error_run(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     to_js(&req.error_run().map_err(js_err)?)
 }
 
@@ -360,7 +369,7 @@ pub fn interaction_error_run(request: JsValue) -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = interactionRoll)]
 pub fn interaction_roll(request: JsValue) -> Result<(), JsValue> {
-    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     req.prepare().map_err(js_err)
 }
 
@@ -370,16 +379,16 @@ pub fn interaction_roll(request: JsValue) -> Result<(), JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = forgetKernels)]
 pub fn forget_kernels() {
-    crate::interaction::forget_kernels();
+    crate::wheel_rail::interaction::forget_kernels();
 }
 
 /// `sleeperLoads({model, setup, resolution?, error_run?})`: the interaction of the request and what the
-/// sleeper nearest its first impact passes on ([`crate::sleeper_loads`]) → `{sleeper, x, t,
+/// sleeper nearest its first impact passes on ([`crate::wheel_rail::sleeper_loads`]) → `{sleeper, x, t,
 /// wRail, fPad, fSubgrade, bandError}`, or null (no impact, or the run ends too soon).
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = sleeperLoads)]
 pub fn sleeper_loads(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let Some(s) = req.sleeper_loads(&r).map_err(js_err)? else {
         return Ok(JsValue::NULL);
@@ -407,7 +416,7 @@ pub fn sleeper_loads(request: JsValue) -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = vehiclePreset)]
 pub fn vehicle_preset(name: String) -> Result<JsValue, JsValue> {
-    to_js(&crate::vehicle::Vehicle::preset(&name).map_err(js_err)?)
+    to_js(&crate::wheel_rail::vehicle::Vehicle::preset(&name).map_err(js_err)?)
 }
 
 /// `vehicleFrom(preset, changes)`: a vehicle preset with the CLI's --vehicle-set changes
@@ -422,7 +431,7 @@ pub fn vehicle_from(preset: String, changes: String) -> Result<JsValue, JsValue>
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = vehicleFields)]
 pub fn vehicle_fields() -> Result<JsValue, JsValue> {
-    to_js(&crate::vehicle::FIELDS)
+    to_js(&crate::wheel_rail::vehicle::FIELDS)
 }
 
 /// `parseImpacts("flat:0.05:new:1; joint:10:0.01")`: the CLI's --impact specs, separated by
@@ -437,9 +446,9 @@ pub fn parse_impacts(text: String) -> Result<JsValue, JsValue> {
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = interactionCsv)]
 pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::InteractionRequest = from_js(request, "request")?;
+    let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     // The CSV has no error figure: its run is skipped (the page's last run is kept).
-    Ok(crate::api::interaction_csv(
+    Ok(crate::request::api::interaction_csv(
         &req.run_alone().map_err(js_err)?,
     ))
 }
@@ -450,9 +459,9 @@ pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
 #[wasm_bindgen(js_name = parseDefects)]
 pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
-    let p = crate::api::model(Some(&v)).map_err(js_err)?;
+    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
     let defects = crate::request::specs::defects(&text).map_err(js_err)?;
-    crate::defects::check(&p, &defects).map_err(js_err)?;
+    crate::track::defects::check(&p, &defects).map_err(js_err)?;
     to_js(&defects)
 }
 
@@ -477,14 +486,14 @@ pub fn sweep_values(request: JsValue) -> Result<Float64Array, JsValue> {
         log: bool,
     }
     let r: R = from_js(request, "request")?;
-    let v = crate::sweep::values(&r.param, r.from, r.to, r.n, r.log).map_err(js_err)?;
+    let v = crate::analysis::sweep::values(&r.param, r.from, r.to, r.n, r.log).map_err(js_err)?;
     Ok(Float64Array::from(v.as_slice()))
 }
 
 /// `sweep({model, param, values | from, to, n, log, fmin, fmax, df, x})` → `{values, f, re, im}`.
 #[wasm_bindgen]
 pub fn sweep(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::SweepRequest = from_js(request, "request")?;
+    let req: crate::request::api::SweepRequest = from_js(request, "request")?;
     let r = req.run(1).map_err(js_err)?;
     let obj = Object::new();
     set(
@@ -502,7 +511,7 @@ pub fn sweep(request: JsValue) -> Result<JsValue, JsValue> {
 /// names and descriptions.
 #[wasm_bindgen]
 pub fn models(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::ModelsRequest = from_js(request, "request")?;
+    let req: crate::request::api::ModelsRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
     let obj = Object::new();
     set(&obj, "names", &to_js(&r.names)?)?;
@@ -514,7 +523,7 @@ pub fn models(request: JsValue) -> Result<JsValue, JsValue> {
 
 #[wasm_bindgen(js_name = modelList)]
 pub fn model_list() -> Result<JsValue, JsValue> {
-    to_js(&crate::models::MODELS)
+    to_js(&crate::analysis::models::MODELS)
 }
 
 /// `parseMeasured(text, quantity, db)` → `{f, mag, phase?}` as receptance (m/N, degrees).
@@ -522,7 +531,7 @@ pub fn model_list() -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = parseMeasured)]
 pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, JsValue> {
     let q = crate::request::specs::quantity(quantity).map_err(js_err)?;
-    let m = crate::fit::parse_measured(text, q, db).map_err(js_err)?;
+    let m = crate::analysis::fit::parse_measured(text, q, db).map_err(js_err)?;
     let obj = Object::new();
     set(&obj, "f", &Float64Array::from(m.f.as_slice()).into())?;
     set(&obj, "mag", &Float64Array::from(m.mag.as_slice()).into())?;
@@ -538,7 +547,7 @@ pub fn parse_measured(text: &str, quantity: &str, db: bool) -> Result<JsValue, J
 #[cfg(feature = "full")]
 #[wasm_bindgen]
 pub fn fit(request: JsValue) -> Result<JsValue, JsValue> {
-    let req: crate::api::FitRequest = from_js(request, "request")?;
+    let req: crate::request::api::FitRequest = from_js(request, "request")?;
     let (_, r) = req.run().map_err(js_err)?;
     to_js(&r)
 }
@@ -546,40 +555,42 @@ pub fn fit(request: JsValue) -> Result<JsValue, JsValue> {
 /// CSVs the CLI prints for the same requests.
 #[wasm_bindgen(js_name = dispersionCsv)]
 pub fn dispersion_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::DispersionRequest = from_js(request, "request")?;
+    let req: crate::request::api::DispersionRequest = from_js(request, "request")?;
     let (p, w) = req.run().map_err(js_err)?;
-    Ok(crate::api::dispersion_csv(&p, &w))
+    Ok(crate::request::api::dispersion_csv(&p, &w))
 }
 
 #[wasm_bindgen(js_name = decayCsv)]
 pub fn decay_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::DecayRequest = from_js(request, "request")?;
-    Ok(crate::api::decay_csv(&req.run().map_err(js_err)?))
+    let req: crate::request::api::DecayRequest = from_js(request, "request")?;
+    Ok(crate::request::api::decay_csv(&req.run().map_err(js_err)?))
 }
 
 #[wasm_bindgen(js_name = supportHistoryCsv)]
 pub fn support_history_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::SupportHistoryRequest = from_js(request, "request")?;
-    Ok(crate::api::support_history_csv(&req.run().map_err(js_err)?))
+    let req: crate::request::api::SupportHistoryRequest = from_js(request, "request")?;
+    Ok(crate::request::api::support_history_csv(
+        &req.run().map_err(js_err)?,
+    ))
 }
 
 #[wasm_bindgen(js_name = sweepCsv)]
 pub fn sweep_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::SweepRequest = from_js(request, "request")?;
-    Ok(crate::api::sweep_csv(&req.run(1).map_err(js_err)?))
+    let req: crate::request::api::SweepRequest = from_js(request, "request")?;
+    Ok(crate::request::api::sweep_csv(&req.run(1).map_err(js_err)?))
 }
 
 #[wasm_bindgen(js_name = modelsCsv)]
 pub fn models_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::ModelsRequest = from_js(request, "request")?;
-    Ok(crate::api::models_csv(&req.run().map_err(js_err)?))
+    let req: crate::request::api::ModelsRequest = from_js(request, "request")?;
+    Ok(crate::request::api::models_csv(&req.run().map_err(js_err)?))
 }
 
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = fitCsv)]
 pub fn fit_csv(request: JsValue) -> Result<String, JsValue> {
-    let req: crate::api::FitRequest = from_js(request, "request")?;
-    Ok(crate::api::fit_csv(&req.run().map_err(js_err)?.1))
+    let req: crate::request::api::FitRequest = from_js(request, "request")?;
+    Ok(crate::request::api::fit_csv(&req.run().map_err(js_err)?.1))
 }
 
 /// The CSV the CLI prints for `receptance` / `moving` / `history` with the same request (one
@@ -599,7 +610,9 @@ pub fn moving_csv(request: JsValue) -> Result<String, JsValue> {
 #[wasm_bindgen(js_name = historyCsv)]
 pub fn history_csv(request: JsValue) -> Result<String, JsValue> {
     let req: HistoryRequest = from_js(request, "request")?;
-    Ok(crate::api::history_csv(&req.run().map_err(js_err)?))
+    Ok(crate::request::api::history_csv(
+        &req.run().map_err(js_err)?,
+    ))
 }
 
 /// The parameter table: `[{name, unit, group, description, range}]`.
@@ -625,7 +638,7 @@ pub fn preset(name: &str) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = checkModel)]
 pub fn check_model(model: JsValue) -> Result<JsValue, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
-    let p = crate::api::model(Some(&v)).map_err(js_err)?;
+    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
     to_js(&p.to_json())
 }
 
@@ -634,8 +647,8 @@ pub fn check_model(model: JsValue) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = timeDomainNote)]
 pub fn time_domain_note(model: JsValue, band: f64) -> Result<Option<String>, JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
-    let p = crate::api::model(Some(&v)).map_err(js_err)?;
-    Ok(crate::loss::time_domain_note(&p, band))
+    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
+    Ok(crate::track::loss::time_domain_note(&p, band))
 }
 
 /// `inputLimits()` → `{modelBytes, dataBytes}`: the largest model JSON and measured-data or
@@ -646,12 +659,12 @@ pub fn input_limits() -> Result<JsValue, JsValue> {
     set(
         &obj,
         "modelBytes",
-        &(crate::api::MAX_MODEL_BYTES as f64).into(),
+        &(crate::request::api::MAX_MODEL_BYTES as f64).into(),
     )?;
     set(
         &obj,
         "dataBytes",
-        &(crate::api::MAX_DATA_BYTES as f64).into(),
+        &(crate::request::api::MAX_DATA_BYTES as f64).into(),
     )?;
     Ok(obj.into())
 }

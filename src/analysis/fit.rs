@@ -10,7 +10,7 @@
 
 use crate::error::Error;
 use crate::params::{self, Params};
-use crate::periodic::Frequency;
+use crate::track::periodic::Frequency;
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt};
 use nalgebra::{storage::Owned, DMatrix, DVector, Dyn};
 use std::f64::consts::PI;

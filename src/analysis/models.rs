@@ -13,7 +13,7 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::periodic::Frequency;
+use crate::track::periodic::Frequency;
 use num_complex::Complex64 as C64;
 
 /// Names and one-line descriptions, in display order.

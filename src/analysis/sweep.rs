@@ -4,7 +4,7 @@
 
 use crate::error::Error;
 use crate::params::{self, Params};
-use crate::receptance::{table, Method};
+use crate::track::receptance::{table, Method};
 use num_complex::Complex64 as C64;
 
 /// Most values in one sweep.

@@ -4,7 +4,7 @@
 use crate::error::Error;
 use crate::grid;
 use crate::params::Params;
-use crate::receptance::{self, Method};
+use crate::track::receptance::{self, Method};
 use serde::Deserialize;
 use serde_json::Value;
 
@@ -34,7 +34,7 @@ pub struct ReceptanceRequest {
     pub source: Option<f64>,
     /// Supports with their own parameters (a hanging sleeper, a soft pad, …).
     #[serde(default)]
-    pub defects: Vec<crate::defects::Defect>,
+    pub defects: Vec<crate::track::defects::Defect>,
 }
 
 /// Receptance table: `re[j][i]`, `im[j][i]` for position j and frequency i, m/N.
@@ -67,7 +67,7 @@ impl ReceptanceResult {
 }
 
 /// A loading-point history as CSV `t_s,x_m,w_m` (docs/model.md).
-pub fn history_csv(h: &crate::moving::History) -> String {
+pub fn history_csv(h: &crate::time::moving::History) -> String {
     let mut out = String::from("t_s,x_m,w_m\n");
     for i in 0..h.t.len() {
         out.push_str(&format!("{},{},{:e}\n", h.t[i], h.x[i], h.w[i]));
@@ -158,7 +158,7 @@ pub struct MovingRequest {
     pub at: Vec<f64>,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::green::Resolution,
+    pub resolution: crate::time::green::Resolution,
 }
 
 /// H_V table plus the accuracy report of the Green's functions behind it.
@@ -167,7 +167,7 @@ pub struct MovingResult {
     pub table: ReceptanceResult,
     pub band_error: f64,
     pub tail: f64,
-    pub window: crate::green::Window,
+    pub window: crate::time::green::Window,
 }
 
 impl MovingRequest {
@@ -175,7 +175,13 @@ impl MovingRequest {
         let p = model(self.model.as_ref())?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
         check_positions(&self.at, "at")?;
-        let r = crate::moving::moving_receptance_as(&p, self.speed, &f, &self.at, self.resolution)?;
+        let r = crate::time::moving::moving_receptance_as(
+            &p,
+            self.speed,
+            &f,
+            &self.at,
+            self.resolution,
+        )?;
         let re =
             r.h.iter()
                 .map(|row| row.iter().map(|h| h.re).collect())
@@ -199,7 +205,7 @@ impl MovingRequest {
 }
 
 /// The force of a time history (one type for the requests and the solver).
-pub use crate::moving::Force;
+pub use crate::time::moving::Force;
 
 /// A loading-point time history request (paper eq. 2.8).
 #[derive(Clone, Debug, Deserialize)]
@@ -218,14 +224,14 @@ pub struct HistoryRequest {
     pub dt: Option<f64>,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::green::Resolution,
+    pub resolution: crate::time::green::Resolution,
 }
 
 impl HistoryRequest {
-    pub fn run(&self) -> Result<crate::moving::History, Error> {
+    pub fn run(&self) -> Result<crate::time::moving::History, Error> {
         let p = model(self.model.as_ref())?;
         let force = self.force.clone();
-        crate::moving::history_as(
+        crate::time::moving::history_as(
             &p,
             self.speed,
             self.x0,
@@ -251,9 +257,9 @@ pub struct GreenRequest {
 }
 
 impl GreenRequest {
-    pub fn run(&self) -> Result<crate::green::Green, Error> {
+    pub fn run(&self) -> Result<crate::time::green::Green, Error> {
         let p = model(self.model.as_ref())?;
-        crate::green::green(&p, self.at, self.source, self.duration, self.band)
+        crate::time::green::green(&p, self.at, self.source, self.duration, self.band)
     }
 }
 
@@ -272,9 +278,9 @@ pub struct GreensMatrixRequest {
 }
 
 impl GreensMatrixRequest {
-    pub fn run(&self) -> Result<crate::moving::GreensMatrix, Error> {
+    pub fn run(&self) -> Result<crate::time::moving::GreensMatrix, Error> {
         let p = model(self.model.as_ref())?;
-        crate::moving::greens_matrix(&p, self.speed, self.x0, self.duration, self.band)
+        crate::time::moving::greens_matrix(&p, self.speed, self.x0, self.duration, self.band)
     }
 }
 
@@ -312,7 +318,7 @@ impl SupportRequest {
         };
         for &fi in &f {
             let om = num_complex::Complex64::new(2.0 * std::f64::consts::PI * fi, 0.0);
-            let s = crate::support::Support::new(&p, om, if fi > 0.0 { 1.0 } else { 0.0 })?;
+            let s = crate::track::support::Support::new(&p, om, if fi > 0.0 { 1.0 } else { 0.0 })?;
             r.k[0].push(s.k[(0, 0)]);
             r.k[1].push(s.k[(1, 1)]);
             for d in 0..5 {
@@ -345,7 +351,7 @@ pub struct SupportReceptanceRequest {
     pub source: Option<f64>,
 }
 
-/// `rows[c][i]`: row c of [`crate::support_forces::ROWS`] (rail w at the sleeper, the support
+/// `rows[c][i]`: row c of [`crate::time::support_forces::ROWS`] (rail w at the sleeper, the support
 /// dofs, pad and subgrade force) at frequency i, per newton at `source` (m/N, rad/N, N/N).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct SupportReceptanceResult {
@@ -360,8 +366,8 @@ impl SupportReceptanceRequest {
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
         let source = self.source.unwrap_or(0.0);
         check_positions(&[source], "source")?;
-        let table = crate::support_forces::receptance(&p, &f, source)?;
-        let rows = (0..crate::support_forces::ROWS.len())
+        let table = crate::time::support_forces::receptance(&p, &f, source)?;
+        let rows = (0..crate::time::support_forces::ROWS.len())
             .map(|c| table.iter().map(|r| r[c]).collect())
             .collect();
         Ok(SupportReceptanceResult { f, source, rows })
@@ -381,13 +387,13 @@ pub struct SupportHistoryRequest {
     pub x0: f64,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::green::Resolution,
+    pub resolution: crate::time::green::Resolution,
 }
 
 impl SupportHistoryRequest {
-    pub fn run(&self) -> Result<crate::support_forces::SupportHistory, Error> {
+    pub fn run(&self) -> Result<crate::time::support_forces::SupportHistory, Error> {
         let p = model(self.model.as_ref())?;
-        crate::support_forces::moving_history_as(
+        crate::time::support_forces::moving_history_as(
             &p,
             self.speed,
             self.x0,
@@ -398,10 +404,10 @@ impl SupportHistoryRequest {
     }
 }
 
-/// CSV `t_s,x_m`, then every row of [`crate::support_forces::ROWS`] (m, rad, N).
-pub fn support_history_csv(h: &crate::support_forces::SupportHistory) -> String {
+/// CSV `t_s,x_m`, then every row of [`crate::time::support_forces::ROWS`] (m, rad, N).
+pub fn support_history_csv(h: &crate::time::support_forces::SupportHistory) -> String {
     let mut out = String::from("t_s,x_m");
-    for r in crate::support_forces::ROWS {
+    for r in crate::time::support_forces::ROWS {
         out.push_str(&format!(",{r}"));
     }
     out.push('\n');
@@ -415,10 +421,10 @@ pub fn support_history_csv(h: &crate::support_forces::SupportHistory) -> String 
     out
 }
 
-/// CSV `f_hz`, then re/im of every row of [`crate::support_forces::ROWS`] per unit force.
+/// CSV `f_hz`, then re/im of every row of [`crate::time::support_forces::ROWS`] per unit force.
 pub fn support_receptance_csv(r: &SupportReceptanceResult) -> String {
     let mut out = String::from("f_hz");
-    for d in crate::support_forces::ROWS {
+    for d in crate::time::support_forces::ROWS {
         out.push_str(&format!(",re_{d},im_{d}"));
     }
     out.push('\n');
@@ -444,15 +450,15 @@ pub struct DispersionRequest {
 }
 
 impl DispersionRequest {
-    pub fn run(&self) -> Result<(Params, Vec<crate::dispersion::Waves>), Error> {
+    pub fn run(&self) -> Result<(Params, Vec<crate::track::dispersion::Waves>), Error> {
         let p = model(self.model.as_ref())?;
         let f = grid::frequencies(self.fmin, self.fmax, self.df)?;
-        Ok((p.clone(), crate::dispersion::dispersion(&p, &f)?))
+        Ok((p.clone(), crate::track::dispersion::dispersion(&p, &f)?))
     }
 }
 
 /// CSV: per wave (least attenuated first) α (Np/bay), β (rad/bay) and the decay in dB/m.
-pub fn dispersion_csv(p: &Params, waves: &[crate::dispersion::Waves]) -> String {
+pub fn dispersion_csv(p: &Params, waves: &[crate::track::dispersion::Waves]) -> String {
     let mut out = String::from(
         "f_hz,alpha1_np_per_bay,beta1_rad_per_bay,decay1_db_per_m,alpha2_np_per_bay,beta2_rad_per_bay,decay2_db_per_m\n",
     );
@@ -486,7 +492,7 @@ pub struct DecayRequest {
 }
 
 impl DecayRequest {
-    pub fn run(&self) -> Result<Vec<crate::dispersion::BandDecay>, Error> {
+    pub fn run(&self) -> Result<Vec<crate::track::dispersion::BandDecay>, Error> {
         let p = model(self.model.as_ref())?;
         let (lo, hi) = (self.fmin.unwrap_or(100.0), self.fmax.unwrap_or(5000.0));
         if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi >= lo && hi <= 20_000.0) {
@@ -495,7 +501,7 @@ impl DecayRequest {
                 format!("{lo}:{hi} must be 0 < FMIN ≤ FMAX ≤ 20000 Hz"),
             ));
         }
-        let bands = crate::dispersion::third_octave_bands(lo, hi);
+        let bands = crate::track::dispersion::third_octave_bands(lo, hi);
         if bands.is_empty() {
             return Err(Error::input(
                 "bands",
@@ -505,18 +511,18 @@ impl DecayRequest {
         let spans = self
             .spans
             .clone()
-            .unwrap_or_else(|| crate::dispersion::EN15461_SPANS.to_vec());
+            .unwrap_or_else(|| crate::track::dispersion::EN15461_SPANS.to_vec());
         if spans.len() > 500 || spans.iter().any(|s| !s.is_finite() || *s > 1000.0) {
             return Err(Error::input(
                 "spans",
                 "at most 500 finite distances ≤ 1000 spans",
             ));
         }
-        crate::dispersion::decay_rates(&p, &bands, &spans, self.per_band.unwrap_or(10))
+        crate::track::dispersion::decay_rates(&p, &bands, &spans, self.per_band.unwrap_or(10))
     }
 }
 
-pub fn decay_csv(r: &[crate::dispersion::BandDecay]) -> String {
+pub fn decay_csv(r: &[crate::track::dispersion::BandDecay]) -> String {
     let mut out =
         String::from("band_hz,tdr_en15461_db_per_m,tdr_floquet_db_per_m,exact_centre_hz\n");
     for b in r {
@@ -567,10 +573,10 @@ impl SweepRequest {
         match (&self.values, self.from, self.to, self.n) {
             (Some(v), None, None, None) => {
                 crate::params::info(&self.param)?;
-                if v.is_empty() || v.len() > crate::sweep::MAX_VALUES {
+                if v.is_empty() || v.len() > crate::analysis::sweep::MAX_VALUES {
                     return Err(Error::input(
                         "n",
-                        format!("needs 1..={} values", crate::sweep::MAX_VALUES),
+                        format!("needs 1..={} values", crate::analysis::sweep::MAX_VALUES),
                     ));
                 }
                 let mut p = Params::default();
@@ -580,7 +586,7 @@ impl SweepRequest {
                 Ok(v.clone())
             }
             (None, Some(a), Some(b), Some(n)) => {
-                crate::sweep::values(&self.param, a, b, n, self.log)
+                crate::analysis::sweep::values(&self.param, a, b, n, self.log)
             }
             _ => Err(Error::input(
                 "range",
@@ -600,7 +606,7 @@ impl SweepRequest {
             "n",
             &format!("{} values × {} frequencies", values.len(), f.len()),
         )?;
-        let rows = crate::sweep::sweep(&p, &self.param, &values, &f, self.x, threads)?;
+        let rows = crate::analysis::sweep::sweep(&p, &self.param, &values, &f, self.x, threads)?;
         let (re, im) = split_complex(&rows);
         Ok(SweepResult {
             param: self.param.clone(),
@@ -624,7 +630,7 @@ pub fn sweep_csv(r: &SweepResult) -> String {
     out
 }
 
-/// The paper's model beside simpler ones ([`crate::models::MODELS`]) at one position.
+/// The paper's model beside simpler ones ([`crate::analysis::models::MODELS`]) at one position.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModelsRequest {
@@ -655,7 +661,7 @@ impl ModelsRequest {
         check_positions(&[self.x], "at")?;
         let names: Vec<String> = match &self.models {
             Some(m) if !m.is_empty() => m.clone(),
-            _ => crate::models::MODELS
+            _ => crate::analysis::models::MODELS
                 .iter()
                 .map(|m| m.0.to_string())
                 .collect(),
@@ -668,7 +674,7 @@ impl ModelsRequest {
         )?;
         let rows = names
             .iter()
-            .map(|name| crate::models::receptance(&p, name, &f, self.x))
+            .map(|name| crate::analysis::models::receptance(&p, name, &f, self.x))
             .collect::<Result<Vec<_>, _>>()?;
         let (re, im) = split_complex(&rows);
         Ok(ModelsResult { names, f, re, im })
@@ -702,24 +708,24 @@ pub enum DataSpec {
     },
     Text {
         text: String,
-        quantity: crate::fit::Quantity,
+        quantity: crate::analysis::fit::Quantity,
         #[serde(default)]
         db: bool,
     },
 }
 
 impl DataSpec {
-    pub fn measured(&self) -> Result<crate::fit::Measured, Error> {
+    pub fn measured(&self) -> Result<crate::analysis::fit::Measured, Error> {
         match self {
             DataSpec::Text { text, quantity, db } => {
-                crate::fit::parse_measured(text, *quantity, *db)
+                crate::analysis::fit::parse_measured(text, *quantity, *db)
             }
             DataSpec::Arrays { f, mag } => {
                 if f.len() != mag.len() {
                     return Err(Error::param("data", "f and mag differ in length"));
                 }
                 let rows: Vec<_> = (0..f.len()).map(|i| (i + 1, f[i], mag[i], None)).collect();
-                crate::fit::from_points(&rows, crate::fit::Quantity::Receptance)
+                crate::analysis::fit::from_points(&rows, crate::analysis::fit::Quantity::Receptance)
             }
         }
     }
@@ -733,21 +739,23 @@ pub struct FitRequest {
     pub model: Option<Value>,
     pub data: DataSpec,
     pub x: f64,
-    pub free: Vec<crate::fit::Free>,
+    pub free: Vec<crate::analysis::fit::Free>,
 }
 
 impl FitRequest {
-    pub fn run(&self) -> Result<(crate::fit::Measured, crate::fit::Fitted), Error> {
+    pub fn run(
+        &self,
+    ) -> Result<(crate::analysis::fit::Measured, crate::analysis::fit::Fitted), Error> {
         let p = model(self.model.as_ref())?;
         check_positions(&[self.x], "at")?;
         let data = self.data.measured()?;
-        let r = crate::fit::fit(&p, &data, self.x, &self.free)?;
+        let r = crate::analysis::fit::fit(&p, &data, self.x, &self.free)?;
         Ok((data, r))
     }
 }
 
 /// CSV `name,start,fitted,rel_std_error,sensitivity_db` (SI values).
-pub fn fit_csv(r: &crate::fit::Fitted) -> String {
+pub fn fit_csv(r: &crate::analysis::fit::Fitted) -> String {
     let mut out = String::from("name,start,fitted,rel_std_error,sensitivity_db\n");
     for k in 0..r.names.len() {
         out.push_str(&format!(
@@ -764,20 +772,20 @@ pub fn fit_csv(r: &crate::fit::Fitted) -> String {
 pub struct InteractionRequest {
     #[serde(default)]
     pub model: Option<Value>,
-    pub setup: crate::interaction::Setup,
+    pub setup: crate::wheel_rail::interaction::Setup,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::green::Resolution,
+    pub resolution: crate::time::green::Resolution,
     /// The error figure's run, rolled elsewhere (the page's second worker, from
     /// [`InteractionRequest::error_run`] on the same model and setup); none: rolled here.
     #[serde(default)]
-    pub error_run: Option<crate::interaction::ErrorRun>,
+    pub error_run: Option<crate::wheel_rail::interaction::ErrorRun>,
 }
 
 impl InteractionRequest {
-    pub fn run(&self) -> Result<crate::interaction::Interaction, Error> {
+    pub fn run(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
         let p = model(self.model.as_ref())?;
-        crate::interaction::interaction_given(
+        crate::wheel_rail::interaction::interaction_given(
             &p,
             &self.setup,
             self.resolution,
@@ -787,43 +795,45 @@ impl InteractionRequest {
 
     /// The run without its error figure (the histories a CSV carries; at the request's
     /// resolution).
-    pub fn run_alone(&self) -> Result<crate::interaction::Interaction, Error> {
+    pub fn run_alone(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
         match self.resolution {
-            crate::green::Resolution::Full => {
+            crate::time::green::Resolution::Full => {
                 let p = model(self.model.as_ref())?;
-                crate::interaction::interaction_alone(&p, &self.setup)
+                crate::wheel_rail::interaction::interaction_alone(&p, &self.setup)
             }
-            crate::green::Resolution::Preview => self.run(),
+            crate::time::green::Resolution::Preview => self.run(),
         }
     }
 
     /// The error figure's run of this request's full-resolution run alone.
-    pub fn error_run(&self) -> Result<crate::interaction::ErrorRun, Error> {
+    pub fn error_run(&self) -> Result<crate::wheel_rail::interaction::ErrorRun, Error> {
         let p = model(self.model.as_ref())?;
-        crate::interaction::error_run(&p, &self.setup)
+        crate::wheel_rail::interaction::error_run(&p, &self.setup)
     }
 
     /// Rolls this request's full-resolution run without its error figure's run and keeps it.
     pub fn prepare(&self) -> Result<(), Error> {
         let p = model(self.model.as_ref())?;
-        crate::interaction::prepare(&p, &self.setup)
+        crate::wheel_rail::interaction::prepare(&p, &self.setup)
     }
 
     /// What the sleeper nearest the first impact passes on, for this request's run `r`.
     pub fn sleeper_loads(
         &self,
-        r: &crate::interaction::Interaction,
-    ) -> Result<Option<crate::sleeper_loads::SleeperLoads>, Error> {
+        r: &crate::wheel_rail::interaction::Interaction,
+    ) -> Result<Option<crate::wheel_rail::sleeper_loads::SleeperLoads>, Error> {
         let p = model(self.model.as_ref())?;
-        crate::sleeper_loads::sleeper_loads_as(&p, &self.setup, r, self.resolution)
+        crate::wheel_rail::sleeper_loads::sleeper_loads_as(&p, &self.setup, r, self.resolution)
     }
 }
 
-/// CSV `t_s`, then every row of [`crate::support_forces::ROWS`] (as `support_history_csv`: m,
+/// CSV `t_s`, then every row of [`crate::time::support_forces::ROWS`] (as `support_history_csv`: m,
 /// rad, N) of the sleeper nearest the first impact (its index, position and band error in a
 /// comment line first); an error naming `output` when there is none (no impact met, or the run
 /// ends before the wheels are 1.5 m past).
-pub fn sleeper_loads_csv(s: &Option<crate::sleeper_loads::SleeperLoads>) -> Result<String, Error> {
+pub fn sleeper_loads_csv(
+    s: &Option<crate::wheel_rail::sleeper_loads::SleeperLoads>,
+) -> Result<String, Error> {
     let Some(s) = s else {
         return Err(Error::input(
             "output",
@@ -835,7 +845,7 @@ pub fn sleeper_loads_csv(s: &Option<crate::sleeper_loads::SleeperLoads>) -> Resu
         s.sleeper, s.x, s.band_error
     );
     out.push_str("t_s");
-    for r in crate::support_forces::ROWS {
+    for r in crate::time::support_forces::ROWS {
         out.push_str(&format!(",{r}"));
     }
     out.push('\n');
@@ -853,7 +863,7 @@ pub fn sleeper_loads_csv(s: &Option<crate::sleeper_loads::SleeperLoads>) -> Resu
 /// up positive).
 /// Further wheels add `force_N_k,wheel_m_k,rail_m_k,roughness_m_k` (k = 2, 3, …; x is the
 /// first wheel's).
-pub fn interaction_csv(r: &crate::interaction::Interaction) -> String {
+pub fn interaction_csv(r: &crate::wheel_rail::interaction::Interaction) -> String {
     let mut out = String::from("t_s,x_m,force_N,wheel_m,rail_m,roughness_m");
     for k in 2..r.axles.len() + 2 {
         out.push_str(&format!(
@@ -878,7 +888,7 @@ pub fn interaction_csv(r: &crate::interaction::Interaction) -> String {
 }
 
 /// CSV `f_hz,force_N,wheel_m,rail_m`: amplitude spectra over the analysis window.
-pub fn interaction_spectrum_csv(r: &crate::interaction::Interaction) -> String {
+pub fn interaction_spectrum_csv(r: &crate::wheel_rail::interaction::Interaction) -> String {
     let s = &r.spectra;
     let mut out = String::from("f_hz,force_N,wheel_m,rail_m\n");
     for i in 0..s.f.len() {
@@ -891,7 +901,7 @@ pub fn interaction_spectrum_csv(r: &crate::interaction::Interaction) -> String {
 }
 
 /// CSV `n,f_hz,amplitude_N,phase_rad`: contact force at the sleeper-passing harmonics.
-pub fn interaction_harmonics_csv(r: &crate::interaction::Interaction) -> String {
+pub fn interaction_harmonics_csv(r: &crate::wheel_rail::interaction::Interaction) -> String {
     let mut out = String::from("n,f_hz,amplitude_N,phase_rad\n");
     for h in &r.harmonics {
         out.push_str(&format!("{},{},{},{}\n", h.n, h.f, h.amplitude, h.phase));
@@ -900,8 +910,8 @@ pub fn interaction_harmonics_csv(r: &crate::interaction::Interaction) -> String 
 }
 
 /// CSV `wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s`: the largest forces of every
-/// wheel at every impact ([`crate::interaction::Peak`]; P2 low-passed at 200 Hz).
-pub fn interaction_peaks_csv(r: &crate::interaction::Interaction) -> String {
+/// wheel at every impact ([`crate::wheel_rail::interaction::Peak`]; P2 low-passed at 200 Hz).
+pub fn interaction_peaks_csv(r: &crate::wheel_rail::interaction::Interaction) -> String {
     let mut out = String::from("wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s\n");
     for k in &r.peaks {
         out.push_str(&format!(
@@ -913,7 +923,7 @@ pub fn interaction_peaks_csv(r: &crate::interaction::Interaction) -> String {
 }
 
 /// One paragraph for people: extremes, contact loss, harmonics, error estimates.
-pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
+pub fn interaction_summary(r: &crate::wheel_rail::interaction::Interaction) -> String {
     let mut s = format!(
         "contact force {:.1} to {:.1} kN after {:.3} s; static Hertz compression {:.2} µm, k_H = {:.3e} N/m; ",
         r.min_force / 1e3,
@@ -962,7 +972,7 @@ pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
         };
         s.push_str(&format!(
             "impacts (P2 low-passed at {:.0} Hz): {}{more}; ",
-            crate::interaction::P2_CUTOFF,
+            crate::wheel_rail::interaction::P2_CUTOFF,
             each.join("; ")
         ));
     }
@@ -1001,14 +1011,14 @@ pub fn interaction_summary(r: &crate::interaction::Interaction) -> String {
             each.join("; "),
             r.axle_rounding * 1e3,
             r.pair_kernels,
-            r.pair_cut.max(crate::interaction::PAIR_CUT)
+            r.pair_cut.max(crate::wheel_rail::interaction::PAIR_CUT)
         ));
     }
     s
 }
 
 /// The time-domain Green's functions as CSV `t_s,g_w,g_x,g_z,g_alpha,g_u,g_v`.
-pub fn green_csv(g: &crate::green::Green) -> String {
+pub fn green_csv(g: &crate::time::green::Green) -> String {
     let mut out = String::new();
     out.push_str("t_s,g_w,g_x,g_z,g_alpha,g_u,g_v\n");
     for i in 0..g.t.len() {
@@ -1022,7 +1032,7 @@ pub fn green_csv(g: &crate::green::Green) -> String {
 }
 
 /// The Green's matrix as CSV: header `x_m/t_s` and the lags, one row per receiver.
-pub fn greens_matrix_csv(m: &crate::moving::GreensMatrix) -> String {
+pub fn greens_matrix_csv(m: &crate::time::moving::GreensMatrix) -> String {
     let mut out = String::new();
     out.push_str("x_m/t_s");
     for j in 0..m.g.first().map_or(0, |r| r.len()) {
@@ -1043,7 +1053,7 @@ pub fn greens_matrix_csv(m: &crate::moving::GreensMatrix) -> String {
 pub fn support_csv(r: &SupportResult) -> String {
     let mut out = String::new();
     out.push_str("f_hz,re_kww,im_kww,re_ktt,im_ktt");
-    for d in crate::support::SUPPORT_DOFS {
+    for d in crate::track::support::SUPPORT_DOFS {
         out.push_str(&format!(",re_{d}_per_w,im_{d}_per_w"));
     }
     out.push('\n');

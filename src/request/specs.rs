@@ -3,13 +3,13 @@
 //! quantities, FROM:TO pairs. Each returns the object the requests take, or an error naming
 //! the input.
 
-use crate::defects::Defect;
+use crate::analysis::fit::{Free, Quantity};
 use crate::error::Error;
-use crate::fit::{Free, Quantity};
-use crate::impacts::{FlatShape, Impact};
-use crate::roughness::{parse_columns, Roughness, RoughnessSpectrum};
-use crate::vehicle::Vehicle;
-use crate::wheel::Mode;
+use crate::track::defects::Defect;
+use crate::wheel_rail::impacts::{FlatShape, Impact};
+use crate::wheel_rail::roughness::{parse_columns, Roughness, RoughnessSpectrum};
+use crate::wheel_rail::vehicle::Vehicle;
+use crate::wheel_rail::wheel::Mode;
 
 /// The CLI's spec: `smooth`, `harmonic:λ:a[:φ]` (m, m, rad), `fra:CLASS[:SEED]`, or with a
 /// file's text: `samples` (x m, r m rows) and `bands[:SEED]` (λ m, L dB re 1 µm rows).
@@ -121,7 +121,7 @@ pub fn defects(text: &str) -> Result<Vec<Defect>, Error> {
 }
 
 /// A vehicle preset with changes `NAME=VALUE,NAME*FACTOR,…` (SI; the names of
-/// [`crate::vehicle::FIELDS`]; the CLI's --vehicle-set, the page's field), checked.
+/// [`crate::wheel_rail::vehicle::FIELDS`]; the CLI's --vehicle-set, the page's field), checked.
 pub fn vehicle(preset: &str, changes: &str) -> Result<Vehicle, Error> {
     let mut v = Vehicle::preset(preset)?;
     let bad = |c: &str| {

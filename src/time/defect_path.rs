@@ -1,14 +1,14 @@
 //! The defects' part of the rail displacement under moving contacts, in the time domain:
-//! the per-line Woodbury correction of [`crate::defects`] along the contacts' path as sliding
+//! the per-line Woodbury correction of [`crate::track::defects`] along the contacts' path as sliding
 //! sums on top of the periodic Green's matrix (the wheel–rail interaction uses it). Several
 //! contacts on one path (a train's wheels, each a whole number of steps behind the first)
 //! share the sums: the correction ΔH = Φ(x) M Φ(ξ)ᵀ separates receiver from source, so every
 //! wheel's force enters one sum per line and every wheel reads it at its own place.
 
-use crate::defects::{bilinear, check, Defect, DefectFrequency};
 use crate::error::Error;
 use crate::params::Params;
-use crate::periodic::Frequency;
+use crate::track::defects::{bilinear, check, Defect, DefectFrequency};
+use crate::track::periodic::Frequency;
 use num_complex::Complex64 as C64;
 
 /// M y for the column-major-by-rows layout of [`bilinear`]: (M y)_r = Σ_c m[r n + c] y_c.
@@ -65,7 +65,7 @@ impl PathLine {
     fn new(q: &Frequency, om: f64, weight: f64, g: &PathGeometry) -> Result<Self, Error> {
         let (locals, n_local, dt, lags) = (g.locals, g.locals.len(), g.dt, g.lags);
         let (defect_bays, bay_min, nbays) = (&g.defect_bays, g.bay_min, g.nbays);
-        let kernel_sum = |om: f64| crate::green::trapezoid_phasor_sum(om, dt, lags as f64);
+        let kernel_sum = |om: f64| crate::time::green::trapezoid_phasor_sum(om, dt, lags as f64);
         let with = DefectFrequency::new(q, g.defects, &g.supports)?;
         let ts = q.rail.transfer(if n_local > 1 {
             locals[1] - locals[0]
@@ -76,7 +76,7 @@ impl PathLine {
         let (mut row_r, mut row_l) = (Vec::with_capacity(n_local), Vec::with_capacity(n_local));
         for s in 0..n_local {
             if s > 0 {
-                tr = crate::rail::row_times(tr, &ts);
+                tr = crate::track::rail::row_times(tr, &ts);
             }
             row_r.push(q.right_row(tr));
             row_l.push(q.left_row(tr));
@@ -90,9 +90,11 @@ impl PathLine {
                     .map(|i| {
                         let b = bay_min + i as i64;
                         let m = if b >= ba {
-                            crate::periodic::mat_pow(q.right_step(), (b - ba) as u64) * src.a_r
+                            crate::track::periodic::mat_pow(q.right_step(), (b - ba) as u64)
+                                * src.a_r
                         } else {
-                            crate::periodic::mat_pow(q.left_step(), (ba - b) as u64) * src.a_l
+                            crate::track::periodic::mat_pow(q.left_step(), (ba - b) as u64)
+                                * src.a_l
                         };
                         [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
                     })
@@ -156,7 +158,7 @@ impl DefectPath {
     pub(crate) fn new(
         p: &Params,
         defects: &[Defect],
-        spectrum: &crate::green::Spectrum,
+        spectrum: &crate::time::green::Spectrum,
         weights: &[f64],
         locals: &[f64],
         first: usize,

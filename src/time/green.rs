@@ -12,12 +12,12 @@
 //! the source ξ, H(x, ξ) = H(ξ, x) = row(ξ) · R_L⁻ᵐ · a_L(x) (left Floquet waves, m bays
 //! apart), so sources anywhere along the track cost the same — the track is never truncated.
 //! `along_path` evaluates g along a moving load's path for all lines at once (the machinery of
-//! the moving-load receptance and the Green's matrix in [`crate::moving`]).
+//! the moving-load receptance and the Green's matrix in [`crate::time::moving`]).
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::periodic::{split, Frequency};
-use crate::rail::{row_times, M2};
+use crate::track::periodic::{split, Frequency};
+use crate::track::rail::{row_times, M2};
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;

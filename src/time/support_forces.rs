@@ -8,11 +8,11 @@
 //! block's balance, valid for rigid ground too).
 
 use crate::error::Error;
-use crate::green::{check_duration, Plan, Resolution, Spectrum, Window};
 use crate::params::Params;
-use crate::periodic::{mat_pow, split, Frequency};
-use crate::rail::M2;
 use crate::time::force::Force;
+use crate::time::green::{check_duration, Plan, Resolution, Spectrum, Window};
+use crate::track::periodic::{mat_pow, split, Frequency};
+use crate::track::rail::M2;
 use num_complex::Complex64 as C64;
 
 /// The rows, in order: rail w at the sleeper, the support dofs, the two forces.
@@ -38,7 +38,7 @@ impl Stiffness {
         let sgn = if q.f > 0.0 { 1.0 } else { 0.0 };
         let w = C64::new(om, 0.0);
         let kv = |k: f64, eta: f64, c: f64| {
-            k * crate::loss::factor(p, eta, w, sgn) + C64::new(0.0, om * c)
+            k * crate::track::loss::factor(p, eta, w, sgn) + C64::new(0.0, om * c)
         };
         Stiffness {
             pad: kv(p.kr, p.eta_kr, p.cr),
@@ -181,7 +181,7 @@ pub fn moving_history_as(
     let band_error = (0..8)
         .map(|c| {
             let peak = out[c][settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            crate::green::band_error(&out[c][settled..], &out2[c][settled..], peak)
+            crate::time::green::band_error(&out[c][settled..], &out2[c][settled..], peak)
         })
         .fold(0.0f64, f64::max);
     Ok(SupportHistory {
@@ -329,7 +329,7 @@ struct Accumulators<'a> {
 fn add_line(
     p: &Params,
     plan: &SupportPlan,
-    line: &crate::green::Line,
+    line: &crate::time::green::Line,
     terms: &[(f64, C64)],
     samples: Option<&[f64]>,
     acc_out: &mut Accumulators,

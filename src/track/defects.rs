@@ -2,7 +2,7 @@
 //! missing pad) on an otherwise periodic track.
 //!
 //! How the Green's functions are built then: the defect at sleeper s_a changes the support's
-//! dynamic stiffness on the rail, K → K + ΔK_a (2×2 on (w, θ), [`crate::support`]). On the
+//! dynamic stiffness on the rail, K → K + ΔK_a (2×2 on (w, θ), [`crate::track::support`]). On the
 //! periodic track that is an extra point load g_a = −ΔK_a u(s_a) at the sleeper (the same jump
 //! the support makes). With Φ(x) the rail w at x per unit (force, moment) at every defect
 //! (1 × 2D, from the periodic Floquet solution) and Ψ the (w, θ) at the defects per unit
@@ -20,8 +20,8 @@
 
 use crate::error::Error;
 use crate::params::{Params, PARAMS};
-use crate::periodic::{Frequency, Source};
-use crate::support::Support;
+use crate::track::periodic::{Frequency, Source};
+use crate::track::support::Support;
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C64;
 use serde::{Deserialize, Serialize};

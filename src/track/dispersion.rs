@@ -8,7 +8,7 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::periodic::Frequency;
+use crate::track::periodic::Frequency;
 use num_complex::Complex64 as C64;
 
 /// 20 log10(e): dB per neper of amplitude.

@@ -9,9 +9,9 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::periodic::split;
-use crate::rail::{Rail, M2, M4};
-use crate::support::Support;
+use crate::track::periodic::split;
+use crate::track::rail::{Rail, M2, M4};
+use crate::track::support::Support;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 

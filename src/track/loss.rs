@@ -141,8 +141,8 @@ pub fn causal_mismatch(p: &Params, f_lo: f64, f_hi: f64) -> Option<(f64, f64)> {
     for k in 0..n {
         let f = f_lo * (f_hi / f_lo).powf(k as f64 / (n - 1) as f64);
         let (a, b) = (
-            crate::periodic::Frequency::new(&hyst, f).ok()?,
-            crate::periodic::Frequency::new(&causal, f).ok()?,
+            crate::track::periodic::Frequency::new(&hyst, f).ok()?,
+            crate::track::periodic::Frequency::new(&causal, f).ok()?,
         );
         for x in [0.0, 0.5 * p.d] {
             let (ha, hb) = (a.driving_point(x).ok()?, b.driving_point(x).ok()?);

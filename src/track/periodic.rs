@@ -15,8 +15,8 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::rail::{Rail, M2, M4};
-use crate::support::Support;
+use crate::track::rail::{Rail, M2, M4};
+use crate::track::support::Support;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
@@ -171,7 +171,7 @@ impl Frequency {
             let k = [s.k[(0, 0)] / p.d, s.k[(1, 1)] / p.d];
             let none = Support {
                 k: M2::zeros(),
-                responses: crate::support::M52::zeros(),
+                responses: crate::track::support::M52::zeros(),
             };
             Ok((Rail::on_foundation(p, om, sgn, k), none))
         })
@@ -471,7 +471,7 @@ mod tests {
     }
 
     /// At high frequency only the rail's shear wave carries a point load, so the driving-point
-    /// receptance tends to Y∞/(iω) with Y∞ = 1/(2√(κGS m)) ([`crate::rail::shear_step`], the
+    /// receptance tends to Y∞/(iω) with Y∞ = 1/(2√(κGS m)) ([`crate::track::rail::shear_step`], the
     /// closed form the time-domain kernels take out of their band limit): between sleepers
     /// iωH averages to Y∞ over 0.25–1 MHz within 2 % (the pads' reflections oscillate about it), and above
     /// a sleeper the pad's damper c_r acts at the load point itself, Y∞·2Z/(2Z + c_r) with
@@ -479,7 +479,7 @@ mod tests {
     #[test]
     fn high_frequency_receptance_is_the_shear_step() {
         let p = Params::default();
-        let y = crate::rail::shear_step(&p);
+        let y = crate::track::rail::shear_step(&p);
         let z = (p.kappa * p.G * p.S * p.m).sqrt();
         for (x, expect) in [(0.15, y), (0.3, y), (0.0, y * 2.0 * z / (2.0 * z + p.cr))] {
             let n = 1000;

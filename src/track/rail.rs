@@ -41,7 +41,7 @@ impl Rail {
     /// The rail on a continuous foundation of (complex) stiffness per length `k` = [k_w (N/m²),
     /// k_θ (N m/rad/m)]: mω² becomes mω² − k_w and ρIω² becomes ρIω² − k_θ in A.
     pub fn on_foundation(p: &Params, omega: C64, sgn: f64, k: [C64; 2]) -> Self {
-        let loss = crate::loss::factor(p, p.eta_rail, omega, sgn);
+        let loss = crate::track::loss::factor(p, p.eta_rail, omega, sgn);
         let ei = loss * p.E * p.I;
         let kgs = loss * p.kappa * p.G * p.S;
         let w2 = omega * omega;

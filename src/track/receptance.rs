@@ -1,9 +1,10 @@
 //! Receptance tables: H(x, x, f) over a frequency grid at several positions, by either method.
 
-use crate::defects::{Defect, DefectFrequency};
 use crate::error::Error;
+use crate::grid;
 use crate::params::Params;
-use crate::{finite, grid, periodic};
+use crate::track::defects::{Defect, DefectFrequency};
+use crate::track::{finite, periodic};
 use num_complex::Complex64 as C64;
 
 /// How the track is represented.
@@ -17,7 +18,7 @@ pub enum Method {
 
 /// Receptances, one row per frequency, one column per receiver position, m/N: the
 /// driving point H(x, x) when `source` is None, else the transfer H(x, ξ = source); with
-/// `defects`, of the periodic track with those supports changed ([`crate::defects`]).
+/// `defects`, of the periodic track with those supports changed ([`crate::track::defects`]).
 pub fn table(
     p: &Params,
     freqs: &[f64],
@@ -27,7 +28,7 @@ pub fn table(
     defects: &[Defect],
 ) -> Result<Vec<Vec<C64>>, Error> {
     p.validate()?;
-    let supports = crate::defects::check(p, defects)?;
+    let supports = crate::track::defects::check(p, defects)?;
     if !defects.is_empty() && method != Method::Periodic {
         return Err(Error::input(
             "defect",

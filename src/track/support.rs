@@ -2,14 +2,14 @@
 //! (x, z, α), ballast block u, Maxwell node v of the subgrade.
 //!
 //! In the frequency domain (exp(iωt)) every element becomes a complex stiffness
-//! k·φ(ω) + iωc (φ = 1 + iη sgn f, or its causal form: [`crate::loss`]), masses −ω²M. The support acts on the rail's (w, θ) with
+//! k·φ(ω) + iωc (φ = 1 + iη sgn f, or its causal form: [`crate::track::loss`]), masses −ω²M. The support acts on the rail's (w, θ) with
 //! A q − B q_s, and its own dofs obey C q_s = Bᵀ q; condensing C gives the 2×2 dynamic
 //! stiffness K = A − B C⁻¹ Bᵀ that the support presents to the rail, and the support's
 //! responses q_s = C⁻¹ Bᵀ q per unit rail motion.
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::rail::M2;
+use crate::track::rail::M2;
 use nalgebra::SMatrix;
 use num_complex::Complex64 as C64;
 
@@ -33,7 +33,8 @@ pub struct Support {
 pub fn matrices(p: &Params, omega: C64, sgn: f64) -> (M2, M25, M5) {
     let i_w = C64::new(0.0, 1.0) * omega;
     let w2 = omega * omega;
-    let kv = |k: f64, eta: f64, c: f64| k * crate::loss::factor(p, eta, omega, sgn) + i_w * c;
+    let kv =
+        |k: f64, eta: f64, c: f64| k * crate::track::loss::factor(p, eta, omega, sgn) + i_w * c;
     let pad_z = kv(p.kr, p.eta_kr, p.cr);
     let pad_x = kv(p.kx, p.eta_kx, p.cx);
     let pad_a = kv(p.ka, p.eta_ka, p.ca);

@@ -1,5 +1,5 @@
 //! The wheel–rail interaction: a wheel rolling over the track's Green's matrix
-//! ([`crate::moving::moving_kernel`]) with non-linear Hertz contact and loss of contact.
+//! ([`crate::time::moving::moving_kernel`]) with non-linear Hertz contact and loss of contact.
 //!
 //! - [`wheel`]: the unsprung mass, wheel modes, Hertz contact, the exact step of the wheel's dofs.
 //! - [`roughness`]: the excitation — smooth rail, harmonic, random (FRA classes, third-octave

@@ -1,5 +1,5 @@
 //! What the sleeper nearest an impact passes on to the ballast and the subgrade while the
-//! wheels go by: the support histories of [`crate::support_forces`] under each wheel's contact
+//! wheels go by: the support histories of [`crate::time::support_forces`] under each wheel's contact
 //! force from the interaction, each a moving load of its own, added up (the track is linear).
 //!
 //! The interaction starts in the steady state of the static loads moving at V; so does this:
@@ -10,11 +10,11 @@
 //! 1 − sinc²(ωΔt/2): 1.3 % at 500 Hz with the default 2 kHz band's 8 kHz steps).
 
 use crate::error::Error;
-use crate::green::Resolution;
-use crate::interaction::{Interaction, Setup};
-use crate::moving::Force;
 use crate::params::Params;
-use crate::support_forces::{moving_history_as, ROWS};
+use crate::time::green::Resolution;
+use crate::time::moving::Force;
+use crate::time::support_forces::{moving_history_as, ROWS};
+use crate::wheel_rail::interaction::{Interaction, Setup};
 
 /// Least run-up before the sleeper and run-out after it, m (the run-up also 0.1 s of travel).
 const RUN_UP: f64 = 3.0;
@@ -73,7 +73,7 @@ pub fn sleeper_loads_as(
     // The force on every m-th step of the run: one sample per sample of the run's band-limited
     // g (the run steps STEP_REFINE times finer, for the contact's sake; the support history
     // resolves the samples' Nyquist band, and would resolve twice the run's band for nothing).
-    let f_stop = crate::green::Window::for_load(setup.band, v, p.d, 0.0).f_stop;
+    let f_stop = crate::time::green::Window::for_load(setup.band, v, p.d, 0.0).f_stop;
     let m = ((0.5 / (f_stop * r.dt) + 1e-9).floor() as usize).max(1);
     let dt = r.dt * m as f64;
     let last_t = ((r.t.len() - 1) / m) as f64 * dt;

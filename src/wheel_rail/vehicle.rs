@@ -13,7 +13,7 @@
 //! per rail). Static wheel load P = g (m_c/8 + m_b/4 + m_w/2) for this symmetric car.
 //!
 //! Each car (coupled cars: the whole train) is integrated exactly for contact forces linear
-//! over a time step (as the lone wheel, [`crate::wheel`]): x_{n+1} = Φ x_n + Γ₀ f_n + Γ₁ f_{n+1}
+//! over a time step (as the lone wheel, [`crate::wheel_rail::wheel`]): x_{n+1} = Φ x_n + Γ₀ f_n + Γ₁ f_{n+1}
 //! on its 20 states per car, Φ and Γ from RK4 on the linear ODE with 50 substeps per step (the
 //! fastest vehicle mode, a wheelset on its primary springs, has ω dt ≈ 5e-3: far below RK4's
 //! error scale). RK4 on a linear ODE with forces linear in time is one matrix R per substep on

@@ -1,4 +1,4 @@
-//! The wheel and the wheel–rail contact of the interaction model ([`crate::interaction`]).
+//! The wheel and the wheel–rail contact of the interaction model ([`crate::wheel_rail::interaction`]).
 //!
 //! Conventions: displacements positive downwards (along the static load, as the rail's w);
 //! the contact force F is compressive positive and acts down on the rail, up on the wheel.

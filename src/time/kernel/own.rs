@@ -17,7 +17,7 @@ use crate::track::periodic::{split, Frequency};
 /// `alone` = Some(steps): the band (and with it the time step) scaled by s = `steps.scale` ≤ 1
 /// and no separate error window (both window entries of the kernel are that band, the second
 /// costs nothing): the interaction's run (s = 1) and the consistent coarser one its error figure compares with
-/// (s = [`crate::green::NARROW`]).
+/// (s = [`crate::time::green::NARROW`]).
 pub(crate) fn kernel_and_plan(
     p: &Params,
     v: f64,
@@ -136,7 +136,7 @@ pub(crate) fn kernel_and_plan(
     let (g, hxx) = kernel_matrix(spectrum, &wins, &locals, part, read, v > 0.0, short, thin);
     // The shear step taken out of the band limit and put back exactly (`shear_step_taps`).
     let decay = SHEAR_STEP_DECAY.max(40.0 / memory);
-    let y_inf = crate::rail::shear_step(p);
+    let y_inf = crate::track::rail::shear_step(p);
     let cubic = contact * y_inf * dt <= STIFF_CONTACT;
     let taps = |win: &Window| shear_step_taps(spectrum, win, y_inf, decay, dt, lags, cubic);
     let full = taps(&wins[0]);

@@ -133,8 +133,8 @@ pub(super) fn pair_kernels_thinned(
         let far = st.unsigned_abs() as usize;
         let m0 = far / n;
         let powers = [
-            crate::periodic::mat_pow(q.left_step(), m0 as u64),
-            crate::periodic::mat_pow(q.left_step(), m0 as u64 + 1),
+            crate::track::periodic::mat_pow(q.left_step(), m0 as u64),
+            crate::track::periodic::mat_pow(q.left_step(), m0 as u64 + 1),
         ];
         (0..n)
             .map(|i| {

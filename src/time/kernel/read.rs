@@ -113,7 +113,7 @@ impl CoarseLags {
 /// [`BLEND`] (`L − BLEND < j ≤ L`), and where there are coarse lags between them every second
 /// one, k1 + 2m (m < [`Lags::coarse`]), with twice the weight, against the force history low-passed by a
 /// half-band filter ([`Lags::smooth`]). Beyond the widened window's lags
-/// ([`crate::moving::wide_cycles`]) the kernel rows carry only the base band (up to its
+/// ([`crate::time::moving::wide_cycles`]) the kernel rows carry only the base band (up to its
 /// f_stop), which the steps (1/(2 f_stop r), r = [`STEP_REFINE`]) sample r times finer than
 /// it needs. Twice the even terms minus all of them is the alternating sum Σ (−1)^k h_k of
 /// h = weight × force: their product's content at the step's Nyquist frequency 1/(2dt), the

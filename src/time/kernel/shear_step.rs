@@ -6,7 +6,7 @@ use num_complex::Complex64 as C64;
 
 /// The shear step of the rail at the contact, out of the band limit. A Timoshenko rail answers
 /// an impulse at the loading point at once with its shear wave: g(x, x, 0⁺) = Y∞
-/// ([`crate::rail::shear_step`]), for a moving contact too (the wave outruns the wheel).
+/// ([`crate::track::rail::shear_step`]), for a moving contact too (the wave outruns the wheel).
 /// Band-limited, that step rings to negative lags, which a causal convolution never sees; α
 /// restores the lost part at ω = 0 only, so the driving point's kernel was 4–18 % of |H| off
 /// at 1–2 kHz (V = 0, 2 kHz band). So the step s(τ) = Y∞ e^{−aτ} (S = Y∞/(iΩ + a)) is

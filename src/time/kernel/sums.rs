@@ -267,7 +267,7 @@ pub(super) fn path_sums(
                 let step = if moving {
                     q.left_step() * cyc
                 } else {
-                    crate::rail::M2::identity() * cyc
+                    crate::track::rail::M2::identity() * cyc
                 };
                 steps.push(step);
             }
@@ -315,7 +315,7 @@ pub(super) fn path_sums(
             // between far pairs): the amplitudes jump over them.
             let jump = |amp: &mut [[C64; 2]], by: usize| {
                 for (kk, step) in steps.iter().enumerate() {
-                    let power = crate::periodic::mat_pow(step, by as u64);
+                    let power = crate::track::periodic::mat_pow(step, by as u64);
                     for i in 0..n {
                         amp[i * nb + kk] = mul_col(&power, amp[i * nb + kk]);
                     }

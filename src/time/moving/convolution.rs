@@ -13,7 +13,7 @@ use num_complex::Complex64 as C64;
 pub(super) struct BlockState {
     rho: [Vec<f64>; 4],
     amp: [Vec<f64>; 4],
-    steps_m: Vec<crate::rail::M2>,
+    steps_m: Vec<crate::track::rail::M2>,
     wf: Vec<f64>,
     wn: Vec<f64>,
     rot: Vec<C64>,

@@ -112,7 +112,7 @@ pub fn history_as(
     let peak = wv[settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
     // `out` is w / dt: the peak on the same scale.
     let band_error =
-        crate::green::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
+        crate::time::green::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
     if !wv.iter().all(|w| w.is_finite()) {
         return Err(Error::param(
             "model",

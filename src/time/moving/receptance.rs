@@ -149,7 +149,7 @@ pub fn moving_receptance_with(
             row.push(hv);
         }
         let fmax = freqs.iter().cloned().fold(0.0, f64::max);
-        h.push(crate::receptance::finite_or_error(row, fmax)?);
+        h.push(crate::track::receptance::finite_or_error(row, fmax)?);
     }
     if band_error.is_nan() {
         band_error = f64::INFINITY;
@@ -230,7 +230,7 @@ impl HighBand {
 /// Whether the rail's transfer over a bay is computed to full precision at f Hz (its
 /// evanescent wave grows by e^{|γ|d}: |γ|d ≤ 15), within the frequency grid's range.
 pub(crate) fn rail_transfer_exact(p: &Params, f: f64) -> bool {
-    let rail = crate::rail::Rail::new(p, C64::new(2.0 * PI * f, 0.0), 1.0);
+    let rail = crate::track::rail::Rail::new(p, C64::new(2.0 * PI * f, 0.0), 1.0);
     let g = rail
         .gamma2
         .iter()

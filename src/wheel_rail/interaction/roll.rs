@@ -123,7 +123,7 @@ pub(super) fn defect_path(
     p: &Params,
     setup: &Setup,
     k: &Kernel,
-    plan: &crate::green::Plan,
+    plan: &crate::time::green::Plan,
     steps: usize,
     behind: &[usize],
 ) -> Result<Option<DefectPath>, Error> {
@@ -138,7 +138,7 @@ pub(super) fn defect_path(
         &weights,
         &k.x,
         k.first,
-        crate::periodic::split(setup.x0, p.d).0,
+        crate::track::periodic::split(setup.x0, p.d).0,
         k.dt,
         k.lags,
         steps,

@@ -41,11 +41,11 @@ pub struct Setup {
     /// kernels). Rounded to whole time steps of V·dt (at most half a step, reported).
     #[serde(default)]
     pub axles: Vec<f64>,
-    /// Wheel flats, dipped joints, steps, gaps and welds ([`crate::impacts`]), on top of the
+    /// Wheel flats, dipped joints, steps, gaps and welds ([`crate::wheel_rail::impacts`]), on top of the
     /// roughness (rail positions in m from the sleeper the path starts next to, like x0).
     #[serde(default)]
     pub impacts: Vec<Impact>,
-    /// The cars above the wheels ([`crate::vehicle`]): their wheels' positions, unsprung
+    /// The cars above the wheels ([`crate::wheel_rail::vehicle`]): their wheels' positions, unsprung
     /// masses and static loads then come from the vehicle (leave `axles` empty; `wheel`
     /// gives the Hertz constant and the radius).
     #[serde(default)]
