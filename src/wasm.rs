@@ -449,7 +449,7 @@ pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     // The CSV has no error figure: its run is skipped (the page's last run is kept).
     Ok(crate::request::api::interaction_csv(
-        &req.run_alone().map_err(js_err)?,
+        &req.run_without_figure().map_err(js_err)?,
     ))
 }
 

@@ -795,11 +795,11 @@ impl InteractionRequest {
 
     /// The run without its error figure (the histories a CSV carries; at the request's
     /// resolution).
-    pub fn run_alone(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
+    pub fn run_without_figure(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
         match self.resolution {
             crate::time::green::Resolution::Full => {
                 let p = model(self.model.as_ref())?;
-                crate::wheel_rail::interaction::interaction_alone(&p, &self.setup)
+                crate::wheel_rail::interaction::interaction_without_figure(&p, &self.setup)
             }
             crate::time::green::Resolution::Preview => self.run(),
         }

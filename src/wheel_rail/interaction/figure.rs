@@ -2,6 +2,40 @@
 //! the band both resolve.
 
 use super::lowpass::{lowpass_taps, Taps, LOWPASS_ZEROS};
+use super::setup::Setup;
+use super::step::Run;
+use super::train::whole_steps;
+use super::ErrorRun;
+
+/// Per wheel, the error figure of the run (wheels `behind` the first, in steps of dt) against
+/// the coarser one. Each wheel of the coarser run, at its own whole steps, is where the run's is
+/// (B_c − B)/V later: the track under it (sleepers, roughness, joints) follows its place, a
+/// flat its time. Compared at both, the closer one is the figure: the discretisation, not the
+/// two roundings of its place (which made it up to 40 times too large for a four-axle car on a
+/// smooth rail).
+pub(super) fn band_errors(
+    setup: &Setup,
+    runs: &[Run],
+    behind: &[usize],
+    dt: f64,
+    coarse: &ErrorRun,
+    settle: f64,
+    band: f64,
+) -> Vec<f64> {
+    let ahead = whole_steps(&setup.axles, setup.speed * coarse.dt);
+    let shifts: Vec<f64> = (0..runs.len())
+        .map(|a| ahead[a] as f64 * coarse.dt - behind[a] as f64 * dt)
+        .collect();
+    coarse_errors(
+        &runs.iter().map(|r| &r.force[..]).collect::<Vec<_>>(),
+        dt,
+        &coarse.forces.iter().map(|f| &f[..]).collect::<Vec<_>>(),
+        (coarse.dt, &shifts),
+        settle,
+        band,
+        setup.wheel.load,
+    )
+}
 
 /// Per wheel, the band-error rule ([`crate::time::green::band_error`]) between the run and the
 /// coarser one (step dt_c; wheel k compared at the same time and `shifts[k]` s later, where it
@@ -9,7 +43,7 @@ use super::lowpass::{lowpass_taps, Taps, LOWPASS_ZEROS};
 /// resolve (as the force is compared with a reference: near the sleepers' kinks unfiltered
 /// samples of two resolutions differ by what neither resolves), at the coarse samples from
 /// `settle` on, relative to the static load. The wheels share the filters' taps.
-pub(super) fn coarse_errors(
+fn coarse_errors(
     fine: &[&[f64]],
     dt: f64,
     coarse: &[&[f64]],

@@ -45,8 +45,8 @@ pub use train::PAIR_CUT;
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::green::Resolution;
-use assemble::interaction_with;
-use roll::roll;
+use crate::time::samples::step_count;
+use roll::{roll, Rolled};
 use serde::{Deserialize, Serialize};
 
 /// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.
@@ -120,7 +120,7 @@ pub fn interaction_given(
 
 /// The full-resolution run without its error figure (`band_error` infinite, as a preview's):
 /// what a CSV of the histories needs, on the run [`prepare`] kept where it fits.
-pub fn interaction_alone(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
+pub fn interaction_without_figure(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
     interaction_with(p, setup, Resolution::Full, Figure::Skip)
 }
 
@@ -132,4 +132,69 @@ enum Figure<'a> {
     Given(&'a ErrorRun),
     /// None (infinite).
     Skip,
+}
+
+/// The run and its error figure's run as `figure` says, and the result from both.
+fn interaction_with(
+    p: &Params,
+    setup: &Setup,
+    res: Resolution,
+    figure: Figure,
+) -> Result<Interaction, Error> {
+    let (p, setup) = as_rolled(p, setup)?;
+    if let Figure::Given(e) = figure {
+        check_fits(e, &setup)?;
+    }
+    let scale = match res {
+        Resolution::Full => 1.0,
+        Resolution::Preview => (MIN_BAND / setup.band).clamp(0.5, 1.0),
+    };
+    let (rolled, coarse) = both_runs(&p, &setup, res, scale, figure);
+    assemble::interaction_from(&p, &setup, setup.band * scale, rolled?, coarse)
+}
+
+/// An error figure's run rolled elsewhere must have this setup's wheels and steps.
+fn check_fits(e: &ErrorRun, setup: &Setup) -> Result<(), Error> {
+    // The step count only for a valid step (it overflows for dt = 0).
+    if !(e.dt.is_finite() && e.dt > 0.0)
+        || e.forces.len() != setup.axles.len() + 1
+        || e.forces
+            .iter()
+            .any(|f| f.len() != step_count(setup.duration, e.dt))
+    {
+        return Err(Error::input(
+            "error_run",
+            "the error figure's run does not fit this setup (its wheels or steps differ)",
+        ));
+    }
+    Ok(())
+}
+
+/// The run (band scaled by `scale`) and, at full resolution, the error figure's run: band and
+/// time step narrowed together (a consistent coarser discretisation, so the figure sees the
+/// step's error as well as the band's; narrowing the band at the same step missed the first,
+/// and under-reported). Natively side by side on two threads (the browser has none).
+type BothRuns = (Result<Rolled, Error>, Option<Result<ErrorRun, Error>>);
+
+fn both_runs(p: &Params, setup: &Setup, res: Resolution, scale: f64, figure: Figure) -> BothRuns {
+    let coarse_run = || coarse_roll(p, setup);
+    // The run `prepare` kept where it is this one's.
+    let full_run = || cache::kept_run(p, setup).map_or_else(|| roll(p, setup, 1.0, res), Ok);
+    match (res, figure) {
+        // A preview: half the band at one step per sample of g.
+        (Resolution::Preview, _) => (roll(p, setup, scale, res), None),
+        (Resolution::Full, Figure::Skip) => (full_run(), None),
+        (Resolution::Full, Figure::Given(e)) => (full_run(), Some(Ok(e.clone()))),
+        (Resolution::Full, Figure::Here) if cfg!(target_arch = "wasm32") => {
+            (roll(p, setup, scale, res), Some(coarse_run()))
+        }
+        (Resolution::Full, Figure::Here) => std::thread::scope(|s| {
+            let other = s.spawn(coarse_run);
+            let main = roll(p, setup, scale, res);
+            let coarse = other
+                .join()
+                .unwrap_or_else(|_| Err(Error::param("model", "the error figure's run failed")));
+            (main, Some(coarse))
+        }),
+    }
 }

@@ -2,10 +2,45 @@
 //! P1 and P2, sleeper-passing harmonics and spectra.
 
 use super::lowpass::lowpass_at;
-use super::result::{Harmonic, Spectra, P2_CUTOFF};
+use super::result::{Axle, Harmonic, Peak, Spectra, P2_CUTOFF, PEAK_AFTER};
+use super::setup::Setup;
 use super::step::Run;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
+
+/// Every wheel's passes over every impact, by time: P1 and P2 over the pass and the
+/// [`PEAK_AFTER`] s after it (within the run).
+pub(super) fn impact_passes(setup: &Setup, axles: &[Axle], dt: f64) -> Vec<Peak> {
+    let v = setup.speed;
+    let duration = (axles[0].force.len() - 1) as f64 * dt;
+    let mut peaks = Vec::new();
+    for (a, axle) in axles.iter().enumerate() {
+        for (i, imp) in setup.impacts.iter().enumerate() {
+            let x_start = setup.x0 - axle.behind;
+            for (enter, leave) in imp.passes(a + 1, x_start, v, duration, setup.wheel.radius) {
+                let from = (enter.max(0.0) / dt).floor() as usize;
+                let to = ((leave + PEAK_AFTER) / dt).ceil() as usize + 1;
+                let (p1, t_p1, p2, t_p2) = impact_peaks(&axle.force, dt, from, to);
+                if !(p1.is_finite() && p2.is_finite()) {
+                    continue; // no sample of the run in the window
+                }
+                peaks.push(Peak {
+                    wheel: a + 1,
+                    impact: i + 1,
+                    kind: imp.kind(),
+                    enter,
+                    leave,
+                    p1,
+                    t_p1,
+                    p2,
+                    t_p2,
+                });
+            }
+        }
+    }
+    peaks.sort_by(|p, q| p.enter.total_cmp(&q.enter).then(p.wheel.cmp(&q.wheel)));
+    peaks
+}
 
 /// P1 and P2 of a force history x (step dt) over the samples from..to.
 pub(super) fn impact_peaks(x: &[f64], dt: f64, from: usize, to: usize) -> (f64, f64, f64, f64) {

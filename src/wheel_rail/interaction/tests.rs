@@ -93,7 +93,7 @@ fn an_error_run_rolled_elsewhere_is_the_one_rolled_here() {
     let again = interaction_given(&p, &s, Resolution::Full, Some(&e)).unwrap();
     assert_eq!(bits(&here), bits(&again));
     // Without the error figure (a CSV's export): the same histories.
-    let alone = interaction_alone(&p, &s).unwrap();
+    let alone = interaction_without_figure(&p, &s).unwrap();
     assert_eq!(here.force, alone.force);
     assert!(alone.band_error.is_infinite());
     for other in [setup(vec![], 0.03), setup(vec![2.5], 0.02)] {
