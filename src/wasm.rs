@@ -24,7 +24,7 @@ fn js_err(e: Error) -> JsValue {
     let err = js_sys::Error::new(&crate::request::describe(&e));
     // Setting a property on a fresh Error object cannot fail.
     let _ = Reflect::set(&err, &"param".into(), &crate::request::named(&e).into());
-    let _ = Reflect::set(&err, &"detail".into(), &e.message.as_str().into());
+    let _ = Reflect::set(&err, &"detail".into(), &crate::request::detail(&e).into());
     err.into()
 }
 

@@ -96,13 +96,13 @@ pub fn model(v: Option<&Value>) -> Result<Params, Error> {
 pub fn method(name: Option<&str>, bays: Option<usize>) -> Result<Method, Error> {
     match (name.unwrap_or("periodic"), bays) {
         ("periodic", None) => Ok(Method::Periodic),
-        ("periodic", Some(_)) => Err(Error::input("bays", "only applies to --method finite")),
+        ("periodic", Some(_)) => Err(Error::input("bays", "only applies to `method` finite")),
         ("finite", Some(b)) if (1..=MAX_BAYS).contains(&b) => Ok(Method::Finite { bays: b }),
         ("finite", Some(b)) => Err(Error::input(
             "bays",
             format!("= {b} must be in 1..={MAX_BAYS}"),
         )),
-        ("finite", None) => Err(Error::input("bays", "is required with --method finite")),
+        ("finite", None) => Err(Error::input("bays", "is required with `method` finite")),
         (other, _) => Err(Error::input(
             "method",
             format!("'{other}' is unknown; use periodic or finite"),
@@ -837,7 +837,7 @@ pub fn sleeper_loads_csv(
     let Some(s) = s else {
         return Err(Error::input(
             "output",
-            "no impact with the wheels 1.5 m past its sleeper within the run: nothing for --output sleeper (lengthen --duration)",
+            "no impact with the wheels 1.5 m past its sleeper within the run: nothing for `output` sleeper (lengthen `duration`)",
         ));
     };
     let mut out = format!(

@@ -39,7 +39,7 @@ pub fn roughness(spec: &str, file: Option<&str>) -> Result<Roughness, Error> {
     };
     let file_text = || {
         file.ok_or_else(|| {
-            Error::input("roughness-file", format!("'{spec}' needs --roughness-file"))
+            Error::input("roughness-file", format!("'{spec}' needs `roughness-file`"))
         })
     };
     let r = match parts[0].trim() {

@@ -32,7 +32,7 @@ pub fn table(
     if !defects.is_empty() && method != Method::Periodic {
         return Err(Error::input(
             "defect",
-            "defective supports need --method periodic",
+            "defective supports need `method` periodic",
         ));
     }
     grid::positions(at, "at")?;
@@ -51,7 +51,7 @@ pub fn table(
     if let (Method::Finite { .. }, Some(_)) = (method, source) {
         return Err(Error::input(
             "source",
-            "transfer receptances need --method periodic",
+            "transfer receptances need `method` periodic",
         ));
     }
     freqs

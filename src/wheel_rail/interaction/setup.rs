@@ -88,7 +88,7 @@ impl Setup {
             if !self.axles.is_empty() || !self.wheel.modes.is_empty() {
                 return Err(Error::input(
                     "vehicle",
-                    "a vehicle sets its own wheels: leave out --axles and --wheel-mode",
+                    "a vehicle sets its own wheels: leave out `axles` and `wheel-mode`",
                 ));
             }
             if self.speed.is_nan() || self.speed <= 0.0 {
