@@ -1,6 +1,7 @@
 //! The kernels between two contacts on one path (wheels of a train), with their static
 //! corrections.
 
+use super::read::CoarseLags;
 use super::sums::{local_waves, path_entry, path_sums, Target, Weights};
 use super::thinned::Thinned;
 use super::Kernel;
@@ -54,7 +55,9 @@ pub(crate) fn pair_kernels(
     pair_kernels_thinned(p, k, plan, steps, Thinned::every(PAIR_NODES, ds))
 }
 
-/// [`pair_kernels`] with every `thin`-th source summed (1: all of them).
+/// [`pair_kernels`] with every `thin`-th source summed (1: all of them). Stages: the entries
+/// (the sums over the lines, [`entries`]), the static correction per pair from the stationary
+/// transfer ([`static_sums`], [`transfer`]), the compliance and peak.
 pub(super) fn pair_kernels_thinned(
     p: &Params,
     k: &Kernel,
@@ -63,102 +66,14 @@ pub(super) fn pair_kernels_thinned(
     thin: usize,
 ) -> Result<Vec<PairKernel>, Error> {
     let p = &p.for_time_domain();
-    let n = k.x.len();
-    let lags = k.lags;
-    let wins = [k.base, k.base];
-    let part = Partition {
-        dt: k.dt,
-        per_bay: Some(n),
-    };
-    let spectrum = &plan.spectrum;
-    // The parts of each pair: (pair, target) with the source behind (σ = 1: behind, or ahead
-    // but already passed) and ahead (σ = −1).
-    let (mut behind, mut ahead) = (Vec::new(), Vec::new());
-    for (pair, &st) in steps.iter().enumerate() {
-        let a = (-st).max(0) as usize; // steps the source starts ahead
-        if st >= 0 {
-            let sh = st as usize;
-            let range = (sh, lags + sh);
-            let target = Target::new(range, st).reading(k.read, 1, st);
-            behind.push((pair, target));
-        } else {
-            if lags >= a {
-                let range = (0, lags - a);
-                let target = Target::new(range, st).reading(k.read, 1, st);
-                behind.push((pair, target));
-            }
-            let range = (a.saturating_sub(lags).max(1), a);
-            ahead.push((pair, Target::new(range, st).reading(k.read, -1, a as i64)));
-        }
-    }
-    let mut g = vec![vec![vec![0.0; lags + 1]; n]; steps.len()];
-    for (parts, sigma) in [(&behind, 1.0), (&ahead, -1.0)] {
-        if parts.is_empty() {
-            continue;
-        }
-        let targets: Vec<Target> = parts.iter().map(|(_, t)| *t).collect();
-        let weights = Weights { wins, short: None };
-        let (gm, _) = path_sums(spectrum, weights, &k.x, part, &targets, true, sigma, thin);
-        for ((pair, t), gt) in parts.iter().zip(&gm) {
-            let (st, gp) = (steps[*pair], &mut g[*pair]);
-            let a = (-st).max(0) as usize;
-            for (i, row) in gp.iter_mut().enumerate() {
-                if sigma < 0.0 {
-                    // While the source is still ahead: H(x, x + L) = H(x + L, x), read at
-                    // the receiver L further on.
-                    for (j, v) in row.iter_mut().enumerate().take(a) {
-                        let back = a - j;
-                        *v = path_entry(&gt[0], (i + back) % n, back);
-                    }
-                } else if st >= 0 {
-                    for (j, v) in row.iter_mut().enumerate() {
-                        *v = path_entry(&gt[0], i, j + t.range.0);
-                    }
-                } else {
-                    for (j, v) in row.iter_mut().enumerate().skip(a) {
-                        *v = path_entry(&gt[0], i, j - a);
-                    }
-                }
-            }
-        }
-    }
+    let g = entries(k, plan, steps, thin);
     // The static correction, as the contact's own α (the lag-0 correction at ω = 0): the
     // stationary transfer H(x_i, x_i − D) per line from the left rows and amplitudes at the
     // bay's receivers (the one ahead is the receiver: the receptance is symmetric).
+    let n = k.x.len();
     let ds = if n > 1 { k.x[1] - k.x[0] } else { p.d };
+    let sums = static_sums(k, plan, steps, ds);
     let q0 = Frequency::new(p, 0.0)?;
-    // Receiver r, source s = r − far steps along the path, m = ⌊far/n⌋ or one more bays back
-    // (the two powers of the bay step once per line).
-    let transfer = |st: i64, q: &Frequency, waves: &[([C64; 2], [C64; 2])]| -> Vec<C64> {
-        let far = st.unsigned_abs() as usize;
-        let m0 = far / n;
-        let powers = [
-            crate::track::periodic::mat_pow(q.left_step(), m0 as u64),
-            crate::track::periodic::mat_pow(q.left_step(), m0 as u64 + 1),
-        ];
-        (0..n)
-            .map(|i| {
-                let (r, s) = if st >= 0 {
-                    (i, (i + n * far - far) % n)
-                } else {
-                    ((i + far) % n, i)
-                };
-                let m = (far + s - r) / n;
-                let a = mul_col(&powers[m - m0], waves[r].1);
-                waves[s].0[0] * a[0] + waves[s].0[1] * a[1]
-            })
-            .collect()
-    };
-    let mut sums = vec![vec![0.0; n]; steps.len()];
-    for line in &spectrum.lines {
-        let waves = local_waves(&line.q, &k.x, ds);
-        let ks = trapezoid_phasor_sum(line.om, k.dt, lags as f64) * k.base.w(line.k);
-        for (sum, &st) in sums.iter_mut().zip(steps) {
-            for (acc, h) in sum.iter_mut().zip(transfer(st, &line.q, &waves)) {
-                *acc += (h * ks).re;
-            }
-        }
-    }
     let waves0 = local_waves(&q0, &k.x, ds);
     let own = k.g[0].iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
     let weighs = k.read.multipliers();
@@ -196,4 +111,118 @@ pub(super) fn pair_kernels_thinned(
         });
     }
     Ok(out)
+}
+
+/// The sums of each pair: (pair, target) with the source behind (σ = 1: behind, or ahead but
+/// already passed) and ahead (σ = −1), read as the kernel's lags are read.
+type Parts = Vec<(usize, Target)>;
+
+fn targets(steps: &[i64], lags: usize, read: CoarseLags) -> (Parts, Parts) {
+    let (mut behind, mut ahead) = (Vec::new(), Vec::new());
+    for (pair, &st) in steps.iter().enumerate() {
+        let a = (-st).max(0) as usize; // steps the source starts ahead
+        if st >= 0 {
+            let sh = st as usize;
+            let range = (sh, lags + sh);
+            let target = Target::new(range, st).reading(read, 1, st);
+            behind.push((pair, target));
+        } else {
+            if lags >= a {
+                let range = (0, lags - a);
+                let target = Target::new(range, st).reading(read, 1, st);
+                behind.push((pair, target));
+            }
+            let range = (a.saturating_sub(lags).max(1), a);
+            ahead.push((pair, Target::new(range, st).reading(read, -1, a as i64)));
+        }
+    }
+    (behind, ahead)
+}
+
+/// `g[pair][i][j]`: each pair kernel's entries, from one pass over the lines per direction.
+fn entries(k: &Kernel, plan: &Plan, steps: &[i64], thin: usize) -> Vec<Vec<Vec<f64>>> {
+    let (n, lags) = (k.x.len(), k.lags);
+    let part = Partition {
+        dt: k.dt,
+        per_bay: Some(n),
+    };
+    let (behind, ahead) = targets(steps, lags, k.read);
+    let mut g = vec![vec![vec![0.0; lags + 1]; n]; steps.len()];
+    for (parts, sigma) in [(&behind, 1.0), (&ahead, -1.0)] {
+        if parts.is_empty() {
+            continue;
+        }
+        let targets: Vec<Target> = parts.iter().map(|(_, t)| *t).collect();
+        let weights = Weights {
+            wins: [k.base, k.base],
+            short: None,
+        };
+        let spectrum = &plan.spectrum;
+        let (gm, _) = path_sums(spectrum, weights, &k.x, part, &targets, true, sigma, thin);
+        for ((pair, t), gt) in parts.iter().zip(&gm) {
+            let (st, gp) = (steps[*pair], &mut g[*pair]);
+            let a = (-st).max(0) as usize;
+            for (i, row) in gp.iter_mut().enumerate() {
+                if sigma < 0.0 {
+                    // While the source is still ahead: H(x, x + L) = H(x + L, x), read at
+                    // the receiver L further on.
+                    for (j, v) in row.iter_mut().enumerate().take(a) {
+                        let back = a - j;
+                        *v = path_entry(&gt[0], (i + back) % n, back);
+                    }
+                } else if st >= 0 {
+                    for (j, v) in row.iter_mut().enumerate() {
+                        *v = path_entry(&gt[0], i, j + t.range.0);
+                    }
+                } else {
+                    for (j, v) in row.iter_mut().enumerate().skip(a) {
+                        *v = path_entry(&gt[0], i, j - a);
+                    }
+                }
+            }
+        }
+    }
+    g
+}
+
+/// Per pair and receiver: Σ_j c_j g_W(x_i, x_i − D, t_j) dt over the memory (trapezoid,
+/// the base window), D its distance.
+fn static_sums(k: &Kernel, plan: &Plan, steps: &[i64], ds: f64) -> Vec<Vec<f64>> {
+    let mut sums = vec![vec![0.0; k.x.len()]; steps.len()];
+    for line in &plan.spectrum.lines {
+        let waves = local_waves(&line.q, &k.x, ds);
+        let ks = trapezoid_phasor_sum(line.om, k.dt, k.lags as f64) * k.base.w(line.k);
+        for (sum, &st) in sums.iter_mut().zip(steps) {
+            for (acc, h) in sum.iter_mut().zip(transfer(st, &line.q, &waves)) {
+                *acc += (h * ks).re;
+            }
+        }
+    }
+    sums
+}
+
+/// The stationary transfer H(x_i, x_i − D) of one line at each of the bay's receivers, D =
+/// `st` steps (ahead if negative), from its left rows and amplitudes `waves`: receiver r,
+/// source s = r − far steps along the path, m = ⌊far/n⌋ or one more bays back (the two
+/// powers of the bay step once per line).
+fn transfer(st: i64, q: &Frequency, waves: &[([C64; 2], [C64; 2])]) -> Vec<C64> {
+    let n = waves.len();
+    let far = st.unsigned_abs() as usize;
+    let m0 = far / n;
+    let powers = [
+        crate::track::periodic::mat_pow(q.left_step(), m0 as u64),
+        crate::track::periodic::mat_pow(q.left_step(), m0 as u64 + 1),
+    ];
+    (0..n)
+        .map(|i| {
+            let (r, s) = if st >= 0 {
+                (i, (i + n * far - far) % n)
+            } else {
+                ((i + far) % n, i)
+            };
+            let m = (far + s - r) / n;
+            let a = mul_col(&powers[m - m0], waves[r].1);
+            waves[s].0[0] * a[0] + waves[s].0[1] * a[1]
+        })
+        .collect()
 }
