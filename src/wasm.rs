@@ -37,6 +37,55 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| js_err(Error::param("internal", e.to_string())))
 }
 
+/// A result as the page reads it, from the result's own `Serialize`: its fields with their
+/// names in camelCase (`min_force` → `minForce`, `t_p1` → `tP1`), arrays of numbers as
+/// Float64Array, `None` as null. The numbers are the result's, bit for bit.
+fn to_page<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
+    page_form(to_js(v)?)
+}
+
+fn page_form(v: JsValue) -> Result<JsValue, JsValue> {
+    if Array::is_array(&v) {
+        let a = Array::from(&v);
+        let numbers = a.length() > 0 && a.every(&mut |x, _, _| x.as_f64().is_some());
+        if numbers {
+            return Ok(Float64Array::new(&a).into());
+        }
+        let out = Array::new();
+        for x in a.iter() {
+            out.push(&page_form(x)?);
+        }
+        return Ok(out.into());
+    }
+    if !v.is_object() {
+        return Ok(v);
+    }
+    let out = Object::new();
+    for entry in Object::entries(&Object::from(v)).iter() {
+        let pair = Array::from(&entry);
+        let key = pair.get(0).as_string().unwrap_or_default();
+        set(&out, &camel_case(&key), &page_form(pair.get(1))?)?;
+    }
+    Ok(out.into())
+}
+
+/// `min_force` → `minForce`.
+fn camel_case(name: &str) -> String {
+    let mut out = String::with_capacity(name.len());
+    let mut up = false;
+    for c in name.chars() {
+        match c {
+            '_' => up = true,
+            c if up => {
+                out.extend(c.to_uppercase());
+                up = false;
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 fn set(obj: &Object, key: &str, value: &JsValue) -> Result<(), JsValue> {
     Reflect::set(obj, &JsValue::from_str(key), value)
         .map(|_| ())
@@ -222,135 +271,22 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
 }
 
 /// `interaction({model, setup, resolution?, error_run?})` (setup as
-/// [`crate::wheel_rail::interaction::Setup`]; `error_run` from `interactionErrorRun`) → `{dt, t, x,
-/// force, wheel, rail, roughness, spectra: {f, force, wheel, rail}, harmonics: [{n, f,
-/// amplitude, phase}], minForce, maxForce, lossTime, firstLoss, staticCompression,
-/// contactStiffness, settle, bandError, tail, axles, bodies, peaks: [{wheel, impact, kind,
-/// enter, leave, p1, tP1, p2, tP2}], summary}`.
+/// [`crate::wheel_rail::interaction::Setup`]; `error_run` from `interactionErrorRun`) → every
+/// field of [`crate::wheel_rail::interaction::Interaction`] in camelCase (`{dt, t, x, force,
+/// wheel, rail, roughness, spectra: {f, force, wheel, rail}, harmonics: [{n, f, amplitude,
+/// phase}], minForce, maxForce, lossTime, lossTimeWindow, firstLoss, staticCompression,
+/// contactStiffness, settle, bandError, tail, axles, axleRounding, bodies, pairKernels,
+/// pairCut, peaks: [{wheel, impact, kind, enter, leave, p1, tP1, p2, tP2}]}`, see `to_page`)
+/// and the `summary` line.
 #[cfg(feature = "full")]
 #[wasm_bindgen]
 pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::request::api::InteractionRequest = from_js(request, "request")?;
     let r = req.run().map_err(js_err)?;
-    let obj = Object::new();
-    for (name, v) in [
-        ("t", &r.t),
-        ("x", &r.x),
-        ("force", &r.force),
-        ("wheel", &r.wheel),
-        ("rail", &r.rail),
-        ("roughness", &r.roughness),
-    ] {
-        set(&obj, name, &Float64Array::from(v.as_slice()).into())?;
-    }
-    let spectra = Object::new();
-    for (name, v) in [
-        ("f", &r.spectra.f),
-        ("force", &r.spectra.force),
-        ("wheel", &r.spectra.wheel),
-        ("rail", &r.spectra.rail),
-    ] {
-        set(&spectra, name, &Float64Array::from(v.as_slice()).into())?;
-    }
-    set(&obj, "spectra", &spectra.into())?;
-    let harmonics = js_sys::Array::new();
-    for h in &r.harmonics {
-        let o = Object::new();
-        set(&o, "n", &(h.n as f64).into())?;
-        set(&o, "f", &h.f.into())?;
-        set(&o, "amplitude", &h.amplitude.into())?;
-        set(&o, "phase", &h.phase.into())?;
-        harmonics.push(&o);
-    }
-    set(&obj, "harmonics", &harmonics.into())?;
-    for (name, v) in [
-        ("dt", r.dt),
-        ("minForce", r.min_force),
-        ("maxForce", r.max_force),
-        ("lossTime", r.loss_time),
-        ("lossTimeWindow", r.loss_time_window),
-        ("staticCompression", r.static_compression),
-        ("contactStiffness", r.contact_stiffness),
-        ("settle", r.settle),
-        ("bandError", r.band_error),
-        ("tail", r.tail),
-    ] {
-        set(&obj, name, &v.into())?;
-    }
-    set(
-        &obj,
-        "firstLoss",
-        &r.first_loss.map_or(JsValue::NULL, JsValue::from),
-    )?;
-    // The further wheels (`setup.axles`): per wheel its histories and summary numbers.
-    let axles = js_sys::Array::new();
-    for a in &r.axles {
-        let o = Object::new();
-        for (name, v) in [
-            ("force", &a.force),
-            ("wheel", &a.wheel),
-            ("rail", &a.rail),
-            ("roughness", &a.roughness),
-        ] {
-            set(&o, name, &Float64Array::from(v.as_slice()).into())?;
-        }
-        for (name, v) in [
-            ("behind", a.behind),
-            ("minForce", a.min_force),
-            ("maxForce", a.max_force),
-            ("lossTime", a.loss_time),
-            ("lossTimeWindow", a.loss_time_window),
-            ("bandError", a.band_error),
-        ] {
-            set(&o, name, &v.into())?;
-        }
-        set(
-            &o,
-            "firstLoss",
-            &a.first_loss.map_or(JsValue::NULL, JsValue::from),
-        )?;
-        axles.push(&o);
-    }
-    set(&obj, "axles", &axles.into())?;
-    // With a vehicle: each car body's bounce (m) and pitch (rad).
-    let bodies = js_sys::Array::new();
-    for b in &r.bodies {
-        let o = Object::new();
-        set(
-            &o,
-            "bounce",
-            &Float64Array::from(b.bounce.as_slice()).into(),
-        )?;
-        set(&o, "pitch", &Float64Array::from(b.pitch.as_slice()).into())?;
-        bodies.push(&o);
-    }
-    set(&obj, "bodies", &bodies.into())?;
-    // Every wheel's P1 and P2 at every impact (`Interaction::peaks`).
-    let peaks = js_sys::Array::new();
-    for k in &r.peaks {
-        let o = Object::new();
-        set(&o, "kind", &k.kind.into())?;
-        for (name, v) in [
-            ("wheel", k.wheel as f64),
-            ("impact", k.impact as f64),
-            ("enter", k.enter),
-            ("leave", k.leave),
-            ("p1", k.p1),
-            ("tP1", k.t_p1),
-            ("p2", k.p2),
-            ("tP2", k.t_p2),
-        ] {
-            set(&o, name, &v.into())?;
-        }
-        peaks.push(&o);
-    }
-    set(&obj, "peaks", &peaks.into())?;
-    set(
-        &obj,
-        "summary",
-        &crate::request::api::interaction_summary(&r).into(),
-    )?;
-    Ok(obj.into())
+    let obj = to_page(&r)?;
+    let summary = crate::request::api::interaction_summary(&r);
+    set(&Object::from(obj.clone()), "summary", &summary.into())?;
+    Ok(obj)
 }
 
 /// `interactionErrorRun({model, setup})` → `{dt, forces: [[…] per wheel]}`: the error

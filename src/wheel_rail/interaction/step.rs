@@ -327,7 +327,7 @@ impl<'a> Stepping<'a> {
         });
         self.defects = defects;
         let (mut w_star, mut parts) = (Vec::with_capacity(w), Vec::with_capacity(w));
-        for a in 0..w {
+        for (a, cross) in cross.iter().enumerate() {
             let i = self.at(a, n);
             // Past deviations f_{n−L} … f_{n−1} sit at hist[n .. n + L); the far lags' part
             // (own and pairs) from the block's start.
@@ -339,7 +339,7 @@ impl<'a> Stepping<'a> {
             let (dk, da) = pred
                 .as_ref()
                 .map_or((0.0, 0.0), |d| (d.known[a], d.inst[a]));
-            w_star.push(self.track_static(a, n) + conv + dk + da * p + cross[a]);
+            w_star.push(self.track_static(a, n) + conv + dk + da * p + cross);
             parts.push((self.k.alpha[0][i], da));
         }
         Known { w_star, parts }
