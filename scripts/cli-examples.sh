@@ -36,6 +36,7 @@ trackvib interaction --speed 80 --duration 0.3 --vehicle coach --cars 1.5
 trackvib interaction --speed 80 --duration 0.3 --load 2e7
 trackvib interaction --speed 80 --duration 0.3 --defect 2000:kb*0.01
 trackvib interaction --speed 80 --duration 0.3 --wheel-mode 400:150
+trackvib interaction --speed 80 --duration 0.1 --vehicle coach --vehicle-set wings=2
 trackvib decay --spans 0
 trackvib sweep --param nope --range 1:2 --freqs 0:100:1 --at 0.3
 trackvib fit --data missing.csv --quantity receptance

@@ -719,7 +719,8 @@ fn support_history(a: SupportHistoryArgs) -> Result<String, Error> {
     Ok(api::support_history_csv(&h))
 }
 
-/// `trackvib interaction`.
+/// `trackvib interaction`: the options as the page's fields ([`api::InteractionSpecs`], the
+/// files read), the model, the run, the output asked.
 fn interaction(a: InteractionArgs) -> Result<String, Error> {
     let InteractionArgs {
         model,
@@ -745,83 +746,52 @@ fn interaction(a: InteractionArgs) -> Result<String, Error> {
         cars,
         vehicle_set,
     } = a;
-    if vehicle_set.is_some() && vehicle.is_none() {
-        return Err(Error::input(
-            "vehicle-set",
-            "--vehicle-set changes a --vehicle preset",
-        ));
-    }
-    let mut vehicle = match (&vehicle, &vehicle_file) {
-        (Some(name), None) => Some(crate::request::specs::vehicle(
-            name,
-            vehicle_set.as_deref().unwrap_or(""),
-        )?),
-        (None, Some(path)) => {
-            let text = read_file(path, "vehicle-file", api::MAX_MODEL_BYTES)?;
-            Some(
-                serde_json::from_str(&text)
-                    .map_err(|e| Error::input("vehicle-file", e.to_string()))?,
-            )
-        }
-        (None, None) => None,
-        (Some(_), Some(_)) => {
-            return Err(Error::input(
-                "vehicle",
-                "give --vehicle or --vehicle-file, not both",
-            ))
-        }
+    let read = |path: &Option<String>, flag: &str, limit: usize| match path {
+        Some(path) => read_file(path, flag, limit).map(Some),
+        None => Ok(None),
     };
-    if let Some(n) = cars {
-        match vehicle.as_mut() {
-            Some(v) => v.cars = n,
-            None => return Err(Error::input("cars", "--cars needs --vehicle")),
-        }
+    let mut specs = api::InteractionSpecs {
+        speed,
+        duration,
+        x0,
+        band,
+        memory,
+        settle,
+        wheel_mass,
+        load,
+        hertz,
+        wheel_mode,
+        roughness,
+        roughness_file: None,
+        defect,
+        axles,
+        impact,
+        wheel_radius,
+        vehicle,
+        vehicle_file: None,
+        cars,
+        vehicle_set,
+    };
+    // The vehicle first, then the model, then the roughness file. The vehicle's file is read
+    // only where it is the vehicle (given with a preset or its changes it is refused unread).
+    if specs.vehicle.is_none() && specs.vehicle_set.is_none() {
+        specs.vehicle_file = read(&vehicle_file, "vehicle-file", api::MAX_MODEL_BYTES)?;
+    } else if vehicle_file.is_some() {
+        specs.vehicle_file = Some(String::new());
     }
+    specs.check_vehicle()?;
     let p = load_model(&model)?;
     note_loss(&p, band);
-    let axles = match &axles {
-        Some(text) => grid::parse_positions(text, "axles")?,
-        None => Vec::new(),
-    };
-    let file = match &roughness_file {
-        Some(path) => Some(read_file(path, "roughness-file", api::MAX_DATA_BYTES)?),
-        None => None,
-    };
-    let modes = wheel_mode
-        .iter()
-        .map(|m| specs::wheel_mode(m))
-        .collect::<Result<Vec<_>, Error>>()?;
-    if output == "sleeper" && impact.is_empty() {
+    specs.roughness_file = read(&roughness_file, "roughness-file", api::MAX_DATA_BYTES)?;
+    if output == "sleeper" && specs.impact.is_empty() {
         return Err(Error::input(
             "output",
-            "--output sleeper is the sleeper nearest the first impact: give an --impact",
+            "`output` sleeper is the sleeper nearest the first impact: give an `impact`",
         ));
     }
     let request = api::InteractionRequest {
         model: Some(p.to_json()),
-        setup: crate::wheel_rail::interaction::Setup {
-            speed,
-            x0,
-            duration,
-            band,
-            memory,
-            settle,
-            wheel: crate::wheel_rail::wheel::Wheel {
-                mass: wheel_mass,
-                load,
-                c_h: hertz,
-                modes,
-                radius: wheel_radius,
-            },
-            roughness: specs::roughness(&roughness, file.as_deref())?,
-            defects: defects(&defect)?,
-            axles,
-            impacts: impact
-                .iter()
-                .map(|i| specs::impact(i))
-                .collect::<Result<_, _>>()?,
-            vehicle,
-        },
+        setup: specs.setup()?,
         resolution: Default::default(),
         error_run: None,
     };

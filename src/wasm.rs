@@ -289,6 +289,30 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
     Ok(obj)
 }
 
+/// `interactionSetup(specs, model)`: the interaction's inputs as the command line's options
+/// ([`crate::request::api::InteractionSpecs`], keys `speed`, `wheel-mode`, `impact`, …, files
+/// as their text) → the `setup` that `interaction` takes (its defects checked against
+/// `model`): the page's Wheel–rail form and the CLI assemble the request in one place.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = interactionSetup)]
+pub fn interaction_setup(specs: JsValue, model: JsValue) -> Result<JsValue, JsValue> {
+    let specs: crate::request::api::InteractionSpecs = from_js(specs, "specs")?;
+    let setup = specs.setup().map_err(js_err)?;
+    let v: serde_json::Value = from_js(model, "model")?;
+    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
+    crate::track::defects::check(&p, &setup.defects).map_err(js_err)?;
+    to_js(&setup)
+}
+
+/// `interactionCommandLine(specs)`: the options of `trackvib interaction` that repeat these
+/// inputs (after the model's options).
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = interactionCommandLine)]
+pub fn interaction_command_line(specs: JsValue) -> Result<String, JsValue> {
+    let specs: crate::request::api::InteractionSpecs = from_js(specs, "specs")?;
+    Ok(specs.command_line())
+}
+
 /// `interactionErrorRun({model, setup})` → `{dt, forces: [[…] per wheel]}`: the error
 /// figure's run of the request's full-resolution run alone; the page rolls it in a second
 /// worker and passes it on as the request's `error_run` (identical to rolling it there).

@@ -448,6 +448,12 @@ fn bad_trains_are_refused_by_name() {
             vec!["--vehicle-set", "k1=2e6"],
             vec!["--vehicle-set", "changes a --vehicle preset"],
         ),
+        // A name the vehicle lacks is the changes' fault: named as --vehicle-set (it said
+        // --vehicle, and the page showed it at the preset's field).
+        (
+            vec!["--vehicle", "coach", "--vehicle-set", "wings=2"],
+            vec!["--vehicle-set", "'wings' is not a vehicle parameter"],
+        ),
         (
             vec!["--vehicle", "coach", "--vehicle-set", "wings=2"],
             vec!["--vehicle", "'wings' is not a vehicle parameter"],

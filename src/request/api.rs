@@ -204,6 +204,7 @@ impl MovingRequest {
     }
 }
 
+pub use super::interaction_specs::InteractionSpecs;
 /// The force of a time history (one type for the requests and the solver).
 pub use crate::time::moving::Force;
 

@@ -1,10 +1,13 @@
 //! The request layer both front ends call: [`api`], one request type per computation (as the
 //! page sends it and the CLI builds it, `deny_unknown_fields`), their checks and CSV writers;
-//! [`specs`], the text syntaxes of the specs (roughness, defects, wheel modes, fit ranges).
+//! [`specs`], the text syntaxes of the specs (roughness, defects, wheel modes, fit ranges);
+//! [`interaction_specs`], the interaction's inputs as typed, which both front ends assemble
+//! into one request.
 //!
 //! Uses every physics layer; nothing below calls it. The request limits it applies live at the
 //! bottom, in [`crate::grid`], where the physics modules check them too.
 pub mod api;
+pub mod interaction_specs;
 pub mod specs;
 
 use crate::error::Error;

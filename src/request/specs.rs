@@ -147,7 +147,9 @@ pub fn vehicle(preset: &str, changes: &str) -> Result<Vehicle, Error> {
         } else {
             return Err(bad(c));
         };
-        v.set(name, value)?;
+        // A name the vehicle does not have is a fault of the changes, not of the preset.
+        v.set(name, value)
+            .map_err(|e| Error::input("vehicle-set", e.message))?;
     }
     v.validate()?;
     Ok(v)

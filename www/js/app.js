@@ -234,40 +234,37 @@ function showVehicle(vehicle) {
   $('wvrows').replaceChildren(...rows);
 }
 
-/// The interaction setup from the form: kN and GN/m^1.5 to SI; the roughness as the object the
-/// request takes (a file's rows and the typed wheel-mode list through the module's own readers,
-/// the CLI's syntax).
+/// The roughness as the CLI's --roughness spec (µm to m; the file's rows go separately).
+const roughnessSpec = (s) => ({
+  harmonic: `harmonic:${s.wl}:${Number(`${s.wa}e-6`)}`, smooth: 'smooth', fra: `fra:${s.wcls}:${s.wseed}`,
+  bands: `bands:${s.wseed}`, samples: 'samples',
+}[s.wr]);
+
+/// The interaction's inputs from the form, by the CLI's option names and in its syntaxes (kN
+/// and GN/m^1.5 to SI), and the setup the module assembles from them (`interactionSetup`, the
+/// CLI's own assembly), and the command line's options for the same inputs (`ctx.specsLine`).
 function wheelSetup(ctx) {
   const s = ctx.s;
-  const fail = (message, ids) => Object.assign(new Error(message), { ids });
   const num = (t) => (t.trim() === '' ? NaN : Number(t));
-  let modes;
-  try { modes = tv.parseWheelModes(s.wmodes); } catch (e) { throw fail(String(e.message || e), ['wmodes']); }
-  let roughness;
-  if (s.wr === 'harmonic') roughness = { kind: 'harmonic', wavelength: num(s.wl), amplitude: Number(toSI(s.wa, -6)), phase: 0 };
-  else if (s.wr === 'fra') roughness = { kind: 'random', seed: Number(s.wseed), spectrum: { kind: 'fra', class: Number(s.wcls) } };
-  else if (s.wr === 'smooth') roughness = { kind: 'smooth' };
-  else {
-    if (!roughnessFile) throw fail('--roughness-file: load a roughness CSV first', ['wfile']);
-    try { roughness = tv.parseRoughness(s.wr === 'bands' ? `bands:${s.wseed}` : 'samples', roughnessFile.text); } catch (e) { throw fail(String(e.message || e), ['wfile']); }
+  const list = (t, sep) => t.split(sep).map((x) => x.trim()).filter((x) => x);
+  if ((s.wr === 'bands' || s.wr === 'samples') && !roughnessFile) {
+    throw Object.assign(new Error('--roughness-file: load a roughness CSV first'), { ids: ['wfile'] });
   }
-  let defects;
-  try { defects = tv.parseDefects(s.wdef, ctx.model); } catch (e) { throw fail(String(e.message || e), ['wdef']); }
-  let impacts;
-  try { impacts = tv.parseImpacts(s.wimp); } catch (e) { throw fail(String(e.message || e), ['wimp']); }
-  const axles = s.waxles.trim() === '' ? [] : s.waxles.split(',').map(num);
-  // A vehicle sets its wheels' positions, unsprung mass and load (the fields above are then
-  // not used: the solver says so if further wheels are typed too).
-  let vehicle = null;
-  if (s.wveh !== 'none') {
-    try { vehicle = { ...tv.vehicleFrom(s.wveh, s.wvset), cars: num(s.wcars) }; } catch (e) { throw fail(String(e.message || e), ['wvset']); }
-  }
-  showVehicle(vehicle);
-  return {
+  const car = s.wveh !== 'none';
+  ctx.specs = {
     speed: num(s.wv), duration: num(s.wT), x0: num(s.wx0), band: num(s.wband),
-    wheel: { mass: num(s.wM), load: toSI(s.wP, 3), c_h: toSI(s.wCH, 9), modes, radius: num(s.wR) },
-    roughness, defects, axles, impacts, vehicle,
+    'wheel-mass': num(s.wM), load: Number(toSI(s.wP, 3)), hertz: Number(toSI(s.wCH, 9)), 'wheel-radius': num(s.wR),
+    'wheel-mode': list(s.wmodes, ','), roughness: roughnessSpec(s),
+    'roughness-file': s.wr === 'bands' || s.wr === 'samples' ? roughnessFile.text : null,
+    defect: list(s.wdef, ';'), axles: s.waxles.trim() === '' ? null : s.waxles, impact: list(s.wimp, ';'),
+    // A vehicle sets its wheels' positions, unsprung mass and load (the fields above are then
+    // not used: the solver says so if further wheels are typed too).
+    vehicle: car ? s.wveh : null, cars: car ? num(s.wcars) : null, 'vehicle-set': car && s.wvset.trim() ? s.wvset : null,
   };
+  const setup = tv.interactionSetup(ctx.specs, ctx.model);
+  ctx.specsLine = tv.interactionCommandLine(ctx.specs);
+  showVehicle(setup.vehicle);
+  return setup;
 }
 
 // ---- computing --------------------------------------------------------------------------

@@ -358,10 +358,6 @@ export const VIEW_DEFS = {
   },
 };
 
-const cliRoughness = (s) => ({
-  harmonic: `harmonic:${s.wl}:${Number(`${s.wa}e-6`)}`, smooth: 'smooth', fra: `fra:${s.wcls}:${s.wseed}`,
-  bands: `bands:${s.wseed} --roughness-file FILE.csv`, samples: 'samples --roughness-file FILE.csv',
-}[s.wr]);
 
 // P1 and P2 of the first impacts met (all of them: `--output peaks` on the CLI line).
 const peakNote = (peaks) => {
@@ -458,17 +454,8 @@ VIEW_DEFS.wheel = {
     ];
   },
   dataCsv: (ctx) => ({ fn: 'interactionCsv', arg: { model: ctx.model, setup: ctx.setup }, name: 'trackvib-interaction.csv' }),
-  cli: (ctx) => {
-    const s = ctx.s;
-    const modes = s.wmodes.split(',').filter((m) => m.trim()).map((m) => ` --wheel-mode ${m.trim()}`).join('');
-    const defects = s.wdef.split(';').filter((d) => d.trim()).map((d) => ` --defect ${d.trim().replaceAll(' ', '')}`).join('');
-    const axles = s.waxles.trim() ? ` --axles ${s.waxles.replaceAll(' ', '')}` : '';
-    const impacts = s.wimp.split(';').filter((d) => d.trim()).map((d) => ` --impact ${d.trim().replaceAll(' ', '')}`).join('');
-    const radius = num(s.wR) !== 0.46 ? ` --wheel-radius ${s.wR}` : '';
-    const vset = s.wvset.replaceAll(' ', '');
-    const vehicle = s.wveh === 'none' ? '' : ` --vehicle ${s.wveh}${num(s.wcars) !== 1 ? ` --cars ${s.wcars}` : ''}${vset ? ` --vehicle-set ${vset}` : ''}`;
-    return `trackvib interaction ${cliModel(ctx)} --speed ${s.wv} --duration ${s.wT} --x0 ${s.wx0} --band ${s.wband} --wheel-mass ${s.wM} --load ${ctx.setup.wheel.load} --hertz ${ctx.setup.wheel.c_h}${modes} --roughness ${cliRoughness(s)}${defects}${axles}${impacts}${radius}${vehicle}`;
-  },
+  // The options from the module, which assembled the setup from the same inputs (`wheelSetup`).
+  cli: (ctx) => `trackvib interaction ${cliModel(ctx)} ${ctx.specsLine}`,
 };
 
 function fitRequest(ctx) {
@@ -510,7 +497,7 @@ export function inputsFor(flag, view) {
     return {
       '--speed': ['wv'], '--duration': ['wT'], '--x0': ['wx0'], '--band': ['wband'], '--memory': ['wband'], '--settle': ['wT'],
       '--wheel-mass': ['wM'], '--load': ['wP'], '--hertz': ['wCH'], '--wheel-mode': ['wmodes'], '--roughness': ['wl', 'wa', 'wcls', 'wfile'],
-      '--defect': ['wdef'], '--axles': ['waxles'], '--impact': ['wimp'], impact: ['wimp'], '--wheel-radius': ['wR'],
+      '--roughness-file': ['wfile'], '--defect': ['wdef'], '--axles': ['waxles'], '--impact': ['wimp'], impact: ['wimp'], '--wheel-radius': ['wR'],
       '--vehicle': ['wveh', 'wcars'], vehicle: ['wveh', 'wcars', 'wvset'], '--cars': ['wcars'], '--vehicle-set': ['wvset'], 'vehicle-set': ['wvset'],
     }[flag] || null;
   }
