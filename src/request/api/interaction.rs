@@ -1,0 +1,159 @@
+//! The wheel–rail interaction request and its one-paragraph summary.
+
+use super::*;
+
+/// A wheel rolling over the track (wheel–rail interaction in the time domain).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InteractionRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub setup: crate::wheel_rail::interaction::Setup,
+    /// `preview`: the page's first answer while the user types (docs/usage.md).
+    #[serde(default)]
+    pub resolution: crate::time::green::Resolution,
+    /// The error figure's run, rolled elsewhere (the page's second worker, from
+    /// [`InteractionRequest::error_run`] on the same model and setup); none: rolled here.
+    #[serde(default)]
+    pub error_run: Option<crate::wheel_rail::interaction::ErrorRun>,
+}
+
+impl InteractionRequest {
+    pub fn run(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::wheel_rail::interaction::interaction_given(
+            &p,
+            &self.setup,
+            self.resolution,
+            self.error_run.as_ref(),
+        )
+    }
+
+    /// The run without its error figure (the histories a CSV carries; at the request's
+    /// resolution).
+    pub fn run_without_figure(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
+        match self.resolution {
+            crate::time::green::Resolution::Full => {
+                let p = model(self.model.as_ref())?;
+                crate::wheel_rail::interaction::interaction_without_figure(&p, &self.setup)
+            }
+            crate::time::green::Resolution::Preview => self.run(),
+        }
+    }
+
+    /// The error figure's run of this request's full-resolution run alone.
+    pub fn error_run(&self) -> Result<crate::wheel_rail::interaction::ErrorRun, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::wheel_rail::interaction::error_run(&p, &self.setup)
+    }
+
+    /// Rolls this request's full-resolution run without its error figure's run and keeps it.
+    pub fn prepare(&self) -> Result<(), Error> {
+        let p = model(self.model.as_ref())?;
+        crate::wheel_rail::interaction::prepare(&p, &self.setup)
+    }
+
+    /// What the sleeper nearest the first impact passes on, for this request's run `r`.
+    pub fn sleeper_loads(
+        &self,
+        r: &crate::wheel_rail::interaction::Interaction,
+    ) -> Result<Option<crate::wheel_rail::sleeper_loads::SleeperLoads>, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::wheel_rail::sleeper_loads::sleeper_loads_as(&p, &self.setup, r, self.resolution)
+    }
+}
+
+/// One paragraph for people: extremes, contact loss, harmonics, error estimates.
+pub fn interaction_summary(r: &crate::wheel_rail::interaction::Interaction) -> String {
+    let mut s = format!(
+        "contact force {:.1} to {:.1} kN after {:.3} s; static Hertz compression {:.2} µm, k_H = {:.3e} N/m; ",
+        r.min_force / 1e3,
+        r.max_force / 1e3,
+        r.settle,
+        r.static_compression * 1e6,
+        r.contact_stiffness
+    );
+    match r.first_loss {
+        Some(t) => s.push_str(&format!(
+            "contact LOST for {:.5} s after {:.3} s ({:.5} s in the whole run, first at {t:.5} s); ",
+            r.loss_time_window, r.settle, r.loss_time
+        )),
+        None => s.push_str("contact never lost; "),
+    }
+    let h: Vec<String> = r
+        .harmonics
+        .iter()
+        .skip(1)
+        .take(4)
+        .map(|h| format!("{:.0} Hz {:.2} kN", h.f, h.amplitude / 1e3))
+        .collect();
+    if !h.is_empty() {
+        s.push_str(&format!("sleeper passing: {}; ", h.join(", ")));
+    }
+    if !r.peaks.is_empty() {
+        let each: Vec<String> = r
+            .peaks
+            .iter()
+            .take(4)
+            .map(|k| {
+                format!(
+                    "wheel {} {} at {:.4} s P1 {:.1} kN, P2 {:.1} kN",
+                    k.wheel,
+                    k.kind,
+                    k.enter.max(0.0),
+                    k.p1 / 1e3,
+                    k.p2 / 1e3
+                )
+            })
+            .collect();
+        let more = if r.peaks.len() > 4 {
+            format!(" (and {} more: --output peaks)", r.peaks.len() - 4)
+        } else {
+            String::new()
+        };
+        s.push_str(&format!(
+            "impacts (P2 low-passed at {:.0} Hz): {}{more}; ",
+            crate::wheel_rail::interaction::P2_CUTOFF,
+            each.join("; ")
+        ));
+    }
+    let largest = if r.axles.is_empty() {
+        ""
+    } else {
+        ", the wheels' largest"
+    };
+    s.push_str(&format!(
+        "step {:.3e} s; error bound {:.1e} of the static load (band and time step{largest}), kernel tail {:.1e}",
+        r.dt, r.band_error, r.tail
+    ));
+    if !r.axles.is_empty() {
+        let each: Vec<String> = r
+            .axles
+            .iter()
+            .enumerate()
+            .map(|(k, a)| {
+                let lost = if a.first_loss.is_some() {
+                    format!(", contact lost {:.5} s", a.loss_time_window)
+                } else {
+                    String::new()
+                };
+                format!(
+                    "wheel {} ({:.3} m behind) {:.1} to {:.1} kN{lost}, error bound {:.1e}",
+                    k + 2,
+                    a.behind,
+                    a.min_force / 1e3,
+                    a.max_force / 1e3,
+                    a.band_error
+                )
+            })
+            .collect();
+        s.push_str(&format!(
+            "; {}; positions rounded to whole steps by at most {:.1} mm; {} pair kernels (left out: those below {:.1e} of a wheel's own)",
+            each.join("; "),
+            r.axle_rounding * 1e3,
+            r.pair_kernels,
+            r.pair_cut.max(crate::wheel_rail::interaction::PAIR_CUT)
+        ));
+    }
+    s
+}
