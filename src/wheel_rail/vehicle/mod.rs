@@ -20,7 +20,6 @@
 //! the states augmented by the force and its slope, so Φ̃ = R⁵⁰ by repeated squaring.
 
 use crate::error::Error;
-use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
 /// Standard gravity, m/s².
@@ -67,120 +66,12 @@ fn one_car() -> usize {
     1
 }
 
-/// One parameter of [`Vehicle`]: its name (the JSON field), SI unit, range and meaning (the
-/// page's form and the validation come from this table).
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct Field {
-    pub name: &'static str,
-    pub unit: &'static str,
-    pub lo: f64,
-    pub hi: f64,
-    pub description: &'static str,
-}
+mod fields;
+mod matrices;
+mod state;
 
-const fn field(
-    name: &'static str,
-    unit: &'static str,
-    lo: f64,
-    hi: f64,
-    description: &'static str,
-) -> Field {
-    Field {
-        name,
-        unit,
-        lo,
-        hi,
-        description,
-    }
-}
-
-/// The vehicle's parameters (the whole car's masses and inertias; springs per axle box, per
-/// bogie side and per coupling). Ranges: physical at the bottom, generous at the top; two
-/// lower bounds depend on others (bogie_half > axle_half + 0.05 m, car_length > the wheel
-/// spread + 0.5 m).
-pub const FIELDS: [Field; 15] = [
-    field("body_mass", "kg", 1.0, 1e6, "car body mass"),
-    field("body_pitch", "kg m²", 1.0, 1e9, "car body pitch inertia"),
-    field("bogie_mass", "kg", 1.0, 1e5, "one bogie frame's mass"),
-    field(
-        "bogie_pitch",
-        "kg m²",
-        1.0,
-        1e7,
-        "one bogie frame's pitch inertia",
-    ),
-    field(
-        "wheelset_mass",
-        "kg",
-        1.0,
-        1e5,
-        "one wheelset's mass (half of it on each rail)",
-    ),
-    field(
-        "k1",
-        "N/m",
-        1e3,
-        1e10,
-        "primary suspension stiffness per axle box",
-    ),
-    field(
-        "c1",
-        "N s/m",
-        0.0,
-        1e8,
-        "primary suspension damping per axle box",
-    ),
-    field(
-        "k2",
-        "N/m",
-        1e3,
-        1e10,
-        "secondary suspension stiffness per bogie side",
-    ),
-    field(
-        "c2",
-        "N s/m",
-        0.0,
-        1e8,
-        "secondary suspension damping per bogie side",
-    ),
-    field(
-        "bogie_half",
-        "m",
-        0.15,
-        50.0,
-        "half the distance between the bogie centres",
-    ),
-    field("axle_half", "m", 0.1, 10.0, "half the bogie wheelbase"),
-    field(
-        "cars",
-        "–",
-        1.0,
-        8.0,
-        "cars in the train, one after another",
-    ),
-    field(
-        "car_length",
-        "m",
-        1.0,
-        100.0,
-        "first wheel of one car to the next car's (default: the wheel spread + 5 m)",
-    ),
-    field(
-        "coupler_k",
-        "N/m",
-        0.0,
-        1e10,
-        "vertical stiffness of the coupling between neighbouring bodies (0: uncoupled)",
-    ),
-    field(
-        "coupler_c",
-        "N s/m",
-        0.0,
-        1e8,
-        "vertical damping of the coupling between neighbouring bodies",
-    ),
-];
+pub use fields::{Field, FIELDS};
+pub(crate) use state::VehicleState;
 
 impl Vehicle {
     /// A passenger coach: the parameters of Table 1 of F. Huo and H. Dai, "Formulation of a
@@ -369,11 +260,11 @@ impl Vehicle {
     }
 
     /// Whether the cars are joined (then they move as one system).
-    fn coupled(&self) -> bool {
+    pub(super) fn coupled(&self) -> bool {
         self.cars > 1 && (self.coupler_k > 0.0 || self.coupler_c > 0.0)
     }
 
-    fn car_length(&self) -> f64 {
+    pub(super) fn car_length(&self) -> f64 {
         self.car_length
             .unwrap_or(2.0 * (self.bogie_half + self.axle_half) + 5.0)
     }
@@ -388,240 +279,12 @@ impl Vehicle {
             })
             .collect()
     }
-
-    /// M, C, K of `cars` cars joined by the couplings (10 dofs per car, car by car).
-    fn train_matrices(&self, cars: usize) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-        let n1 = 10;
-        let n = n1 * cars;
-        let (mut m, mut c, mut k) = (
-            DMatrix::zeros(n, n),
-            DMatrix::zeros(n, n),
-            DMatrix::zeros(n, n),
-        );
-        let (m1, c1, k1) = self.car_matrices();
-        for car in 0..cars {
-            let o = n1 * car;
-            m.view_mut((o, o), (n1, n1)).copy_from(&m1);
-            c.view_mut((o, o), (n1, n1)).copy_from(&c1);
-            k.view_mut((o, o), (n1, n1)).copy_from(&k1);
-        }
-        // A coupling: body `car` at +L/2 from its centre (behind) to body `car + 1` at −L/2.
-        let half_l = 0.5 * self.car_length();
-        for car in 1..cars {
-            let (a, b) = (n1 * (car - 1), n1 * car);
-            let mut e = DVector::zeros(n);
-            e[a] = 1.0;
-            e[a + 1] = half_l;
-            e[b] = -1.0;
-            e[b + 1] = half_l;
-            let ee = &e * e.transpose();
-            k += 0.5 * self.coupler_k * &ee;
-            c += 0.5 * self.coupler_c * ee;
-        }
-        (m, c, k)
-    }
-
-    /// One car's M, C, K (10 dofs: body z, β; bogie 1 z, β; bogie 2 z, β; wheelsets 1–4).
-    fn car_matrices(&self) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
-        let (lb, lt) = (self.bogie_half, self.axle_half);
-        let n = 10;
-        let mut m = DMatrix::zeros(n, n);
-        for (i, v) in [
-            self.body_mass,
-            self.body_pitch,
-            self.bogie_mass,
-            self.bogie_pitch,
-            self.bogie_mass,
-            self.bogie_pitch,
-            self.wheelset_mass,
-            self.wheelset_mass,
-            self.wheelset_mass,
-            self.wheelset_mass,
-        ]
-        .iter()
-        .enumerate()
-        {
-            m[(i, i)] = 0.5 * v; // one rail: half the car
-        }
-        let (mut c, mut k) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-        // A spring between the point ξ of a lower body and of an upper one: e·q is its
-        // compression (lower down minus upper down).
-        let mut spring = |lower: &[(usize, f64)], upper: &[(usize, f64)], ks: f64, cs: f64| {
-            let mut e = DVector::zeros(n);
-            for &(i, w) in lower {
-                e[i] += w;
-            }
-            for &(i, w) in upper {
-                e[i] -= w;
-            }
-            k += ks * &e * e.transpose();
-            c += cs * &e * e.transpose();
-        };
-        let body_c = lb + lt;
-        for (b, centre) in [(2usize, lt), (4usize, 2.0 * lb + lt)] {
-            // Secondary: bogie centre below the body point above it.
-            spring(
-                &[(b, 1.0)],
-                &[(0, 1.0), (1, centre - body_c)],
-                self.k2,
-                self.c2,
-            );
-            for (w, xi) in [(0usize, centre - lt), (1usize, centre + lt)] {
-                let wheelset = 6 + (b - 2) + w;
-                spring(
-                    &[(wheelset, 1.0)],
-                    &[(b, 1.0), (b + 1, xi - centre)],
-                    self.k1,
-                    self.c1,
-                );
-            }
-        }
-        (m, c, k)
-    }
-}
-
-/// The cars' states and exact steps: one group per car, or one for the whole train when the
-/// cars are coupled (every group has the same matrices).
-pub(crate) struct VehicleState {
-    phi: DMatrix<f64>,
-    g0: DMatrix<f64>,
-    g1: DMatrix<f64>,
-    /// Wheels per group (4 per car).
-    wheels: usize,
-    /// Per group: 20 states per car (10 displacements, 10 velocities).
-    x: Vec<DVector<f64>>,
-    /// Per group: its wheels' force deviations at the last step.
-    f: Vec<Vec<f64>>,
-}
-
-impl VehicleState {
-    /// At rest in static equilibrium but for the wheelsets moving at `v0[a]` m/s.
-    pub(crate) fn new(vehicle: &Vehicle, dt: f64, v0: &[f64]) -> Self {
-        let cars = if vehicle.coupled() { vehicle.cars } else { 1 };
-        let groups = vehicle.cars / cars;
-        let (m, c, k) = vehicle.train_matrices(cars);
-        let (n, nw) = (10 * cars, 4 * cars);
-        let wheelset = |w: usize| 10 * (w / 4) + 6 + w % 4;
-        let minv = m
-            .clone()
-            .try_inverse()
-            .unwrap_or_else(|| DMatrix::zeros(n, n));
-        // ẋ = A x + B u, u̇ = s, ṡ = 0 (u: the wheels' force deviations pushing the wheelsets
-        // up, linear over the step with slope s): one autonomous linear system.
-        let na = 2 * n + 2 * nw;
-        let mut a = DMatrix::zeros(na, na);
-        a.view_mut((0, n), (n, n))
-            .copy_from(&DMatrix::identity(n, n));
-        a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &k));
-        a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &c));
-        for w in 0..nw {
-            for i in 0..n {
-                a[(n + i, 2 * n + w)] = -minv[(i, wheelset(w))];
-            }
-            a[(2 * n + w, 2 * n + nw + w)] = 1.0;
-        }
-        // One RK4 substep of h on a linear system: R = I + hA + (hA)²/2 + (hA)³/6 + (hA)⁴/24.
-        let sub = 50u32;
-        let ha = a * (dt / sub as f64);
-        let eye = DMatrix::<f64>::identity(na, na);
-        let r = &eye + &ha * (&eye + &ha * (&eye + &ha * (&eye + &ha * 0.25) * (1.0 / 3.0)) * 0.5);
-        // R⁵⁰ by repeated squaring.
-        let (mut full, mut base, mut e) = (eye, r, sub);
-        while e > 0 {
-            if e & 1 == 1 {
-                full = &full * &base;
-            }
-            base = &base * &base;
-            e >>= 1;
-        }
-        let phi = full.view((0, 0), (2 * n, 2 * n)).into_owned();
-        // Γ₀: the force 1 − τ/dt (u = 1, s = −1/dt); Γ₁: τ/dt (u = 0, s = 1/dt).
-        let (mut g0, mut g1) = (DMatrix::zeros(2 * n, nw), DMatrix::zeros(2 * n, nw));
-        for w in 0..nw {
-            let (u, slope) = (full.column(2 * n + w), full.column(2 * n + nw + w));
-            for i in 0..2 * n {
-                g0[(i, w)] = u[i] - slope[i] / dt;
-                g1[(i, w)] = slope[i] / dt;
-            }
-        }
-        // The suspended bodies at rest: on a periodic track their steady motion is tiny (the
-        // suspensions filter the sleeper passing), so a start moving with the wheels would
-        // only set them swinging at their own slow modes.
-        let x = (0..groups)
-            .map(|g| {
-                let mut s = DVector::zeros(2 * n);
-                for w in 0..nw {
-                    s[n + wheelset(w)] = v0.get(nw * g + w).copied().unwrap_or(0.0);
-                }
-                s
-            })
-            .collect();
-        VehicleState {
-            phi,
-            g0,
-            g1,
-            wheels: nw,
-            x,
-            f: vec![vec![0.0; nw]; groups],
-        }
-    }
-
-    /// Wheels that move together (a car's four, or every wheel of coupled cars).
-    pub(crate) fn group_size(&self) -> usize {
-        self.wheels
-    }
-
-    fn row(&self, a: usize) -> usize {
-        let w = a % self.wheels;
-        10 * (w / 4) + 6 + w % 4
-    }
-
-    /// Wheel a's displacement at the next step as its known part and the compliances to its
-    /// group's force deviations: z_a = z*_a − Σ_b c_ab f_b (c_ab = 0 across groups).
-    pub(crate) fn predict(&self, a: usize) -> (f64, Vec<f64>) {
-        let (g, row) = (a / self.wheels, self.row(a));
-        let x = &self.x[g];
-        let mut z = 0.0;
-        for j in 0..x.len() {
-            z += self.phi[(row, j)] * x[j];
-        }
-        for (b, fb) in self.f[g].iter().enumerate() {
-            z += self.g0[(row, b)] * fb;
-        }
-        let c = (0..self.wheels).map(|b| -self.g1[(row, b)]).collect();
-        (z, c)
-    }
-
-    /// Advances every group with the new force deviations (one per wheel, in order).
-    pub(crate) fn advance(&mut self, f: &[f64]) {
-        let nw = self.wheels;
-        for (g, x) in self.x.iter_mut().enumerate() {
-            let fg = &f[nw * g..nw * (g + 1)];
-            let mut next = &self.phi * &*x;
-            for (w, (old, new)) in self.f[g].iter().zip(fg).enumerate() {
-                next += self.g0.column(w) * *old + self.g1.column(w) * *new;
-            }
-            *x = next;
-            self.f[g].copy_from_slice(fg);
-        }
-    }
-
-    /// Wheel a's displacement, m.
-    pub(crate) fn displacement(&self, a: usize) -> f64 {
-        self.x[a / self.wheels][self.row(a)]
-    }
-
-    /// Body bounce and pitch of car `car` (m, rad).
-    pub(crate) fn body(&self, car: usize) -> (f64, f64) {
-        let per = self.wheels / 4;
-        let o = 10 * (car % per);
-        (self.x[car / per][o], self.x[car / per][o + 1])
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DVector;
 
     /// The number of cars is a whole, non-negative, finite number: 2.5, −1, NaN and ∞ are
     /// refused naming `vehicle`; 2 is taken.
