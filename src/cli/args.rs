@@ -1,0 +1,432 @@
+//! The options of every `trackvib` command, as clap reads them.
+
+use clap::{Args, Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "trackvib",
+    version,
+    about = "Vertical vibration of railway track (Timoshenko rail on periodic discrete supports)"
+)]
+pub(super) struct Cli {
+    #[command(subcommand)]
+    pub(super) command: Command,
+}
+
+#[derive(Args)]
+pub(super) struct ModelArgs {
+    /// Parameter preset: mazilu2010 (the paper, default), softpad (Fig. 3.2: kr = 140 MN/m) or classic
+    #[arg(long)]
+    pub(super) preset: Option<String>,
+    /// Model JSON (as exported by the web page); applied on top of --preset
+    #[arg(long, value_name = "FILE.json")]
+    pub(super) model: Option<String>,
+    /// Override one parameter, NAME=VALUE in SI units (repeatable, applied in order)
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub(super) set: Vec<String>,
+}
+
+// Parsed once per run: the interaction's many options make its variant large, which costs
+// nothing here.
+#[allow(clippy::large_enum_variant)]
+#[derive(Subcommand)]
+pub(super) enum Command {
+    /// Driving-point receptance H(x, x, f) as CSV: f_hz, then re and im per position (m/N)
+    Receptance(ReceptanceArgs),
+    /// Moving-load receptance H_V(x, f) as CSV (same columns as receptance), load at speed V
+    Moving(MovingArgs),
+    /// Loading-point displacement w(Vt, t) as CSV t_s,x_m,w_m for P(t) = cos(2π F t) N from rest
+    History(HistoryArgs),
+    /// Time-domain Green's functions for a unit impulse at --source: CSV t_s, rail w at --at, and
+    /// the support dofs x, z, alpha, u, v of the sleeper that starts --at's bay
+    Green(GreenArgs),
+    /// The Green's matrix of the track (paper §2) as CSV: one row per receiver position of one
+    /// bay, x_m then g(x, x − V t, t) in m/(N s) at t = 0, dt, … (dt in the header)
+    Matrix(MatrixArgs),
+    /// The support alone as CSV: dynamic stiffness K_ww (N/m) and K_tt (N m/rad), then the
+    /// sleeper/ballast dofs x, z, alpha, u, v per unit rail displacement w (re, im); with
+    /// --source, the rail w and those dofs at the sleeper x = 0 per unit force on the track
+    Support(SupportArgs),
+    /// Print the parameter table as CSV (name, paper symbol, value, SI unit, the unit the page
+    /// shows with SI = shown × 10^power, group, allowed range, description)
+    Params(ParamsArgs),
+    /// The sleeper at x = 0 while a load P(t) = P0 + cos(2π F t) moves from X0 at V, as CSV:
+    /// t, load position, rail w there, the support dofs, pad and subgrade force (m, rad, N)
+    SupportHistory(SupportHistoryArgs),
+    /// A wheel rolling at V over the track (wheel–rail interaction on the Green's matrix,
+    /// Hertz contact, from static equilibrium) as CSV: t, position, contact force, wheel and
+    /// rail displacement, roughness (--output spectrum|harmonics for the spectra or the
+    /// sleeper-passing components); a summary goes to stderr
+    Interaction(InteractionArgs),
+    /// Parameter sweep as CSV (one row per value and frequency): the receptance H(x, x, f) as
+    /// PARAM runs over FROM:TO in N steps (--log: log spacing), on all cores
+    Sweep(SweepArgs),
+    /// The paper's model beside simpler ones (Euler–Bernoulli rail, continuous support, vertical
+    /// pad, Zhai's and Nielsen's subgrades) as CSV: H(x, x, f) per model
+    Models(ModelsArgs),
+    /// Fit model parameters to a measured receptance / mobility / accelerance (least squares
+    /// on the log magnitude, bounded); prints name,start,fitted,rel_std_error,sensitivity_db
+    Fit(FitArgs),
+    /// Dispersion diagram as CSV: Floquet propagation constants per bay of the two
+    /// right-going waves (attenuation α in Np, phase β in rad, decay in dB/m)
+    Dispersion(DispersionArgs),
+    /// Track decay rate per one-third-octave band as CSV: EN 15461 from the transfer
+    /// receptances (mid-span excitation) and from the least attenuated Floquet wave, dB/m
+    Decay(DecayArgs),
+    /// Print the model as JSON (the format --model reads)
+    Model(ModelCmdArgs),
+}
+
+/// The options of `trackvib receptance`.
+#[derive(Args)]
+pub(super) struct ReceptanceArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    pub(super) freqs: String,
+    /// Positions in m from a sleeper (0 = above a sleeper, d/2 = mid-span); wrapped into the bay
+    #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+    pub(super) at: String,
+    /// periodic (exact infinite track, default) or finite (N bays, free rail ends)
+    #[arg(long, default_value = "periodic")]
+    pub(super) method: String,
+    /// Number of bays for --method finite
+    #[arg(long)]
+    pub(super) bays: Option<usize>,
+    /// Source position in m: print the transfer receptance H(x, source) at each --at x
+    #[arg(long, value_name = "XI", allow_hyphen_values = true)]
+    pub(super) source: Option<f64>,
+    /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n sits
+    /// at x = n·d; e.g. 0:kb*0.01 hanging sleeper, 0:kr*0.2 soft pad; repeatable); positions
+    /// are then along the track, not wrapped
+    #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
+    pub(super) defect: Vec<String>,
+}
+
+/// The options of `trackvib moving`.
+#[derive(Args)]
+pub(super) struct MovingArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Load speed V in m/s (0 gives the stationary receptance)
+    #[arg(long, value_name = "V")]
+    pub(super) speed: f64,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    pub(super) freqs: String,
+    /// Positions of the load in m from a sleeper (0 = above a sleeper, d/2 = mid-span)
+    #[arg(long, value_name = "X1,X2,...", allow_hyphen_values = true)]
+    pub(super) at: String,
+}
+
+/// The options of `trackvib history`.
+#[derive(Args)]
+pub(super) struct HistoryArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Load speed V in m/s
+    #[arg(long, value_name = "V")]
+    pub(super) speed: f64,
+    /// Force frequency F in Hz
+    #[arg(long, value_name = "F")]
+    pub(super) freq: f64,
+    /// Duration T in s
+    #[arg(long, value_name = "T")]
+    pub(super) duration: f64,
+    /// Start position of the load in m from a sleeper
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub(super) x0: f64,
+    /// Largest time step in s (the step used divides the bay crossing time d/V)
+    #[arg(long, value_name = "DT")]
+    pub(super) dt: Option<f64>,
+    /// Constant force added to the harmonic one, N (P = P0 + cos(2π F t))
+    #[arg(
+        long = "static",
+        value_name = "P0",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub(super) static_force: f64,
+}
+
+/// The options of `trackvib green`.
+#[derive(Args)]
+pub(super) struct GreenArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Receiver position in m
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    pub(super) at: f64,
+    /// Impulse position in m
+    #[arg(long, value_name = "XI", allow_hyphen_values = true)]
+    pub(super) source: f64,
+    /// Duration in s
+    #[arg(long, value_name = "T")]
+    pub(super) duration: f64,
+    /// Frequency band to resolve in Hz
+    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    pub(super) band: f64,
+}
+
+/// The options of `trackvib matrix`.
+#[derive(Args)]
+pub(super) struct MatrixArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Load speed V in m/s (> 0)
+    #[arg(long, value_name = "V")]
+    pub(super) speed: f64,
+    /// Start position of the load in m from a sleeper
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub(super) x0: f64,
+    /// Longest lag in s
+    #[arg(long, value_name = "T")]
+    pub(super) duration: f64,
+    /// Frequency band to resolve in Hz
+    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    pub(super) band: f64,
+}
+
+/// The options of `trackvib support`.
+#[derive(Args)]
+pub(super) struct SupportArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    pub(super) freqs: String,
+    /// Position of a unit vertical force on the rail, m (0 = above the sleeper)
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    pub(super) source: Option<f64>,
+}
+
+/// The options of `trackvib params`.
+#[derive(Args)]
+pub(super) struct ParamsArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+}
+
+/// The options of `trackvib support-history`.
+#[derive(Args)]
+pub(super) struct SupportHistoryArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Load speed V in m/s
+    #[arg(long, value_name = "V")]
+    pub(super) speed: f64,
+    /// Force frequency F in Hz
+    #[arg(long, value_name = "F")]
+    pub(super) freq: f64,
+    /// Duration T in s
+    #[arg(long, value_name = "T")]
+    pub(super) duration: f64,
+    /// Start position of the load in m (negative: before the sleeper)
+    #[arg(long, value_name = "X", default_value_t = -3.0, allow_hyphen_values = true)]
+    pub(super) x0: f64,
+    /// Constant force added to the harmonic one, N
+    #[arg(
+        long = "static",
+        value_name = "P0",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub(super) static_force: f64,
+}
+
+/// The options of `trackvib interaction`.
+#[derive(Args)]
+pub(super) struct InteractionArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Wheel speed V in m/s (0: standing wheel)
+    #[arg(long, value_name = "V")]
+    pub(super) speed: f64,
+    /// Rolling time T in s
+    #[arg(long, value_name = "T")]
+    pub(super) duration: f64,
+    /// Start position in m from a sleeper
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 0.0,
+        allow_hyphen_values = true
+    )]
+    pub(super) x0: f64,
+    /// Frequency band resolved in Hz (at least 500)
+    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    pub(super) band: f64,
+    /// Memory of the track's Green's function in s (lags kept in the convolution)
+    #[arg(long, value_name = "S", default_value_t = crate::wheel_rail::interaction::DEFAULT_MEMORY)]
+    pub(super) memory: f64,
+    /// Start of the analysis window (extremes, spectra, harmonics) in s [default: 0.1]
+    #[arg(long, value_name = "S")]
+    pub(super) settle: Option<f64>,
+    /// Unsprung mass per wheel in kg
+    #[arg(long, value_name = "KG", default_value_t = 600.0)]
+    pub(super) wheel_mass: f64,
+    /// Static wheel load P in N
+    #[arg(long, value_name = "N", default_value_t = 98_100.0)]
+    pub(super) load: f64,
+    /// Hertz contact constant C_H in N/m^1.5 (F = C_H δ^1.5)
+    #[arg(long, value_name = "C", default_value_t = 1.0236e11)]
+    pub(super) hertz: f64,
+    /// Wheel mode at the contact point F:MASS:ZETA (Hz, kg, damping ratio; repeatable)
+    #[arg(long = "wheel-mode", value_name = "F:MASS:ZETA")]
+    pub(super) wheel_mode: Vec<String>,
+    /// Rail roughness: smooth, harmonic:WAVELENGTH:AMPLITUDE[:PHASE] (m, m, rad),
+    /// fra:CLASS[:SEED] (FRA class 1-6 random profile), samples (x m, r m rows of
+    /// --roughness-file) or bands[:SEED] (third-octave wavelength m, level dB re 1 µm rows
+    /// of --roughness-file)
+    #[arg(long, value_name = "SPEC", default_value = "smooth")]
+    pub(super) roughness: String,
+    /// CSV file for --roughness samples or bands
+    #[arg(long, value_name = "FILE.csv")]
+    pub(super) roughness_file: Option<String>,
+    /// What to write: history, spectrum, harmonics, peaks (P1 and P2 of every wheel at every
+    /// impact) or sleeper (what the sleeper nearest the first impact passes on while the
+    /// wheels go by) (checked before the run)
+    #[arg(long, value_name = "WHAT", default_value = "history",
+          value_parser = ["history", "spectrum", "harmonics", "peaks", "sleeper"])]
+    pub(super) output: String,
+    /// A support with its own parameters, SLEEPER:NAME=VALUE,NAME*FACTOR,… (sleeper n at
+    /// n·d; e.g. 5:kb*0.01 hanging sleeper; repeatable)
+    #[arg(long = "defect", value_name = "SPEC", allow_hyphen_values = true)]
+    pub(super) defect: Vec<String>,
+    /// Further wheels on the same rail, m behind the first, comma-separated (a train's axle
+    /// spacing: 2.5,17.5,20 is a four-axle coach's one rail); the same wheel and roughness,
+    /// coupled through the track; the CSV gets force_N_2, wheel_m_2, … per wheel
+    #[arg(long, value_name = "A1,A2,...", allow_hyphen_values = true)]
+    pub(super) axles: Option<String>,
+    /// An impact (repeatable; m and rad): flat:LENGTH[:new|worn[:FIRST[:WHEEL]]],
+    /// joint:AT:ANGLE[:ANGLE_OUT[:LENGTH]], step:AT:HEIGHT, gap:AT:LENGTH,
+    /// weld:AT:LENGTH:HEIGHT (rail positions from the sleeper the run starts next to)
+    #[arg(long = "impact", value_name = "SPEC", allow_hyphen_values = true)]
+    pub(super) impact: Vec<String>,
+    /// Wheel rolling radius, m (the geometry of flats, steps and gaps)
+    #[arg(long = "wheel-radius", value_name = "M", default_value_t = 0.46)]
+    pub(super) wheel_radius: f64,
+    /// A vehicle above the wheels: coach (a passenger coach) or powercar (a high-speed
+    /// train's power car, 19.5 t per axle), four axles each; sets the wheels' positions,
+    /// unsprung mass and load; --vehicle-file for your own
+    #[arg(long, value_name = "PRESET")]
+    pub(super) vehicle: Option<String>,
+    /// A vehicle's JSON (the fields of the coach preset, see docs/usage.md)
+    #[arg(long = "vehicle-file", value_name = "FILE.json")]
+    pub(super) vehicle_file: Option<String>,
+    /// Cars of the vehicle, one after another (coupled if coupler_k or coupler_c > 0)
+    #[arg(long, value_name = "N")]
+    pub(super) cars: Option<usize>,
+    /// Changes to the vehicle preset: NAME=VALUE or NAME*FACTOR, comma-separated, SI (e.g.
+    /// coupler_k=2e6,coupler_c=2e4,c2*2; the names in docs/usage.md)
+    #[arg(long = "vehicle-set", value_name = "SPEC")]
+    pub(super) vehicle_set: Option<String>,
+}
+
+/// The options of `trackvib sweep`.
+#[derive(Args)]
+pub(super) struct SweepArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// The parameter to vary (a name of `trackvib params`)
+    #[arg(long, value_name = "NAME")]
+    pub(super) param: String,
+    /// Range FROM:TO in SI units
+    #[arg(long, value_name = "FROM:TO")]
+    pub(super) range: String,
+    /// Number of values
+    #[arg(long, value_name = "N", default_value_t = 50)]
+    pub(super) n: usize,
+    /// Log spacing (both ends > 0)
+    #[arg(long)]
+    pub(super) log: bool,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    pub(super) freqs: String,
+    /// Position x in m (0 above a sleeper, d/2 mid-span)
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    pub(super) at: f64,
+}
+
+/// The options of `trackvib models`.
+#[derive(Args)]
+pub(super) struct ModelsArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    pub(super) freqs: String,
+    /// Position x in m
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    pub(super) at: f64,
+    /// Models to compute (default all): paper, euler-bernoulli, continuous, vertical-pad,
+    /// zhai, nielsen
+    #[arg(long, value_name = "M1,M2,...")]
+    pub(super) models: Option<String>,
+}
+
+/// The options of `trackvib fit`.
+#[derive(Args)]
+pub(super) struct FitArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// CSV file: f (Hz), magnitude, optionally phase (degrees)
+    #[arg(long, value_name = "FILE")]
+    pub(super) data: String,
+    /// What the file holds: receptance (m/N), mobility (m/s/N) or accelerance (m/s²/N)
+    #[arg(long, value_name = "Q", default_value = "receptance")]
+    pub(super) quantity: String,
+    /// Magnitudes in dB re 1 unit
+    #[arg(long)]
+    pub(super) db: bool,
+    /// Measuring position x, m (0 above a sleeper, d/2 mid-span)
+    #[arg(long, value_name = "X", allow_hyphen_values = true)]
+    pub(super) at: f64,
+    /// Parameters to fit with bounds: NAME:LO:HI,... (SI)
+    #[arg(long = "fit", value_name = "NAME:LO:HI,...")]
+    pub(super) free: String,
+}
+
+/// The options of `trackvib dispersion`.
+#[derive(Args)]
+pub(super) struct DispersionArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Frequency grid FMIN:FMAX:DF in Hz (FMAX included)
+    #[arg(long, value_name = "FMIN:FMAX:DF")]
+    pub(super) freqs: String,
+}
+
+/// The options of `trackvib decay`.
+#[derive(Args)]
+pub(super) struct DecayArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Band centres from FMIN to FMAX, Hz
+    #[arg(long, value_name = "FMIN:FMAX", default_value = "100:5000")]
+    pub(super) bands: String,
+    /// Receiver distances from the excitation in sleeper spans (default: EN 15461's 29)
+    #[arg(long, value_name = "S1,S2,...")]
+    pub(super) spans: Option<String>,
+    /// Frequencies averaged per band
+    #[arg(long, value_name = "N", default_value_t = 10)]
+    pub(super) per_band: usize,
+}
+
+/// The options of `trackvib model`.
+#[derive(Args)]
+pub(super) struct ModelCmdArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+}

@@ -1,0 +1,426 @@
+//! Each `trackvib` command: its options into the request, the run, the output.
+
+use super::args::*;
+use super::{defects, load_model, note_loss, read_file, unit_harmonic};
+use crate::error::Error;
+use crate::grid;
+use crate::request::api;
+use crate::request::specs;
+
+/// `trackvib receptance`.
+pub(super) fn receptance(a: ReceptanceArgs) -> Result<String, Error> {
+    let ReceptanceArgs {
+        model,
+        freqs,
+        at,
+        method: m,
+        source,
+        bays,
+        defect,
+    } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let req = api::ReceptanceRequest {
+        model: Some(p.to_json()),
+        fmin,
+        fmax,
+        df,
+        at: grid::parse_positions(&at, "at")?,
+        method: Some(m),
+        bays,
+        source,
+        defects: defects(&defect)?,
+    };
+    Ok(req.run()?.to_csv())
+}
+
+/// `trackvib moving`.
+pub(super) fn moving(a: MovingArgs) -> Result<String, Error> {
+    let MovingArgs {
+        model,
+        speed,
+        freqs,
+        at,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, 2000.0);
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let req = api::MovingRequest {
+        model: Some(p.to_json()),
+        speed,
+        fmin,
+        fmax,
+        df,
+        at: grid::parse_positions(&at, "at")?,
+        resolution: Default::default(),
+    };
+    let r = req.run()?;
+    eprintln!(
+            "trackvib: note: Green's functions on 0-{:.0} Hz (step {:.3} Hz); estimated error {:.1e} (band), {:.1e} (time window)",
+            r.window.f_stop, r.window.df, r.band_error, r.tail
+        );
+    Ok(r.table.to_csv())
+}
+
+/// `trackvib history`.
+pub(super) fn history(a: HistoryArgs) -> Result<String, Error> {
+    let HistoryArgs {
+        model,
+        speed,
+        freq,
+        duration,
+        x0,
+        dt,
+        static_force,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, 2000.0);
+    let req = api::HistoryRequest {
+        model: Some(p.to_json()),
+        speed,
+        force: unit_harmonic(freq, static_force),
+        duration,
+        x0,
+        dt,
+        resolution: Default::default(),
+    };
+    let h = req.run()?;
+    eprintln!(
+            "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |w| (band)",
+            h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
+        );
+    Ok(api::history_csv(&h))
+}
+
+/// `trackvib green`.
+pub(super) fn green(a: GreenArgs) -> Result<String, Error> {
+    let GreenArgs {
+        model,
+        at,
+        source,
+        duration,
+        band,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, band);
+    let req = api::GreenRequest {
+        model: Some(p.to_json()),
+        at,
+        source,
+        duration,
+        band,
+    };
+    let g = req.run()?;
+    eprintln!(
+            "trackvib: note: Green's functions on 0-{:.0} Hz; estimated error {:.1e} of max |g_w| (band)",
+            g.window.f_stop, g.band_error
+        );
+    Ok(api::green_csv(&g))
+}
+
+/// `trackvib matrix`.
+pub(super) fn matrix(a: MatrixArgs) -> Result<String, Error> {
+    let MatrixArgs {
+        model,
+        speed,
+        x0,
+        duration,
+        band,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, band);
+    let req = api::GreensMatrixRequest {
+        model: Some(p.to_json()),
+        speed,
+        x0,
+        duration,
+        band,
+    };
+    let m = req.run()?;
+    Ok(api::greens_matrix_csv(&m))
+}
+
+/// `trackvib support`.
+pub(super) fn support(a: SupportArgs) -> Result<String, Error> {
+    let p = load_model(&a.model)?;
+    let (fmin, fmax, df) = grid::parse_range(&a.freqs)?;
+    let model = Some(p.to_json());
+    Ok(match a.source {
+        Some(source) => api::support_receptance_csv(
+            &api::SupportReceptanceRequest {
+                model,
+                fmin,
+                fmax,
+                df,
+                source: Some(source),
+            }
+            .run()?,
+        ),
+        None => api::support_csv(
+            &api::SupportRequest {
+                model,
+                fmin,
+                fmax,
+                df,
+            }
+            .run()?,
+        ),
+    })
+}
+
+/// `trackvib params`.
+pub(super) fn params_cmd(a: ParamsArgs) -> Result<String, Error> {
+    let ParamsArgs { model } = a;
+    let p = load_model(&model)?;
+    Ok(api::params_csv(&p))
+}
+
+/// `trackvib support-history`.
+pub(super) fn support_history(a: SupportHistoryArgs) -> Result<String, Error> {
+    let SupportHistoryArgs {
+        model,
+        speed,
+        freq,
+        duration,
+        x0,
+        static_force,
+    } = a;
+    let p = load_model(&model)?;
+    note_loss(&p, 2000.0);
+    let h = api::SupportHistoryRequest {
+        model: Some(p.to_json()),
+        speed,
+        force: unit_harmonic(freq, static_force),
+        duration,
+        x0,
+        resolution: Default::default(),
+    }
+    .run()?;
+    eprintln!(
+            "trackvib: note: step {:.4e} s, Green's functions on 0-{:.0} Hz; estimated error {:.1e} of each row's peak (band)",
+            h.t.get(1).copied().unwrap_or(0.0), h.window.f_stop, h.band_error
+        );
+    Ok(api::support_history_csv(&h))
+}
+
+/// `trackvib interaction`: the options as the page's fields ([`api::InteractionSpecs`], the
+/// files read), the model, the run, the output asked.
+pub(super) fn interaction(a: InteractionArgs) -> Result<String, Error> {
+    let InteractionArgs {
+        model,
+        speed,
+        duration,
+        x0,
+        band,
+        memory,
+        settle,
+        wheel_mass,
+        load,
+        hertz,
+        wheel_mode,
+        roughness,
+        roughness_file,
+        output,
+        defect,
+        axles,
+        impact,
+        wheel_radius,
+        vehicle,
+        vehicle_file,
+        cars,
+        vehicle_set,
+    } = a;
+    let read = |path: &Option<String>, flag: &str, limit: usize| match path {
+        Some(path) => read_file(path, flag, limit).map(Some),
+        None => Ok(None),
+    };
+    let mut specs = api::InteractionSpecs {
+        speed,
+        duration,
+        x0,
+        band,
+        memory,
+        settle,
+        wheel_mass,
+        load,
+        hertz,
+        wheel_mode,
+        roughness,
+        roughness_file: None,
+        defect,
+        axles,
+        impact,
+        wheel_radius,
+        vehicle,
+        vehicle_file: None,
+        cars,
+        vehicle_set,
+    };
+    // The vehicle first, then the model, then the roughness file. The vehicle's file is read
+    // only where it is the vehicle (given with a preset or its changes it is refused unread).
+    if specs.vehicle.is_none() && specs.vehicle_set.is_none() {
+        specs.vehicle_file = read(&vehicle_file, "vehicle-file", api::MAX_MODEL_BYTES)?;
+    } else if vehicle_file.is_some() {
+        specs.vehicle_file = Some(String::new());
+    }
+    specs.check_vehicle()?;
+    let p = load_model(&model)?;
+    note_loss(&p, band);
+    specs.roughness_file = read(&roughness_file, "roughness-file", api::MAX_DATA_BYTES)?;
+    if output == "sleeper" && specs.impact.is_empty() {
+        return Err(Error::input(
+            "output",
+            "`output` sleeper is the sleeper nearest the first impact: give an `impact`",
+        ));
+    }
+    let request = api::InteractionRequest {
+        model: Some(p.to_json()),
+        setup: specs.setup()?,
+        resolution: Default::default(),
+        error_run: None,
+    };
+    let r = request.run()?;
+    eprintln!("trackvib: {}", api::interaction_summary(&r));
+    Ok(match output.as_str() {
+        "history" => api::interaction_csv(&r),
+        "spectrum" => api::interaction_spectrum_csv(&r),
+        "harmonics" => api::interaction_harmonics_csv(&r),
+        "peaks" => api::interaction_peaks_csv(&r),
+        "sleeper" => api::sleeper_loads_csv(&request.sleeper_loads(&r)?)?,
+        other => {
+            return Err(Error::input(
+                "output",
+                format!("'{other}' is not history, spectrum, harmonics, peaks or sleeper"),
+            ))
+        }
+    })
+}
+
+/// `trackvib sweep`.
+pub(super) fn sweep(a: SweepArgs) -> Result<String, Error> {
+    let SweepArgs {
+        model,
+        param,
+        range,
+        n,
+        log,
+        freqs,
+        at,
+    } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let (from, to) = specs::pair(&range, "range", "FROM:TO")?;
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let r = api::SweepRequest {
+        model: Some(p.to_json()),
+        param,
+        values: None,
+        from: Some(from),
+        to: Some(to),
+        n: Some(n),
+        log,
+        fmin,
+        fmax,
+        df,
+        x: at,
+    }
+    .run(threads)?;
+    Ok(api::sweep_csv(&r))
+}
+
+/// `trackvib models`.
+pub(super) fn models(a: ModelsArgs) -> Result<String, Error> {
+    let ModelsArgs {
+        model,
+        freqs,
+        at,
+        models,
+    } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let r = api::ModelsRequest {
+        model: Some(p.to_json()),
+        fmin,
+        fmax,
+        df,
+        x: at,
+        models: models.map(|m| m.split(',').map(|s| s.trim().to_string()).collect()),
+    }
+    .run()?;
+    Ok(api::models_csv(&r))
+}
+
+/// `trackvib fit`.
+pub(super) fn fit(a: FitArgs) -> Result<String, Error> {
+    let FitArgs {
+        model,
+        data,
+        quantity,
+        db,
+        at,
+        free,
+    } = a;
+    let p = load_model(&model)?;
+    let text = read_file(&data, "data", api::MAX_DATA_BYTES)?;
+    let quantity = specs::quantity(&quantity)?;
+    let free = specs::fit_ranges(&free)?;
+    let (_, r) = api::FitRequest {
+        model: Some(p.to_json()),
+        data: api::DataSpec::Text { text, quantity, db },
+        x: at,
+        free,
+    }
+    .run()?;
+    eprintln!(
+        "trackvib: note: RMS residual {:.3} dB (start {:.3} dB), {} evaluations, {}",
+        r.rms_db, r.rms_start_db, r.evaluations, r.termination
+    );
+    Ok(api::fit_csv(&r))
+}
+
+/// `trackvib dispersion`.
+pub(super) fn dispersion(a: DispersionArgs) -> Result<String, Error> {
+    let DispersionArgs { model, freqs } = a;
+    let p = load_model(&model)?;
+    let (fmin, fmax, df) = grid::parse_range(&freqs)?;
+    let (p, waves) = api::DispersionRequest {
+        model: Some(p.to_json()),
+        fmin,
+        fmax,
+        df,
+    }
+    .run()?;
+    Ok(api::dispersion_csv(&p, &waves))
+}
+
+/// `trackvib decay`.
+pub(super) fn decay(a: DecayArgs) -> Result<String, Error> {
+    let DecayArgs {
+        model,
+        bands,
+        spans,
+        per_band,
+    } = a;
+    let p = load_model(&model)?;
+    let (lo, hi) = specs::pair(&bands, "bands", "FMIN:FMAX")?;
+    let spans = spans
+        .map(|s| grid::parse_positions(&s, "spans"))
+        .transpose()?;
+    let r = api::DecayRequest {
+        model: Some(p.to_json()),
+        fmin: Some(lo),
+        fmax: Some(hi),
+        spans,
+        per_band: Some(per_band),
+    }
+    .run()?;
+    Ok(api::decay_csv(&r))
+}
+
+/// `trackvib model`.
+pub(super) fn model_cmd(a: ModelCmdArgs) -> Result<String, Error> {
+    let p = load_model(&a.model)?;
+    let mut out = serde_json::to_string_pretty(&p.to_json()).unwrap_or_default();
+    out.push('\n');
+    Ok(out)
+}
