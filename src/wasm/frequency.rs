@@ -1,0 +1,131 @@
+//! The frequency-domain calls: receptance, the support's receptance, notable frequencies,
+//! dispersion, decay rates.
+
+use super::*;
+
+pub(super) fn receptance_object(r: &ReceptanceResult) -> Result<JsValue, JsValue> {
+    let obj = Object::new();
+    set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
+    set(&obj, "at", &Float64Array::from(r.at.as_slice()).into())?;
+    set(&obj, "re", &arrays(&r.re).into())?;
+    set(&obj, "im", &arrays(&r.im).into())?;
+    Ok(obj.into())
+}
+
+/// `receptance({model, fmin, fmax, df, at: [...], method?, bays?})` →
+/// `{f, at, re: [Float64Array per position], im: [...]}` (m/N).
+#[wasm_bindgen]
+pub fn receptance(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: ReceptanceRequest = from_js(request, "request")?;
+    receptance_object(&req.run().map_err(js_err)?)
+}
+
+/// `supportReceptance({model, fmin, fmax, df, source?})` → `{f, source, re, im}` with rows
+/// rail w at the sleeper x = 0, then its support dofs x, z, α, u, v, per unit force at
+/// `source` (m/N, rad/N).
+#[wasm_bindgen(js_name = supportReceptance)]
+pub fn support_receptance(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: SupportReceptanceRequest = from_js(request, "request")?;
+    let r = req.run().map_err(js_err)?;
+    let (re, im) = crate::request::api::split_complex(&r.rows);
+    let obj = Object::new();
+    set(&obj, "f", &Float64Array::from(r.f.as_slice()).into())?;
+    set(&obj, "source", &r.source.into())?;
+    set(&obj, "re", &arrays(&re).into())?;
+    set(&obj, "im", &arrays(&im).into())?;
+    Ok(obj.into())
+}
+
+#[wasm_bindgen(js_name = supportReceptanceCsv)]
+pub fn support_receptance_csv(request: JsValue) -> Result<String, JsValue> {
+    let req: SupportReceptanceRequest = from_js(request, "request")?;
+    Ok(crate::request::api::support_receptance_csv(
+        &req.run().map_err(js_err)?,
+    ))
+}
+
+/// `notable(f, mag, fPinnedPinned, minProminenceDb)` → `[{kind, f, level_db, prominence_db}]`:
+/// resonances, anti-resonances and the pinned-pinned peak found from a curve.
+#[wasm_bindgen]
+pub fn notable(
+    f: &[f64],
+    mag: &[f64],
+    f_pp: f64,
+    min_prominence_db: f64,
+) -> Result<JsValue, JsValue> {
+    to_js(&crate::analysis::features::notable(
+        f,
+        mag,
+        f_pp,
+        min_prominence_db,
+    ))
+}
+
+/// The rail's lower pinned-pinned frequency (Hz) for a model object.
+#[wasm_bindgen(js_name = pinnedPinned)]
+pub fn pinned_pinned(model: JsValue) -> Result<f64, JsValue> {
+    let v: serde_json::Value = from_js(model, "model")?;
+    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
+    Ok(crate::track::rail::pinned_pinned_hz(&p))
+}
+
+/// `dispersion({model, fmin, fmax, df})` → `{f, alpha: [wave 1, wave 2], beta: [...],
+/// decay: [...] (dB/m)}`: Floquet propagation constants per bay, least attenuated first.
+#[wasm_bindgen]
+pub fn dispersion(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: crate::request::api::DispersionRequest = from_js(request, "request")?;
+    let (p, waves) = req.run().map_err(js_err)?;
+    let col = |g: &dyn Fn(&crate::track::dispersion::Waves) -> [f64; 2], i: usize| -> Vec<f64> {
+        waves.iter().map(|w| g(w)[i]).collect()
+    };
+    let obj = Object::new();
+    set(
+        &obj,
+        "f",
+        &Float64Array::from(waves.iter().map(|w| w.f).collect::<Vec<_>>().as_slice()).into(),
+    )?;
+    for (name, g) in [
+        (
+            "alpha",
+            &(|w: &crate::track::dispersion::Waves| w.alpha)
+                as &dyn Fn(&crate::track::dispersion::Waves) -> [f64; 2],
+        ),
+        ("beta", &|w: &crate::track::dispersion::Waves| w.beta),
+        ("decay", &|w: &crate::track::dispersion::Waves| {
+            w.decay_db_per_m(p.d)
+        }),
+    ] {
+        set(&obj, name, &arrays(&[col(g, 0), col(g, 1)]).into())?;
+    }
+    Ok(obj.into())
+}
+
+/// `decayRates({model, fmin?, fmax?, spans?, per_band?})` → `{fc, nominal, tdr, tdrWave}`
+/// (exact and nominal band centres in Hz, decay rates in dB/m).
+#[wasm_bindgen(js_name = decayRates)]
+pub fn decay_rates(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: crate::request::api::DecayRequest = from_js(request, "request")?;
+    let r = req.run().map_err(js_err)?;
+    let obj = Object::new();
+    set(
+        &obj,
+        "fc",
+        &Float64Array::from(r.iter().map(|b| b.fc).collect::<Vec<_>>().as_slice()).into(),
+    )?;
+    set(
+        &obj,
+        "nominal",
+        &Float64Array::from(r.iter().map(|b| b.nominal).collect::<Vec<_>>().as_slice()).into(),
+    )?;
+    set(
+        &obj,
+        "tdr",
+        &Float64Array::from(r.iter().map(|b| b.tdr).collect::<Vec<_>>().as_slice()).into(),
+    )?;
+    set(
+        &obj,
+        "tdrWave",
+        &Float64Array::from(r.iter().map(|b| b.tdr_wave).collect::<Vec<_>>().as_slice()).into(),
+    )?;
+    Ok(obj.into())
+}
