@@ -316,7 +316,6 @@ pub(crate) fn along_path(
     let d = s.lines.first().map_or(1.0, |l| l.q.d);
     let rows = part.per_bay.unwrap_or(steps).min(steps).max(1);
     let cycles = steps.div_ceil(rows);
-    let (bay_x, r_x) = split(x, d);
     let ds = v * part.dt;
     let mut g: Vec<DMatrix<f64>> = wins.iter().map(|_| DMatrix::zeros(rows, cycles)).collect();
     let lines: Vec<&Line> = s.lines.iter().collect();
@@ -328,54 +327,21 @@ pub(crate) fn along_path(
         let mut am = a_all.columns_mut(0, 6 * n);
         let mut bm = DMatrix::<f64>::zeros(6 * n, cycles);
         for (kk, line) in block.iter().enumerate() {
-            let (om, q) = (line.om, &line.q);
-            let src = q.source(x)?;
-            let a = src.left_amplitude();
+            let src = line.q.source(x)?;
             let hxx = if subtract {
                 src.u[(0, 0)]
             } else {
                 C64::new(0.0, 0.0)
             };
-            let step = q.left_step();
-            // Rows: source i steps behind x. Only the first row of the rail transfer T(r) is
-            // needed; it follows r → r − ds by row(T(r − ds)) = row(T(r)) · T(−ds).
-            let t_back = q.rail.transfer(-ds);
-            let mut tr = q.rail.transfer_row(r_x);
-            let mut cur_bay = bay_x;
-            let mut local = r_x;
-            let rot = C64::from_polar(1.0, om * part.dt);
-            let mut ph = C64::new(1.0, 0.0);
-            for i in 0..rows {
-                if i % 128 == 0 {
-                    ph = C64::from_polar(1.0, om * i as f64 * part.dt);
-                } else {
-                    ph *= rot;
-                }
-                if i > 0 {
-                    local -= ds;
-                    if local < -1e-12 * d {
-                        // Crossed a sleeper: restart the recurrence exactly in the bay behind.
-                        let (b, r) = split(x - i as f64 * ds, d);
-                        cur_bay = b;
-                        local = r;
-                        tr = q.rail.transfer_row(r);
-                    } else {
-                        tr = row_times(tr, &t_back);
-                    }
-                }
-                let mut row = q.left_row(tr);
-                if cur_bay < bay_x {
-                    row = mul_row(row, step);
-                }
-                let vals = [row[0] * ph, row[1] * ph, ph];
+            for (i, vals) in path_rows(line, x, ds, part.dt, rows).iter().enumerate() {
                 for c in 0..3 {
                     am[(i, 3 * kk + c)] = vals[c].re;
                     am[(i, 3 * n + 3 * kk + c)] = vals[c].im;
                 }
             }
             // Columns: m whole bays further back, m·d/V later.
-            let mut col = a;
-            let cyc = C64::from_polar(1.0, om * d / v);
+            let mut col = src.left_amplitude();
+            let cyc = C64::from_polar(1.0, line.om * d / v);
             let mut ph = C64::new(1.0, 0.0);
             for m in 0..cycles {
                 let vals = [col[0] * ph, col[1] * ph, -hxx * ph];
@@ -383,35 +349,11 @@ pub(crate) fn along_path(
                     bm[(3 * kk + c, m)] = vals[c].re;
                     bm[(3 * n + 3 * kk + c, m)] = -vals[c].im;
                 }
-                col = mul_col(step, col);
+                col = mul_col(line.q.left_step(), col);
                 ph *= cyc;
             }
         }
-        // Window weights scale the rows of B (the small factor). The first window is applied
-        // in full; each further one as its difference from the first, only where they differ.
-        let am = a_all.columns(0, 6 * n);
-        for (wi, win) in wins.iter().enumerate() {
-            let weights: Vec<f64> = block
-                .iter()
-                .map(|l| {
-                    if wi == 0 {
-                        win.w(l.k)
-                    } else {
-                        win.w(l.k) - wins[0].w(l.k)
-                    }
-                })
-                .collect();
-            if weights.iter().all(|w| *w == 0.0) {
-                continue;
-            }
-            let mut bw = bm.clone();
-            for (kk, w) in weights.iter().enumerate() {
-                for r in (0..3).flat_map(|c| [3 * kk + c, 3 * n + 3 * kk + c]) {
-                    bw.row_mut(r).scale_mut(*w);
-                }
-            }
-            g[wi] += am * bw;
-        }
+        add_windows(&mut g, &a_all, &bm, block, wins);
     }
     for wi in 1..g.len() {
         let (first, rest) = g.split_at_mut(1);
@@ -420,6 +362,84 @@ pub(crate) fn along_path(
     Ok(g.iter()
         .map(|gw| (0..steps).map(|j| gw[(j % rows, j / rows)]).collect())
         .collect())
+}
+
+/// One line's rows of [`along_path`]'s A: for the source i steps behind x (i < `rows`, step
+/// `ds`), ρ(i) e^{iΩ i dt} (its two components) and e^{iΩ i dt}. Only the first row of the
+/// rail transfer T(r) is needed; it follows r → r − ds by row(T(r − ds)) = row(T(r)) · T(−ds),
+/// restarted exactly at each sleeper crossed.
+fn path_rows(line: &Line, x: f64, ds: f64, dt: f64, rows: usize) -> Vec<[C64; 3]> {
+    let (om, q) = (line.om, &line.q);
+    let d = q.d;
+    let (bay_x, r_x) = split(x, d);
+    let step = q.left_step();
+    let t_back = q.rail.transfer(-ds);
+    let mut tr = q.rail.transfer_row(r_x);
+    let mut cur_bay = bay_x;
+    let mut local = r_x;
+    let rot = C64::from_polar(1.0, om * dt);
+    let mut ph = C64::new(1.0, 0.0);
+    let mut out = Vec::with_capacity(rows);
+    for i in 0..rows {
+        if i % 128 == 0 {
+            ph = C64::from_polar(1.0, om * i as f64 * dt);
+        } else {
+            ph *= rot;
+        }
+        if i > 0 {
+            local -= ds;
+            if local < -1e-12 * d {
+                // Crossed a sleeper: restart the recurrence exactly in the bay behind.
+                let (b, r) = split(x - i as f64 * ds, d);
+                cur_bay = b;
+                local = r;
+                tr = q.rail.transfer_row(r);
+            } else {
+                tr = row_times(tr, &t_back);
+            }
+        }
+        let mut row = q.left_row(tr);
+        if cur_bay < bay_x {
+            row = mul_row(row, step);
+        }
+        out.push([row[0] * ph, row[1] * ph, ph]);
+    }
+    out
+}
+
+/// Adds a block's products A B to `g`, B's rows scaled by each window's weights: the first
+/// window in full, each further one as its difference from the first, only where they differ.
+fn add_windows(
+    g: &mut [DMatrix<f64>],
+    a_all: &DMatrix<f64>,
+    bm: &DMatrix<f64>,
+    block: &[&Line],
+    wins: &[Window],
+) {
+    let n = block.len();
+    let am = a_all.columns(0, 6 * n);
+    for (wi, win) in wins.iter().enumerate() {
+        let weights: Vec<f64> = block
+            .iter()
+            .map(|l| {
+                if wi == 0 {
+                    win.w(l.k)
+                } else {
+                    win.w(l.k) - wins[0].w(l.k)
+                }
+            })
+            .collect();
+        if weights.iter().all(|w| *w == 0.0) {
+            continue;
+        }
+        let mut bw = bm.clone();
+        for (kk, w) in weights.iter().enumerate() {
+            for r in (0..3).flat_map(|c| [3 * kk + c, 3 * n + 3 * kk + c]) {
+                bw.row_mut(r).scale_mut(*w);
+            }
+        }
+        g[wi] += am * bw;
+    }
 }
 
 /// Longest history, s.
