@@ -332,67 +332,28 @@ fn add_line(
     line: &crate::time::green::Line,
     terms: &[(f64, C64)],
     samples: Option<&[f64]>,
-    acc_out: &mut Accumulators,
+    sums: &mut Accumulators,
 ) -> Result<(), Error> {
-    let (window, narrow, dt, t, locals, place) = (
-        &plan.window,
-        &plan.narrow,
-        plan.dt,
-        &plan.t,
-        &plan.locals,
-        &plan.place,
-    );
-    let steps = t.len();
-    // Lag-0 correction (as for the loading-point history): the band-limited g leaks to
-    // negative lags, which a convolution from τ = 0 never sees; near the load (the rail row,
-    // the pad force) that part is not small. Per force term σ and step, the lost part is
-    // S(ξ_n, σ) − ∫₀^L g_W(0, ξ_n, u) e^{−iσu} du, added as Re[c_σ e^{iσt} (…)]; the integral
-    // runs over the lags the spectrum resolves (L = T_g − 0.05 s) and is summed per line:
-    // ∫₀^L Re[R e^{iΩu}] e^{−iσu} du = ½ [R I(Ω − σ) + R̄ I(−Ω − σ)], I(ν) = ∫₀^L e^{iνu} du.
-    let lag_span = 1.0 / window.df - 0.05;
-    let big_i = |nu: f64| -> C64 {
-        if (nu * lag_span).abs() < 1e-9 {
-            C64::new(lag_span, 0.0)
-        } else {
-            (C64::from_polar(1.0, nu * lag_span) - 1.0) / C64::new(0.0, nu)
-        }
-    };
-    let (out, out2, seen, seen2) = (
-        &mut *acc_out.out,
-        &mut *acc_out.out2,
-        &mut *acc_out.seen,
-        &mut *acc_out.seen2,
-    );
     let q = &line.q;
     let stiff = Stiffness::new(p, q);
-    let (wk, wk2) = (window.w(line.k), narrow.w(line.k));
+    let (wk, wk2) = (plan.window.w(line.k), plan.narrow.w(line.k));
     let src = q.source(0.0)?;
-    let (rr, rl): (Vec<[C64; 2]>, Vec<[C64; 2]>) = locals
+    // The right and left rows at each local position of the path.
+    let (rr, rl): (Vec<[C64; 2]>, Vec<[C64; 2]>) = plan
+        .locals
         .iter()
         .map(|&r| {
             let t0 = q.rail.transfer_row(r);
             (q.right_row(t0), q.left_row(t0))
         })
         .unzip();
-    // Per force term σ: rotation over a step and the two product-integration weights.
-    let per_term: Vec<(C64, C64, C64, f64, C64)> = terms
-        .iter()
-        .map(|&(sigma, c)| {
-            let nu = line.om - sigma;
-            let (a, b) = filon(nu, dt);
-            (C64::from_polar(1.0, nu * dt), a, b, sigma, c)
-        })
-        .collect();
-    let leak: Vec<(C64, C64)> = terms
-        .iter()
-        .map(|&(sigma, _)| (big_i(line.om - sigma) * 0.5, big_i(-line.om - sigma) * 0.5))
-        .collect();
+    let weights = TermWeights::new(line.om, terms, plan.dt, 1.0 / plan.window.df - 0.05);
     let mut acc = vec![[C64::new(0.0, 0.0); 2]; terms.len()];
     let mut bay = i64::MIN;
     let mut amp = M2::zeros();
     let mut prev = [C64::new(0.0, 0.0); 2];
-    for n in 0..steps {
-        let (b, j) = place[n];
+    for n in 0..plan.t.len() {
+        let (b, j) = plan.place[n];
         if b != bay {
             bay = b;
             amp = if b >= 0 {
@@ -409,8 +370,67 @@ fn add_line(
             row[0] * amp[(0, 1)] + row[1] * amp[(1, 1)],
         ];
         let cur = [per_unit[0] * scale, per_unit[1] * scale];
+        let total = weights.advance(&mut acc, prev, cur, n, plan.t[n]);
+        prev = cur;
+        // The lag-0 integrals per unit force (the correction scales them by the sample).
+        let unit = stiff.rows(q, per_unit);
+        sums.add(n, &unit, &stiff.rows(q, total), &weights.leak, (wk, wk2));
+    }
+    Ok(())
+}
+
+/// One line's weights per force term σ: the rotation over a step and the two
+/// product-integration weights, and the lag-0 integrals' factors.
+///
+/// Lag-0 correction (as for the loading-point history): the band-limited g leaks to negative
+/// lags, which a convolution from τ = 0 never sees; near the load (the rail row, the pad force)
+/// that part is not small. Per force term σ and step, the lost part is S(ξ_n, σ) −
+/// ∫₀^L g_W(0, ξ_n, u) e^{−iσu} du, added as Re[c_σ e^{iσt} (…)]; the integral runs over the
+/// lags the spectrum resolves (L = T_g − 0.05 s) and is summed per line:
+/// ∫₀^L Re[R e^{iΩu}] e^{−iσu} du = ½ [R I(Ω − σ) + R̄ I(−Ω − σ)], I(ν) = ∫₀^L e^{iνu} du.
+struct TermWeights {
+    /// (rotation, weight of the previous sample, of the current one, σ, the term's c).
+    per_term: Vec<(C64, C64, C64, f64, C64)>,
+    /// (½ I(Ω − σ), ½ I(−Ω − σ)).
+    leak: Vec<(C64, C64)>,
+}
+
+impl TermWeights {
+    fn new(om: f64, terms: &[(f64, C64)], dt: f64, lag_span: f64) -> Self {
+        let big_i = |nu: f64| -> C64 {
+            if (nu * lag_span).abs() < 1e-9 {
+                C64::new(lag_span, 0.0)
+            } else {
+                (C64::from_polar(1.0, nu * lag_span) - 1.0) / C64::new(0.0, nu)
+            }
+        };
+        let per_term = terms
+            .iter()
+            .map(|&(sigma, c)| {
+                let nu = om - sigma;
+                let (a, b) = filon(nu, dt);
+                (C64::from_polar(1.0, nu * dt), a, b, sigma, c)
+            })
+            .collect();
+        let leak = terms
+            .iter()
+            .map(|&(sigma, _)| (big_i(om - sigma) * 0.5, big_i(-om - sigma) * 0.5))
+            .collect();
+        TermWeights { per_term, leak }
+    }
+
+    /// Step n of the running sums `acc` (per term) from the previous and the current sample,
+    /// and their total with each term's phase at t.
+    fn advance(
+        &self,
+        acc: &mut [[C64; 2]],
+        prev: [C64; 2],
+        cur: [C64; 2],
+        n: usize,
+        t: f64,
+    ) -> [C64; 2] {
         let mut total = [C64::new(0.0, 0.0); 2];
-        for (a, &(rot, wa, wb, sigma, c)) in acc.iter_mut().zip(&per_term) {
+        for (a, &(rot, wa, wb, sigma, c)) in acc.iter_mut().zip(&self.per_term) {
             if n > 0 {
                 for i in 0..2 {
                     a[i] = a[i] * rot + prev[i] * wa + cur[i] * wb;
@@ -420,28 +440,40 @@ fn add_line(
             let phase = if sigma == 0.0 {
                 c
             } else {
-                c * C64::from_polar(1.0, sigma * t[n])
+                c * C64::from_polar(1.0, sigma * t)
             };
             total[0] += a[0] * phase;
             total[1] += a[1] * phase;
         }
-        prev = cur;
-        // The lag-0 integrals per unit force (the correction scales them by the sample).
-        let unit = stiff.rows(q, per_unit);
+        total
+    }
+}
+
+impl Accumulators<'_> {
+    /// Step n's part of one line (window weights `w` = (full, narrowed)): the lag-0 integrals
+    /// of the per-unit rows `unit`, and the rows `r`.
+    // c indexes the 8 rows of every array alike.
+    #[allow(clippy::needless_range_loop)]
+    fn add(
+        &mut self,
+        n: usize,
+        unit: &[C64; 8],
+        r: &[C64; 8],
+        leak: &[(C64, C64)],
+        (wk, wk2): (f64, f64),
+    ) {
         for (ti, &(ia, ib)) in leak.iter().enumerate() {
             for c in 0..8 {
                 let v = unit[c] * ia + unit[c].conj() * ib;
-                seen[ti][n][c] += v * wk;
-                seen2[ti][n][c] += v * wk2;
+                self.seen[ti][n][c] += v * wk;
+                self.seen2[ti][n][c] += v * wk2;
             }
         }
-        let r = stiff.rows(q, total);
         for c in 0..8 {
-            out[c][n] += wk * r[c].re;
-            out2[c][n] += wk2 * r[c].re;
+            self.out[c][n] += wk * r[c].re;
+            self.out2[c][n] += wk2 * r[c].re;
         }
     }
-    Ok(())
 }
 
 /// Adds the lag-0 correction: per force term σ and step, the exact per-unit response at σ minus
