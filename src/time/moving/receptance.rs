@@ -96,9 +96,57 @@ pub fn moving_receptance_with(
     let part = Partition::new(dt_max, v, p.d, steps);
     let steps = (duration / part.dt).ceil() as usize;
     let high = HighBand::new(p, &window, v, res)?;
+    let path = Path {
+        spectrum,
+        window,
+        v,
+        part,
+        steps,
+        high,
+    };
     let (mut h, mut band_error, mut tail) = (Vec::new(), 0.0f64, 0.0f64);
+    let fmax = freqs.iter().cloned().fold(0.0, f64::max);
     for (j, &x) in at.iter().enumerate() {
-        let d_low = along_path(&spectrum, &[window], v, x, part, steps, true)?
+        let (row, e, t) = path.receptance_at(x, &stationary(j)?, freqs)?;
+        band_error = band_error.max(e);
+        tail = tail.max(t);
+        h.push(crate::track::receptance::finite_or_error(row, fmax)?);
+    }
+    if band_error.is_nan() {
+        band_error = f64::INFINITY;
+    }
+    Ok(MovingReceptance {
+        h,
+        band_error,
+        tail,
+        window,
+        dt: part.dt,
+        duration,
+    })
+}
+
+/// What H_V at every position shares: the spectrum and window of D = g(x, x − Vt, t) −
+/// g(x, x, t), its partition over the time integral, and the high band.
+struct Path {
+    spectrum: Spectrum,
+    window: Window,
+    v: f64,
+    part: Partition,
+    steps: usize,
+    high: Option<HighBand>,
+}
+
+impl Path {
+    /// H_V(x, f) at one position from its stationary part `h0` (per frequency), with the
+    /// largest band error and truncation there (relative to |H_V|).
+    fn receptance_at(
+        &self,
+        x: f64,
+        h0: &[C64],
+        freqs: &[f64],
+    ) -> Result<(Vec<C64>, f64, f64), Error> {
+        let (v, part, steps) = (self.v, self.part, self.steps);
+        let d_low = along_path(&self.spectrum, &[self.window], v, x, part, steps, true)?
             .pop()
             .unwrap_or_default();
         // Truncation of the time integral at T: the same transform stopped at 0.8 T. (The size
@@ -112,23 +160,11 @@ pub fn moving_receptance_with(
             .map(|(n, v)| if n < cut { *v } else { 0.0 })
             .collect();
         let short = Transform::new(&d_short, part.dt, freqs);
-        let d_high = match &high {
-            Some(hb) => {
-                let mut both = along_path(
-                    &hb.spectrum,
-                    &[hb.spectrum.window, hb.narrow],
-                    v,
-                    x,
-                    hb.part,
-                    hb.steps,
-                    true,
-                )?;
-                let n = both.pop().unwrap_or_default();
-                Some((both.pop().unwrap_or_default(), n, hb.part.dt))
-            }
+        let d_high = match &self.high {
+            Some(hb) => Some(hb.along(v, x)?),
             None => None,
         };
-        let h0 = stationary(j)?;
+        let (mut band_error, mut tail) = (0.0f64, 0.0f64);
         let mut row = Vec::with_capacity(freqs.len());
         let low = Transform::new(&d_low, part.dt, freqs);
         for (i, &f) in freqs.iter().enumerate() {
@@ -148,20 +184,8 @@ pub fn moving_receptance_with(
             tail = tail.max((a - a_short).norm() / hv.norm());
             row.push(hv);
         }
-        let fmax = freqs.iter().cloned().fold(0.0, f64::max);
-        h.push(crate::track::receptance::finite_or_error(row, fmax)?);
+        Ok((row, band_error, tail))
     }
-    if band_error.is_nan() {
-        band_error = f64::INFINITY;
-    }
-    Ok(MovingReceptance {
-        h,
-        band_error,
-        tail,
-        window,
-        dt: part.dt,
-        duration,
-    })
 }
 
 /// The high band of the moving receptance: lines from the main window's taper up to three
@@ -181,6 +205,14 @@ struct HighBand {
 }
 
 impl HighBand {
+    /// D on the high band's grid at x, for its full and its narrowed window, and its step.
+    fn along(&self, v: f64, x: f64) -> Result<(Vec<f64>, Vec<f64>, f64), Error> {
+        let wins = [self.spectrum.window, self.narrow];
+        let mut both = along_path(&self.spectrum, &wins, v, x, self.part, self.steps, true)?;
+        let n = both.pop().unwrap_or_default();
+        Ok((both.pop().unwrap_or_default(), n, self.part.dt))
+    }
+
     /// Lags of the high band, s: at least 30 ms and until the source has moved two bays on
     /// (at most 0.12 s). At low speed the high-frequency ringing of an undamped rail under
     /// the sleepers next to the load lasts as long as the load is near them: a fixed 30 ms left
