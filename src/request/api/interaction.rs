@@ -1,6 +1,7 @@
 //! The wheel–rail interaction request and its one-paragraph summary.
 
 use super::*;
+use crate::wheel_rail::interaction::Interaction;
 
 /// A wheel rolling over the track (wheel–rail interaction in the time domain).
 #[derive(Clone, Debug, Deserialize)]
@@ -64,7 +65,7 @@ impl InteractionRequest {
 }
 
 /// One paragraph for people: extremes, contact loss, harmonics, error estimates.
-pub fn interaction_summary(r: &crate::wheel_rail::interaction::Interaction) -> String {
+pub fn interaction_summary(r: &Interaction) -> String {
     let mut s = format!(
         "contact force {:.1} to {:.1} kN after {:.3} s; static Hertz compression {:.2} µm, k_H = {:.3e} N/m; ",
         r.min_force / 1e3,
@@ -90,33 +91,7 @@ pub fn interaction_summary(r: &crate::wheel_rail::interaction::Interaction) -> S
     if !h.is_empty() {
         s.push_str(&format!("sleeper passing: {}; ", h.join(", ")));
     }
-    if !r.peaks.is_empty() {
-        let each: Vec<String> = r
-            .peaks
-            .iter()
-            .take(4)
-            .map(|k| {
-                format!(
-                    "wheel {} {} at {:.4} s P1 {:.1} kN, P2 {:.1} kN",
-                    k.wheel,
-                    k.kind,
-                    k.enter.max(0.0),
-                    k.p1 / 1e3,
-                    k.p2 / 1e3
-                )
-            })
-            .collect();
-        let more = if r.peaks.len() > 4 {
-            format!(" (and {} more: --output peaks)", r.peaks.len() - 4)
-        } else {
-            String::new()
-        };
-        s.push_str(&format!(
-            "impacts (P2 low-passed at {:.0} Hz): {}{more}; ",
-            crate::wheel_rail::interaction::P2_CUTOFF,
-            each.join("; ")
-        ));
-    }
+    s.push_str(&impacts_part(r));
     let largest = if r.axles.is_empty() {
         ""
     } else {
@@ -126,34 +101,72 @@ pub fn interaction_summary(r: &crate::wheel_rail::interaction::Interaction) -> S
         "step {:.3e} s; error bound {:.1e} of the static load (band and time step{largest}), kernel tail {:.1e}",
         r.dt, r.band_error, r.tail
     ));
-    if !r.axles.is_empty() {
-        let each: Vec<String> = r
-            .axles
-            .iter()
-            .enumerate()
-            .map(|(k, a)| {
-                let lost = if a.first_loss.is_some() {
-                    format!(", contact lost {:.5} s", a.loss_time_window)
-                } else {
-                    String::new()
-                };
-                format!(
-                    "wheel {} ({:.3} m behind) {:.1} to {:.1} kN{lost}, error bound {:.1e}",
-                    k + 2,
-                    a.behind,
-                    a.min_force / 1e3,
-                    a.max_force / 1e3,
-                    a.band_error
-                )
-            })
-            .collect();
-        s.push_str(&format!(
-            "; {}; positions rounded to whole steps by at most {:.1} mm; {} pair kernels (left out: those below {:.1e} of a wheel's own)",
-            each.join("; "),
-            r.axle_rounding * 1e3,
-            r.pair_kernels,
-            r.pair_cut.max(crate::wheel_rail::interaction::PAIR_CUT)
-        ));
-    }
+    s.push_str(&further_wheels_part(r));
     s
+}
+
+/// The summary's impacts: the first four peaks (none: empty).
+fn impacts_part(r: &Interaction) -> String {
+    if r.peaks.is_empty() {
+        return String::new();
+    }
+    let each: Vec<String> = r
+        .peaks
+        .iter()
+        .take(4)
+        .map(|k| {
+            format!(
+                "wheel {} {} at {:.4} s P1 {:.1} kN, P2 {:.1} kN",
+                k.wheel,
+                k.kind,
+                k.enter.max(0.0),
+                k.p1 / 1e3,
+                k.p2 / 1e3
+            )
+        })
+        .collect();
+    let more = if r.peaks.len() > 4 {
+        format!(" (and {} more: --output peaks)", r.peaks.len() - 4)
+    } else {
+        String::new()
+    };
+    format!(
+        "impacts (P2 low-passed at {:.0} Hz): {}{more}; ",
+        crate::wheel_rail::interaction::P2_CUTOFF,
+        each.join("; ")
+    )
+}
+
+/// The summary's further wheels, their rounding and pair kernels (one wheel: empty).
+fn further_wheels_part(r: &Interaction) -> String {
+    if r.axles.is_empty() {
+        return String::new();
+    }
+    let each: Vec<String> = r
+        .axles
+        .iter()
+        .enumerate()
+        .map(|(k, a)| {
+            let lost = if a.first_loss.is_some() {
+                format!(", contact lost {:.5} s", a.loss_time_window)
+            } else {
+                String::new()
+            };
+            format!(
+                "wheel {} ({:.3} m behind) {:.1} to {:.1} kN{lost}, error bound {:.1e}",
+                k + 2,
+                a.behind,
+                a.min_force / 1e3,
+                a.max_force / 1e3,
+                a.band_error
+            )
+        })
+        .collect();
+    format!(
+        "; {}; positions rounded to whole steps by at most {:.1} mm; {} pair kernels (left out: those below {:.1e} of a wheel's own)",
+        each.join("; "),
+        r.axle_rounding * 1e3,
+        r.pair_kernels,
+        r.pair_cut.max(crate::wheel_rail::interaction::PAIR_CUT)
+    )
 }
