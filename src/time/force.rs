@@ -104,32 +104,62 @@ impl Force {
     }
 }
 
-/// The force's harmonic components (ω_c, complex amplitude p̂_c) for the lag-0 correction.
+/// The force's two decompositions into harmonic terms, one for each lag-0 correction that
+/// uses it (the loading point's, `crate::time::moving::history`; the support's,
+/// `crate::time::support_forces`).
 ///
 /// Lag-0 correction ("missing mass"): g has a jump at lag 0 that no band limit resolves, and
 /// the band-limited g leaks to negative lags, which a convolution from τ = 0 never sees.
 /// For each harmonic component ω_c of the force the lost part is exactly
 /// c(x, ω_c) = H(x, x, ω_c) − Σ_j c_j g_W(x, x, t_j) e^{−iω_c t_j} dt (lags over the decay of
 /// g), added as Re[p̂_c e^{iω_c t} c(x, ω_c)]; sampled forces get the static part P(t) c(x, 0).
-pub(crate) fn force_components(force: &Force) -> Vec<(f64, C64)> {
-    match force {
-        Force::Harmonic {
-            static_: p0,
-            amplitude: p1,
-            freq: f,
-            phase,
-        } if *f > 0.0 => {
-            vec![
-                (0.0, C64::new(*p0, 0.0)),
-                (2.0 * PI * f, C64::from_polar(*p1, *phase)),
-            ]
+impl Force {
+    /// One-sided: (ω_c ≥ 0, complex amplitude p̂_c), P = Re Σ p̂_c e^{iω_c t} (a harmonic force
+    /// at 0 Hz is one static term; a sampled force one unit term the samples multiply).
+    pub(crate) fn components(&self) -> Vec<(f64, C64)> {
+        match self {
+            Force::Harmonic {
+                static_: p0,
+                amplitude: p1,
+                freq: f,
+                phase,
+            } if *f > 0.0 => {
+                vec![
+                    (0.0, C64::new(*p0, 0.0)),
+                    (2.0 * PI * f, C64::from_polar(*p1, *phase)),
+                ]
+            }
+            Force::Harmonic {
+                static_: p0,
+                amplitude: p1,
+                phase,
+                ..
+            } => vec![(0.0, C64::new(p0 + p1 * phase.cos(), 0.0))],
+            Force::Samples { .. } => vec![(0.0, C64::new(1.0, 0.0))],
         }
-        Force::Harmonic {
-            static_: p0,
-            amplitude: p1,
-            phase,
-            ..
-        } => vec![(0.0, C64::new(p0 + p1 * phase.cos(), 0.0))],
-        Force::Samples { .. } => vec![(0.0, C64::new(1.0, 0.0))],
+    }
+
+    /// Two-sided: P = Σ c_σ e^{iστ} (harmonic: σ = 0, ±ω0), or one term c = 1 with the samples
+    /// at `t` multiplying it.
+    pub(crate) fn two_sided_terms(&self, t: &[f64]) -> (Vec<(f64, C64)>, Option<Vec<f64>>) {
+        match self {
+            Force::Harmonic {
+                static_: p0,
+                amplitude: p1,
+                freq: f,
+                phase,
+            } => {
+                let w0 = 2.0 * PI * f;
+                let half = C64::from_polar(0.5 * p1, *phase);
+                (
+                    vec![(0.0, C64::new(*p0, 0.0)), (w0, half), (-w0, half.conj())],
+                    None,
+                )
+            }
+            Force::Samples { .. } => (
+                vec![(0.0, C64::new(1.0, 0.0))],
+                Some(t.iter().map(|&t| self.at(t)).collect()),
+            ),
+        }
     }
 }

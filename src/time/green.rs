@@ -470,7 +470,7 @@ pub fn green(p: &Params, x: f64, xi: f64, duration: f64, f_band: f64) -> Result<
         spectrum,
     } = Plan::new(p, Window::for_load(f_band, 0.0, p.d, duration))?;
     let dt = window.dt_max();
-    let steps = (duration / dt).floor() as usize + 1;
+    let steps = crate::time::samples::step_count(duration, dt);
     let node = split(x, p.d).0 as f64 * p.d;
     let mut out = vec![vec![0.0; steps]; 6];
     let mut out2 = vec![0.0; steps];

@@ -150,7 +150,7 @@ pub fn moving_history_as(
     }
     let plan = SupportPlan::new(p, v, x0, force, duration, res)?;
     let steps = plan.t.len();
-    let (terms, samples) = force_terms(force, &plan.t);
+    let (terms, samples) = force.two_sided_terms(&plan.t);
     let mut out = vec![vec![0.0; steps]; 8];
     let mut out2 = vec![vec![0.0; steps]; 8];
     let mut seen = vec![vec![[C64::new(0.0, 0.0); 8]; steps]; terms.len()];
@@ -236,7 +236,7 @@ impl SupportPlan {
         } else {
             (dt_max, 1)
         };
-        let steps = (duration / dt).floor() as usize + 1;
+        let steps = crate::time::samples::step_count(duration, dt);
         // Cost and memory grow as lines × steps, both ∝ T, plus lines × the distinct positions of
         // a bay's steps (a transfer row each; at a crawl every step is distinct): bound both at
         // about 10 s of work (measured: 0.001 m/s for 10 s, 3.7e7 of each, took 49 s).
@@ -288,30 +288,6 @@ impl SupportPlan {
             locals,
             place,
         })
-    }
-}
-
-/// The force as Σ c_σ e^{iστ} (harmonic: σ = 0, ±ω0), or one term c = 1 with the samples
-/// multiplying S.
-fn force_terms(force: &Force, t: &[f64]) -> (Vec<(f64, C64)>, Option<Vec<f64>>) {
-    match force {
-        Force::Harmonic {
-            static_: p0,
-            amplitude: p1,
-            freq: f,
-            phase,
-        } => {
-            let w0 = 2.0 * std::f64::consts::PI * f;
-            let half = C64::from_polar(0.5 * p1, *phase);
-            (
-                vec![(0.0, C64::new(*p0, 0.0)), (w0, half), (-w0, half.conj())],
-                None,
-            )
-        }
-        Force::Samples { .. } => (
-            vec![(0.0, C64::new(1.0, 0.0))],
-            Some(t.iter().map(|&t| force.at(t)).collect()),
-        ),
     }
 }
 

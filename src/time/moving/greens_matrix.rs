@@ -4,7 +4,7 @@
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::green::{along_path, check_band, check_duration, Partition, Plan, Window};
-use crate::time::samples::check_speed;
+use crate::time::samples::{check_speed, samples_within, step_count};
 
 /// The Green's matrix of the track (paper §2): g^w(x_i, x_i − V t_j, t_j) for the receivers
 /// x_i = x0 + i·V·dt of one sleeper bay (the partition repeats every bay) and lags t_j = j·dt:
@@ -46,9 +46,9 @@ pub fn greens_matrix(
     let window = Window::for_load(f_band, v, p.d, duration);
     let spectrum = Plan::new(p, window)?.spectrum;
     let dt_max = window.dt_max();
-    let est = (duration / dt_max).ceil() as usize;
+    let est = samples_within(duration, dt_max);
     let part = Partition::new(dt_max, v, p.d, est);
-    let steps = (duration / part.dt).floor() as usize + 1;
+    let steps = step_count(duration, part.dt);
     let receivers = part.per_bay.unwrap_or(steps).min(steps);
     if receivers * steps > MAX_MATRIX {
         return Err(Error::input("duration", format!("the matrix would have {} entries, more than {MAX_MATRIX}; shorten the duration or raise the speed", receivers * steps)));

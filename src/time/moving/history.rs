@@ -6,9 +6,9 @@
 use super::convolution::BlockState;
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::force::{force_components, Force};
+use crate::time::force::Force;
 use crate::time::green::{check_duration, Line, Partition, Plan, Resolution, Spectrum, Window};
-use crate::time::samples::{check_speed, step_count};
+use crate::time::samples::{check_speed, samples_within, step_count};
 use crate::track::periodic::{split, Frequency};
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
@@ -82,7 +82,7 @@ pub fn history_as(
     let (part, steps) = (plan.part, plan.steps);
     let force_n: Vec<f64> = (0..steps).map(|n| force.at(n as f64 * part.dt)).collect();
     let (mut out, mut out_narrow) = (vec![0.0; steps], vec![0.0; steps]);
-    let comps = force_components(force);
+    let comps = force.components();
     let lags = ((1.0 / plan.window.df - 0.05) / part.dt).floor().max(1.0);
     let mut missing = vec![vec![[C64::new(0.0, 0.0); 2]; comps.len()]; plan.cells.len()];
     // Lines in blocks, state stored by line (structure of arrays) so the per-step update over
@@ -186,7 +186,7 @@ impl HistoryPlan {
         } = Plan::new(p, window).map_err(|e| Error::input("duration", e.message))?;
         // Fine enough for the window's band and for 10 samples per period of the force.
         let dt_max = step(&window);
-        let est = (duration / dt_max).ceil() as usize;
+        let est = samples_within(duration, dt_max);
         if est > 2_000_000 {
             return Err(Error::input(
                 "dt",

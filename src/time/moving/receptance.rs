@@ -7,7 +7,7 @@ use crate::error::Error;
 use crate::params::Params;
 use crate::time::fourier::{fourier2, Transform};
 use crate::time::green::{along_path, Partition, Plan, Resolution, Spectrum, Window, BAND_BOUND};
-use crate::time::samples::check_speed;
+use crate::time::samples::{check_speed, samples_within};
 use crate::track::periodic::Frequency;
 use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
@@ -92,9 +92,9 @@ pub fn moving_receptance_with(
     // kinks of D (the source crossing a sleeper), and the same sum over every other sample
     // (still at the Nyquist rate) measures that error.
     let dt_max = dt_max.unwrap_or(0.5 * window.dt_max());
-    let steps = (duration / dt_max).ceil() as usize;
+    let steps = samples_within(duration, dt_max);
     let part = Partition::new(dt_max, v, p.d, steps);
-    let steps = (duration / part.dt).ceil() as usize;
+    let steps = samples_within(duration, part.dt);
     let high = HighBand::new(p, &window, v, res)?;
     let path = Path {
         spectrum,
@@ -247,9 +247,9 @@ impl HighBand {
             narrow, spectrum, ..
         } = Plan::new(p, window)?;
         let dt = window.dt_max();
-        let steps = (lags / dt).ceil() as usize;
+        let steps = samples_within(lags, dt);
         let part = Partition::new(dt, v, p.d, steps);
-        let steps = (lags / part.dt).ceil() as usize;
+        let steps = samples_within(lags, part.dt);
         Ok(Some(HighBand {
             spectrum,
             narrow,

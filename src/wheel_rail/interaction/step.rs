@@ -107,7 +107,7 @@ struct Stepping<'a> {
     /// The far lags a block of bays ahead (see `Blocks`), from `Lags::k1` on every second
     /// one (see `Lags`).
     blocks: Blocks,
-    plan: Lags,
+    layout: Lags,
     rev: Rows,
     pair_rev: Vec<Rows>,
     /// Lag 0 of a pair and its static correction act on the source's previous force: a wave
@@ -139,12 +139,12 @@ impl<'a> Stepping<'a> {
     ) -> Self {
         let (n_rec, dt, lags) = (k.x.len() as i64, k.dt, k.lags);
         let blocks = Blocks::new(lags, n_rec as usize);
-        let plan = Lags::new(k);
-        let rev = plan.rows(&k.g[0], dt, Some(&k.shear[0]));
+        let layout = Lags::new(k);
+        let rev = layout.rows(&k.g[0], dt, Some(&k.shear[0]));
         let pair_rev: Vec<Rows> = train
             .kernels
             .iter()
-            .map(|pk| plan.rows(&pk.g, dt, None))
+            .map(|pk| layout.rows(&pk.g, dt, None))
             .collect();
         let pair_now: Vec<Vec<f64>> = train
             .kernels
@@ -159,7 +159,7 @@ impl<'a> Stepping<'a> {
         let w = train.behind.len();
         let half = [(lags + steps).div_ceil(2), (lags + steps) / 2];
         let split = if blocks.q > 0 {
-            plan.head + 1 - blocks.len
+            layout.head + 1 - blocks.len
         } else {
             0
         };
@@ -174,11 +174,11 @@ impl<'a> Stepping<'a> {
             hist: vec![vec![0.0; lags + steps]; w],
             phases: vec![[vec![0.0; half[0]], vec![0.0; half[1]]]; w],
             split,
-            skip: lags - plan.head,
-            tail: plan.tail(),
+            skip: lags - layout.head,
+            tail: layout.tail(),
             far: vec![vec![0.0; blocks.len]; w],
             blocks,
-            plan,
+            layout,
             rev,
             pair_rev,
             pair_now,
@@ -276,12 +276,12 @@ impl<'a> Stepping<'a> {
             &row.head[i][..self.split],
             starts.map(|m| &hist[m + skip..]),
         );
-        let (coarse, tail) = match self.plan.coarse() {
+        let (coarse, tail) = match self.layout.coarse() {
             0 => ([0.0; 4], [0.0; 4]),
             _ => (
                 self.blocks.dots(
                     &row.coarse[i],
-                    starts.map(|m| self.plan.window(&self.phases[b], m)),
+                    starts.map(|m| self.layout.window(&self.phases[b], m)),
                 ),
                 self.blocks.dots(&row.tail[i], starts.map(|m| &hist[m..])),
             ),
@@ -294,10 +294,10 @@ impl<'a> Stepping<'a> {
     fn near(&self, row: &Rows, i: usize, b: usize, n: usize) -> f64 {
         let (hist, lags, skip, split) = (&self.hist[b], self.k.lags, self.skip, self.split);
         let head = dot(&row.head[i][split..], &hist[n + skip + split..n + lags]);
-        if self.blocks.q > 0 || self.plan.coarse() == 0 {
+        if self.blocks.q > 0 || self.layout.coarse() == 0 {
             head
         } else {
-            head + (dot(&row.coarse[i], self.plan.window(&self.phases[b], n))
+            head + (dot(&row.coarse[i], self.layout.window(&self.phases[b], n))
                 + dot(&row.tail[i], &hist[n..n + self.tail]))
         }
     }
@@ -413,11 +413,11 @@ impl<'a> Stepping<'a> {
             let force = forces[a];
             let f = force - p;
             self.hist[a][lags + n] = f;
-            if self.plan.coarse() > 0 {
+            if self.layout.coarse() > 0 {
                 // The filtered history as far as it is known (zero before, where the
                 // history is; lags > 4 BLEND > 2 HALF_BAND).
                 let j = lags + n - HALF_BAND;
-                self.phases[a][j % 2][j / 2] = self.plan.smooth(&self.hist[a], j);
+                self.phases[a][j % 2][j / 2] = self.layout.smooth(&self.hist[a], j);
             }
             out[a].force.push(force);
             out[a]
