@@ -265,7 +265,7 @@ pub(super) struct InteractionArgs {
     )]
     pub(super) x0: f64,
     /// Frequency band resolved in Hz (at least 500)
-    #[arg(long, value_name = "F", default_value_t = 2000.0)]
+    #[arg(long, value_name = "F", default_value_t = crate::wheel_rail::interaction::DEFAULT_BAND)]
     pub(super) band: f64,
     /// Memory of the track's Green's function in s (lags kept in the convolution)
     #[arg(long, value_name = "S", default_value_t = crate::wheel_rail::interaction::DEFAULT_MEMORY)]
@@ -274,13 +274,13 @@ pub(super) struct InteractionArgs {
     #[arg(long, value_name = "S")]
     pub(super) settle: Option<f64>,
     /// Unsprung mass per wheel in kg
-    #[arg(long, value_name = "KG", default_value_t = 600.0)]
+    #[arg(long, value_name = "KG", default_value_t = crate::wheel_rail::wheel::Wheel::default().mass)]
     pub(super) wheel_mass: f64,
     /// Static wheel load P in N
-    #[arg(long, value_name = "N", default_value_t = 98_100.0)]
+    #[arg(long, value_name = "N", default_value_t = crate::wheel_rail::wheel::Wheel::default().load)]
     pub(super) load: f64,
     /// Hertz contact constant C_H in N/m^1.5 (F = C_H δ^1.5)
-    #[arg(long, value_name = "C", default_value_t = 1.0236e11)]
+    #[arg(long, value_name = "C", default_value_t = crate::wheel_rail::wheel::Wheel::default().c_h)]
     pub(super) hertz: f64,
     /// Wheel mode at the contact point F:MASS:ZETA (Hz, kg, damping ratio; repeatable)
     #[arg(long = "wheel-mode", value_name = "F:MASS:ZETA")]
@@ -315,7 +315,7 @@ pub(super) struct InteractionArgs {
     #[arg(long = "impact", value_name = "SPEC", allow_hyphen_values = true)]
     pub(super) impact: Vec<String>,
     /// Wheel rolling radius, m (the geometry of flats, steps and gaps)
-    #[arg(long = "wheel-radius", value_name = "M", default_value_t = 0.46)]
+    #[arg(long = "wheel-radius", value_name = "M", default_value_t = crate::wheel_rail::wheel::Wheel::default().radius)]
     pub(super) wheel_radius: f64,
     /// A vehicle above the wheels: coach (a passenger coach) or powercar (a high-speed
     /// train's power car, 19.5 t per axle), four axles each; sets the wheels' positions,

@@ -8,7 +8,7 @@ use super::specs;
 use crate::error::Error;
 use crate::grid;
 use crate::track::defects::Defect;
-use crate::wheel_rail::interaction::{Setup, DEFAULT_MEMORY};
+use crate::wheel_rail::interaction::{Setup, DEFAULT_BAND, DEFAULT_MEMORY};
 use crate::wheel_rail::vehicle::Vehicle;
 use crate::wheel_rail::wheel::Wheel;
 use serde::Deserialize;
@@ -66,13 +66,7 @@ pub struct InteractionSpecs {
     pub vehicle_set: Option<String>,
 }
 
-/// The band, wheel and radius a run takes when they are not given (the CLI's defaults).
-pub const DEFAULT_BAND: f64 = 2000.0;
-pub const DEFAULT_WHEEL_MASS: f64 = 600.0;
-pub const DEFAULT_LOAD: f64 = 98_100.0;
-pub const DEFAULT_HERTZ: f64 = 1.0236e11;
-pub const DEFAULT_RADIUS: f64 = 0.46;
-
+// What is not given is the setup's default (the CLI's options show the same ones).
 fn default_band() -> f64 {
     DEFAULT_BAND
 }
@@ -80,16 +74,16 @@ fn default_memory() -> f64 {
     DEFAULT_MEMORY
 }
 fn default_wheel_mass() -> f64 {
-    DEFAULT_WHEEL_MASS
+    Wheel::default().mass
 }
 fn default_load() -> f64 {
-    DEFAULT_LOAD
+    Wheel::default().load
 }
 fn default_hertz() -> f64 {
-    DEFAULT_HERTZ
+    Wheel::default().c_h
 }
 fn default_radius() -> f64 {
-    DEFAULT_RADIUS
+    Wheel::default().radius
 }
 fn default_roughness() -> String {
     "smooth".to_string()
@@ -214,7 +208,7 @@ impl InteractionSpecs {
         for i in &self.impact {
             opt("impact", &no_spaces(i));
         }
-        if self.wheel_radius != DEFAULT_RADIUS {
+        if self.wheel_radius != default_radius() {
             opt("wheel-radius", &self.wheel_radius);
         }
         if let Some(v) = &self.vehicle {

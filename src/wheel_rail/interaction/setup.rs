@@ -57,8 +57,11 @@ pub struct Setup {
 /// of the dynamic force off (docs/validation.md); what it leaves out is reported (`tail`).
 pub const DEFAULT_MEMORY: f64 = 0.12;
 
+/// Default band of a run, Hz.
+pub const DEFAULT_BAND: f64 = 2000.0;
+
 fn default_band() -> f64 {
-    2000.0
+    DEFAULT_BAND
 }
 fn default_memory() -> f64 {
     DEFAULT_MEMORY
