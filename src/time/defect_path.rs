@@ -65,7 +65,7 @@ impl PathLine {
     fn new(q: &Frequency, om: f64, weight: f64, g: &PathGeometry) -> Result<Self, Error> {
         let (locals, n_local, dt, lags) = (g.locals, g.locals.len(), g.dt, g.lags);
         let (defect_bays, bay_min, nbays) = (&g.defect_bays, g.bay_min, g.nbays);
-        let kernel_sum = |om: f64| crate::time::green::trapezoid_phasor_sum(om, dt, lags as f64);
+        let kernel_sum = |om: f64| crate::time::samples::trapezoid_phasor_sum(om, dt, lags as f64);
         let with = DefectFrequency::new(q, g.defects, &g.supports)?;
         let ts = q.rail.transfer(if n_local > 1 {
             locals[1] - locals[0]
@@ -158,7 +158,7 @@ impl DefectPath {
     pub(crate) fn new(
         p: &Params,
         defects: &[Defect],
-        spectrum: &crate::time::green::Spectrum,
+        spectrum: &crate::time::plan::Spectrum,
         weights: &[f64],
         locals: &[f64],
         first: usize,

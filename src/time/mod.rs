@@ -1,10 +1,11 @@
 //! Time-domain Green's functions and moving loads (paper §2, eq. 2.6–2.8): inverse Fourier
 //! transforms of the exact receptances of [`crate::track`], band-limited and sampled.
 //!
-//! - [`green`]: the Green's functions g(x, ξ, t), the plan every time-domain result shares
-//!   ([`green::Plan`]: window, its narrowed twin for the band error, the solved spectrum), the time
-//!   partition, and g along a moving load's path.
-//! - [`samples`]: the speeds accepted and the samples a duration holds.
+//! - [`green`]: the Green's functions g(x, ξ, t) of a standing unit impulse.
+//! - [`plan`]: the set-up every time-domain result shares ([`plan::Plan`]: window, its narrowed
+//!   twin for the band error, the solved spectrum), the limits, the band-limit error figure.
+//! - [`samples`]: the speeds accepted, the samples a duration holds, the time partition.
+//! - [`path`]: g along a moving load's path for all spectral lines at once.
 //! - [`force`]: the force history P(t) a request gives, and its harmonic components.
 //! - [`fourier`]: Fourier integrals of sampled functions (chirp-z, trapezoid sums).
 //! - [`moving`]: the moving-load receptance H_V (eq. 2.8), loading-point histories and the
@@ -25,5 +26,7 @@ pub mod green;
 pub mod kernel;
 mod matmul;
 pub mod moving;
+pub mod path;
+pub mod plan;
 pub mod samples;
 pub mod support_forces;

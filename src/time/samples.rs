@@ -1,6 +1,7 @@
 //! The time axis of a moving load: the speeds accepted and the samples a duration holds.
 
 use crate::error::Error;
+use num_complex::Complex64 as C64;
 
 /// Highest load speed accepted, m/s. The subgrade model assumes the load is much slower than
 /// the waves in the subgrade (paper §2); 200 m/s = 720 km/h is well above service speeds.
@@ -29,4 +30,49 @@ pub(crate) fn check_speed(v: f64) -> Result<(), Error> {
 /// The samples t = 0, dt, … that cover [0, `span`): ⌈span/dt⌉.
 pub(crate) fn samples_within(span: f64, dt: f64) -> usize {
     (span / dt).ceil() as usize
+}
+
+/// Time partition: step dt with the load crossing a bay in exactly `per_bay` steps (or, for
+/// very slow loads, never within the window: `per_bay` = None).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Partition {
+    pub(crate) dt: f64,
+    pub(crate) per_bay: Option<usize>,
+}
+
+impl Partition {
+    pub(crate) fn new(dt_max: f64, v: f64, d: f64, steps: usize) -> Self {
+        if v == 0.0 {
+            return Partition {
+                dt: dt_max,
+                per_bay: None,
+            };
+        }
+        let n = (d / (v * dt_max)).ceil();
+        if n > (steps as f64) + 1.0 {
+            Partition {
+                dt: dt_max,
+                per_bay: None,
+            }
+        } else {
+            let n = n.max(1.0);
+            Partition {
+                dt: d / (v * n),
+                per_bay: Some(n as usize),
+            }
+        }
+    }
+}
+
+/// dt [Σ_{j=0}^{lags} e^{iνj dt} − ½]: the trapezoid sum (c_0 = ½) of e^{iν t_j} dt over
+/// lags 0..=`lags`, in closed form — the kernel of the lag-0 corrections.
+pub(crate) fn trapezoid_phasor_sum(nu: f64, dt: f64, lags: f64) -> C64 {
+    let z = C64::from_polar(1.0, nu * dt);
+    let s = if (z - 1.0).norm() < 1e-9 {
+        C64::new(lags + 1.0, 0.0)
+    } else {
+        (C64::new(1.0, 0.0) - C64::from_polar(1.0, nu * dt * (lags + 1.0)))
+            / (C64::new(1.0, 0.0) - z)
+    };
+    (s - 0.5) * dt
 }

@@ -10,7 +10,7 @@
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::force::Force;
-use crate::time::green::{check_duration, Plan, Resolution, Spectrum, Window};
+use crate::time::plan::{check_duration, Plan, Resolution, Spectrum, Window};
 use crate::track::periodic::{mat_pow, split, Frequency};
 use crate::track::rail::M2;
 use num_complex::Complex64 as C64;
@@ -181,7 +181,7 @@ pub fn moving_history_as(
     let band_error = (0..8)
         .map(|c| {
             let peak = out[c][settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
-            crate::time::green::band_error(&out[c][settled..], &out2[c][settled..], peak)
+            crate::time::plan::band_error(&out[c][settled..], &out2[c][settled..], peak)
         })
         .fold(0.0f64, f64::max);
     Ok(SupportHistory {
@@ -305,7 +305,7 @@ struct Accumulators<'a> {
 fn add_line(
     p: &Params,
     plan: &SupportPlan,
-    line: &crate::time::green::Line,
+    line: &crate::time::plan::Line,
     terms: &[(f64, C64)],
     samples: Option<&[f64]>,
     sums: &mut Accumulators,

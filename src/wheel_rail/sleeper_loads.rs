@@ -11,8 +11,8 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::Resolution;
 use crate::time::moving::Force;
+use crate::time::plan::Resolution;
 use crate::time::support_forces::{moving_history_as, ROWS};
 use crate::wheel_rail::interaction::{Interaction, Setup};
 
@@ -73,7 +73,7 @@ pub fn sleeper_loads_as(
     // The force on every m-th step of the run: one sample per sample of the run's band-limited
     // g (the run steps STEP_REFINE times finer, for the contact's sake; the support history
     // resolves the samples' Nyquist band, and would resolve twice the run's band for nothing).
-    let f_stop = crate::time::green::Window::for_load(setup.band, v, p.d, 0.0).f_stop;
+    let f_stop = crate::time::plan::Window::for_load(setup.band, v, p.d, 0.0).f_stop;
     let m = ((0.5 / (f_stop * r.dt) + 1e-9).floor() as usize).max(1);
     let dt = r.dt * m as f64;
     let last_t = ((r.t.len() - 1) / m) as f64 * dt;

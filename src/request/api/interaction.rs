@@ -12,7 +12,7 @@ pub struct InteractionRequest {
     pub setup: crate::wheel_rail::interaction::Setup,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::time::green::Resolution,
+    pub resolution: crate::time::plan::Resolution,
     /// The error figure's run, rolled elsewhere (the page's second worker, from
     /// [`InteractionRequest::error_run`] on the same model and setup); none: rolled here.
     #[serde(default)]
@@ -34,11 +34,11 @@ impl InteractionRequest {
     /// resolution).
     pub fn run_without_figure(&self) -> Result<crate::wheel_rail::interaction::Interaction, Error> {
         match self.resolution {
-            crate::time::green::Resolution::Full => {
+            crate::time::plan::Resolution::Full => {
                 let p = model(self.model.as_ref())?;
                 crate::wheel_rail::interaction::interaction_without_figure(&p, &self.setup)
             }
-            crate::time::green::Resolution::Preview => self.run(),
+            crate::time::plan::Resolution::Preview => self.run(),
         }
     }
 

@@ -17,7 +17,7 @@ pub struct MovingRequest {
     pub at: Vec<f64>,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::time::green::Resolution,
+    pub resolution: crate::time::plan::Resolution,
 }
 
 /// H_V table plus the accuracy report of the Green's functions behind it.
@@ -26,7 +26,7 @@ pub struct MovingResult {
     pub table: ReceptanceResult,
     pub band_error: f64,
     pub tail: f64,
-    pub window: crate::time::green::Window,
+    pub window: crate::time::plan::Window,
 }
 
 impl MovingRequest {
@@ -83,7 +83,7 @@ pub struct HistoryRequest {
     pub dt: Option<f64>,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::time::green::Resolution,
+    pub resolution: crate::time::plan::Resolution,
 }
 
 impl HistoryRequest {
@@ -156,7 +156,7 @@ pub struct SupportHistoryRequest {
     pub x0: f64,
     /// `preview`: the page's first answer while the user types (docs/usage.md).
     #[serde(default)]
-    pub resolution: crate::time::green::Resolution,
+    pub resolution: crate::time::plan::Resolution,
 }
 
 impl SupportHistoryRequest {

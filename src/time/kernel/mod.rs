@@ -26,7 +26,7 @@ pub use read::CoarseLags;
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::Window;
+use crate::time::plan::Window;
 
 /// The convolution kernel of a moving contact (wheel–rail interaction, eq. 2.8 with the
 /// Green's matrix): for the receivers x_i of one bay (one receiver for V = 0), lags

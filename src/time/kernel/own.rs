@@ -6,9 +6,10 @@ use super::shear_step::shear_step_taps;
 use super::sums::{path_entry, path_sums, Short, Target, Weights};
 use super::thinned::Thinned;
 use super::*;
-use crate::time::green::{check_band, Partition, Plan, Spectrum};
 use crate::time::moving::receptance::rail_transfer_exact;
+use crate::time::plan::{check_band, Plan, Spectrum};
 use crate::time::samples::check_speed;
+use crate::time::samples::Partition;
 use crate::track::periodic::{split, Frequency};
 
 /// [`moving_kernel`] and the plan it was built on (the interaction's defects reuse its solved
@@ -18,7 +19,7 @@ use crate::track::periodic::{split, Frequency};
 /// `rolling` = Some(steps): a kernel for the interaction's stepping, its band (and with it the
 /// time step) scaled by s = `steps.scale` ≤ 1 and no separate error window (both window entries
 /// of the kernel are that band, the second costs nothing): the interaction's run (s = 1) and
-/// the consistent coarser one its error figure compares with (s = [`crate::time::green::NARROW`]).
+/// the consistent coarser one its error figure compares with (s = [`crate::time::plan::NARROW`]).
 pub(crate) fn kernel_and_plan(
     p: &Params,
     v: f64,

@@ -7,8 +7,10 @@ use super::thinned::Thinned;
 use super::Kernel;
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::{mul_col, trapezoid_phasor_sum, Partition, Plan};
+use crate::time::plan::Plan;
+use crate::time::samples::{trapezoid_phasor_sum, Partition};
 use crate::track::periodic::Frequency;
+use crate::track::rail::mul_col;
 use num_complex::Complex64 as C64;
 
 /// The kernel between two contacts on one path, both at V (wheels of a train): the source

@@ -1,7 +1,7 @@
 //! The rail's shear step at the contact, taken out of the band limit and put back as exact
 //! quadrature weights.
 
-use crate::time::green::{Spectrum, Window};
+use crate::time::plan::{Spectrum, Window};
 use num_complex::Complex64 as C64;
 
 /// The shear step of the rail at the contact, out of the band limit. A Timoshenko rail answers

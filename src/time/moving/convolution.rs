@@ -3,8 +3,10 @@
 //! per-step update over a block's lines is a straight loop the compiler vectorises.
 
 use super::history::HistoryPlan;
-use crate::time::green::{mul_row, trapezoid_phasor_sum, Line};
+use crate::time::plan::Line;
+use crate::time::samples::trapezoid_phasor_sum;
 use crate::track::periodic::Frequency;
+use crate::track::rail::mul_row;
 use crate::track::rail::row_times;
 use num_complex::Complex64 as C64;
 

@@ -3,7 +3,9 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::{along_path, check_band, check_duration, Partition, Plan, Window};
+use crate::time::path::along_path;
+use crate::time::plan::{check_band, check_duration, Plan, Window};
+use crate::time::samples::Partition;
 use crate::time::samples::{check_speed, samples_within, step_count};
 
 /// The Green's matrix of the track (paper §2): g^w(x_i, x_i − V t_j, t_j) for the receivers

@@ -7,7 +7,8 @@ use super::convolution::BlockState;
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::force::Force;
-use crate::time::green::{check_duration, Line, Partition, Plan, Resolution, Spectrum, Window};
+use crate::time::plan::{check_duration, Line, Plan, Resolution, Spectrum, Window};
+use crate::time::samples::Partition;
 use crate::time::samples::{check_speed, samples_within, step_count};
 use crate::track::periodic::{split, Frequency};
 use num_complex::Complex64 as C64;
@@ -112,7 +113,7 @@ pub fn history_as(
     let peak = wv[settled..].iter().fold(0.0f64, |a, b| a.max(b.abs()));
     // `out` is w / dt: the peak on the same scale.
     let band_error =
-        crate::time::green::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
+        crate::time::plan::band_error(&out[settled..], &out_narrow[settled..], peak / part.dt);
     if !wv.iter().all(|w| w.is_finite()) {
         return Err(Error::param(
             "model",

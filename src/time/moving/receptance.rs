@@ -6,7 +6,9 @@
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::fourier::{fourier2, Transform};
-use crate::time::green::{along_path, Partition, Plan, Resolution, Spectrum, Window, BAND_BOUND};
+use crate::time::path::along_path;
+use crate::time::plan::{Plan, Resolution, Spectrum, Window, BAND_BOUND};
+use crate::time::samples::Partition;
 use crate::time::samples::{check_speed, samples_within};
 use crate::track::periodic::Frequency;
 use num_complex::Complex64 as C64;

@@ -17,8 +17,8 @@ use super::setup::Setup;
 use super::train::Train;
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::Plan;
 use crate::time::kernel::{kernel_and_plan, Kernel, Steps};
+use crate::time::plan::Plan;
 use std::sync::{Arc, Mutex, MutexGuard};
 
 /// Everything a run's kernels depend on: the track, the start position, memory, band, the

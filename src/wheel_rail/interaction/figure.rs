@@ -37,7 +37,7 @@ pub(super) fn band_errors(
     )
 }
 
-/// Per wheel, the band-error rule ([`crate::time::green::band_error`]) between the run and the
+/// Per wheel, the band-error rule ([`crate::time::plan::band_error`]) between the run and the
 /// coarser one (step dt_c; wheel k compared at the same time and `shifts[k]` s later, where it
 /// is at the run's place: the smaller of the two), both low-passed to the band `f_band` they
 /// resolve (as the force is compared with a reference: near the sleepers' kinks unfiltered
@@ -85,8 +85,8 @@ fn coarse_errors(
     (0..w)
         .map(|k| {
             if coarse[k].iter().all(|x| x.is_finite()) {
-                let placed = crate::time::green::band_error(&a[k], &b[k], load);
-                placed.min(crate::time::green::band_error(&a[k], &c[k], load))
+                let placed = crate::time::plan::band_error(&a[k], &b[k], load);
+                placed.min(crate::time::plan::band_error(&a[k], &c[k], load))
             } else {
                 f64::INFINITY
             }

@@ -44,7 +44,7 @@ pub use train::PAIR_CUT;
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::Resolution;
+use crate::time::plan::Resolution;
 use crate::time::samples::step_count;
 use roll::{roll, Rolled};
 use serde::{Deserialize, Serialize};
@@ -69,7 +69,7 @@ pub struct ErrorRun {
 }
 
 /// The error figure's run of a full-resolution [`interaction`] alone (band and time step
-/// narrowed to [`crate::time::green::NARROW`]): the page rolls it in a second worker beside the run
+/// narrowed to [`crate::time::plan::NARROW`]): the page rolls it in a second worker beside the run
 /// and hands its forces to [`interaction_given`] (natively it has a thread of its own).
 pub fn error_run(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
     let (p, setup) = as_rolled(p, setup)?;
@@ -78,7 +78,7 @@ pub fn error_run(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
 
 /// The error figure's run on a model and setup as rolled ([`as_rolled`]).
 fn coarse_roll(p: &Params, setup: &Setup) -> Result<ErrorRun, Error> {
-    let c = roll(p, setup, crate::time::green::NARROW, Resolution::Full)?;
+    let c = roll(p, setup, crate::time::plan::NARROW, Resolution::Full)?;
     Ok(ErrorRun {
         dt: c.kernel.dt,
         forces: c.runs.into_iter().map(|r| r.force).collect(),

@@ -8,8 +8,8 @@ use super::train::Train;
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::defect_path::DefectPath;
-use crate::time::green::Resolution;
 use crate::time::kernel::{Kernel, Steps, STEP_REFINE, WINDOW_WIDEN};
+use crate::time::plan::Resolution;
 use crate::time::samples::step_count;
 use std::sync::Arc;
 
@@ -123,7 +123,7 @@ pub(super) fn defect_path(
     p: &Params,
     setup: &Setup,
     k: &Kernel,
-    plan: &crate::time::green::Plan,
+    plan: &crate::time::plan::Plan,
     steps: usize,
     behind: &[usize],
 ) -> Result<Option<DefectPath>, Error> {

@@ -3,7 +3,7 @@
 //! against the wheels' rounding.
 
 use super::*;
-use crate::time::green::Resolution;
+use crate::time::plan::Resolution;
 
 /// Kept kernels are reused only for the same track, start, band, memory, discretisation,
 /// speed and wheel spacing: a run at 60 m/s after one at 80 m/s (and two wheels after one)

@@ -3,8 +3,8 @@
 
 use crate::error::Error;
 use crate::params::Params;
-use crate::time::green::Plan;
 use crate::time::kernel::{pair_kernels, Kernel, PairKernel};
+use crate::time::plan::Plan;
 
 /// The wheels of one run: how many steps of V·dt each one is behind the first, and the pair
 /// kernels between them (`pair[a][b]`: wheel b's force at wheel a; none on the diagonal and

@@ -5,8 +5,10 @@
 
 use super::pass::{PathSums, Sums};
 use super::{local_waves, CycleBlocks};
-use crate::time::green::{mul_col, trapezoid_phasor_sum, Line};
 use crate::time::matmul::add_product;
+use crate::time::plan::Line;
+use crate::time::samples::trapezoid_phasor_sum;
+use crate::track::rail::mul_col;
 use crate::track::rail::M2;
 use nalgebra::DMatrix;
 use num_complex::Complex64 as C64;

@@ -12,7 +12,8 @@ mod block;
 mod pass;
 
 use super::read::CoarseLags;
-use crate::time::green::{Partition, Spectrum, Window};
+use crate::time::plan::{Spectrum, Window};
+use crate::time::samples::Partition;
 use crate::track::periodic::Frequency;
 use crate::track::rail::row_times;
 use num_complex::Complex64 as C64;

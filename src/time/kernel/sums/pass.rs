@@ -4,8 +4,9 @@
 
 use super::block::Halves;
 use super::{narrow_from_full, CycleBlocks, Target, Weights};
-use crate::time::green::{Line, Partition, Spectrum};
 use crate::time::kernel::thinned::Thinned;
+use crate::time::plan::{Line, Spectrum};
+use crate::time::samples::Partition;
 use nalgebra::DMatrix;
 
 /// Spectral lines per block (one set of rows and amplitudes, one product per cycle).
