@@ -47,12 +47,12 @@ pub(crate) fn along_path(
             } else {
                 C64::new(0.0, 0.0)
             };
-            for (i, vals) in path_rows(line, x, ds, part.dt, rows).iter().enumerate() {
+            path_rows(line, x, ds, part.dt, rows, |i, vals| {
                 for c in 0..3 {
                     am[(i, 3 * kk + c)] = vals[c].re;
                     am[(i, 3 * n + 3 * kk + c)] = vals[c].im;
                 }
-            }
+            });
             // Columns: m whole bays further back, m·d/V later.
             let mut col = src.left_amplitude();
             let cyc = C64::from_polar(1.0, line.om * d / v);
@@ -81,8 +81,15 @@ pub(crate) fn along_path(
 /// One line's rows of [`along_path`]'s A: for the source i steps behind x (i < `rows`, step
 /// `ds`), ρ(i) e^{iΩ i dt} (its two components) and e^{iΩ i dt}. Only the first row of the
 /// rail transfer T(r) is needed; it follows r → r − ds by row(T(r − ds)) = row(T(r)) · T(−ds),
-/// restarted exactly at each sleeper crossed.
-fn path_rows(line: &Line, x: f64, ds: f64, dt: f64, rows: usize) -> Vec<[C64; 3]> {
+/// restarted exactly at each sleeper crossed. Each row goes to `put(i, row)` as it is made.
+fn path_rows(
+    line: &Line,
+    x: f64,
+    ds: f64,
+    dt: f64,
+    rows: usize,
+    mut put: impl FnMut(usize, [C64; 3]),
+) {
     let (om, q) = (line.om, &line.q);
     let d = q.d;
     let (bay_x, r_x) = split(x, d);
@@ -93,7 +100,6 @@ fn path_rows(line: &Line, x: f64, ds: f64, dt: f64, rows: usize) -> Vec<[C64; 3]
     let mut local = r_x;
     let rot = C64::from_polar(1.0, om * dt);
     let mut ph = C64::new(1.0, 0.0);
-    let mut out = Vec::with_capacity(rows);
     for i in 0..rows {
         if i % 128 == 0 {
             ph = C64::from_polar(1.0, om * i as f64 * dt);
@@ -116,9 +122,8 @@ fn path_rows(line: &Line, x: f64, ds: f64, dt: f64, rows: usize) -> Vec<[C64; 3]
         if cur_bay < bay_x {
             row = mul_row(row, step);
         }
-        out.push([row[0] * ph, row[1] * ph, ph]);
+        put(i, [row[0] * ph, row[1] * ph, ph]);
     }
-    out
 }
 
 /// Adds a block's products A B to `g`, B's rows scaled by each window's weights: the first
