@@ -229,25 +229,7 @@ impl Impact {
                 }
                 let c = 2.0 * PI * r;
                 let u = (s - first + 0.5 * c).rem_euclid(c) - 0.5 * c;
-                match shape {
-                    FlatShape::New => {
-                        let beta = (0.5 * length / r).asin();
-                        let th = (u / r).abs();
-                        if th < beta {
-                            r * (beta - th).cos() - r
-                        } else {
-                            0.0
-                        }
-                    }
-                    FlatShape::Worn => {
-                        if u.abs() < 0.5 * length {
-                            let d = length * length / (16.0 * r);
-                            -0.5 * d * (1.0 + (2.0 * PI * u / length).cos())
-                        } else {
-                            0.0
-                        }
-                    }
-                }
+                flat_depth(shape, length, r, u)
             }
             Impact::Joint {
                 at,
@@ -264,22 +246,7 @@ impl Impact {
                     0.0
                 }
             }
-            Impact::Step { at, height } => {
-                if height >= 0.0 {
-                    let reach = step_reach(r, height);
-                    if x >= at {
-                        height
-                    } else if x > at - reach {
-                        (r * r - (at - x) * (at - x)).sqrt() - (r - height)
-                    } else {
-                        0.0
-                    }
-                } else if x >= at {
-                    height
-                } else {
-                    0.0
-                }
-            }
+            Impact::Step { at, height } => step_height(at, height, r, x),
             Impact::Gap { at, length } => {
                 if x > at && x < at + length {
                     let e = (x - at).min(at + length - x);
@@ -296,6 +263,49 @@ impl Impact {
                 }
             }
         }
+    }
+}
+
+/// A flat's depth at `u` (m of the wheel's circumference from its middle): a new flat's chord
+/// (the circle cut by a chord of `length`), or a worn one's raised cosine of depth l²/16r.
+fn flat_depth(shape: FlatShape, length: f64, r: f64, u: f64) -> f64 {
+    match shape {
+        FlatShape::New => {
+            let beta = (0.5 * length / r).asin();
+            let th = (u / r).abs();
+            if th < beta {
+                r * (beta - th).cos() - r
+            } else {
+                0.0
+            }
+        }
+        FlatShape::Worn => {
+            if u.abs() < 0.5 * length {
+                let d = length * length / (16.0 * r);
+                -0.5 * d * (1.0 + (2.0 * PI * u / length).cos())
+            } else {
+                0.0
+            }
+        }
+    }
+}
+
+/// A step's height under the contact at x: a step up is met by the wheel's circle before it
+/// (the contact climbs its edge); a step down is the lower rail from `at` on.
+fn step_height(at: f64, height: f64, r: f64, x: f64) -> f64 {
+    if height >= 0.0 {
+        let reach = step_reach(r, height);
+        if x >= at {
+            height
+        } else if x > at - reach {
+            (r * r - (at - x) * (at - x)).sqrt() - (r - height)
+        } else {
+            0.0
+        }
+    } else if x >= at {
+        height
+    } else {
+        0.0
     }
 }
 
