@@ -31,7 +31,7 @@ pub fn linear_harmonic(
     setup.validate()?;
     // The harmonics ĥ_m reach |m| = 2·sidebands; fewer than twice that many positions per bay
     // alias them (24 positions for 7 sidebands: 1e-3 of the carrier against the exact bay
-    // harmonics, 96: 4e-5; tests/interaction_checks.rs).
+    // harmonics, 96: 4e-5; tests/interaction_checks/linear_limit.rs).
     if positions <= 4 * sidebands {
         return Err(Error::input(
             "positions",
