@@ -257,27 +257,7 @@ pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitt
             "needs more points than fitted parameters",
         ));
     }
-    let mut u0 = Vec::new();
-    for (i, fr) in free.iter().enumerate() {
-        let info = params::info(&fr.name)?;
-        // The same parameter twice makes the Jacobian singular (NaN standard errors).
-        if free[..i].iter().any(|other| other.name == fr.name) {
-            return Err(Error::input("fit", format!("{} is listed twice", fr.name)));
-        }
-        if !(fr.lo.is_finite() && fr.hi.is_finite() && fr.lo < fr.hi) {
-            return Err(Error::param(
-                info.name,
-                format!("bounds {}..{} must be finite with lo < hi", fr.lo, fr.hi),
-            ));
-        }
-        let mut probe = base.clone();
-        probe.set(&fr.name, fr.lo)?;
-        probe.set(&fr.name, fr.hi)?;
-        let v = base.get(&fr.name).unwrap_or(fr.lo).clamp(fr.lo, fr.hi);
-        let s = (2.0 * (v - fr.lo) / (fr.hi - fr.lo) - 1.0).clamp(-1.0, 1.0);
-        // Start inside (not on a bound, where the transform's derivative vanishes).
-        u0.push(s.asin().clamp(-1.4, 1.4));
-    }
+    let u0 = start_point(base, free)?;
     let target: Vec<f64> = data.mag.iter().map(|m| 20.0 * m.log10()).collect();
     let problem = Problem {
         base,
@@ -300,7 +280,63 @@ pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitt
         .minimize(problem);
     let p = problem.model(&problem.u)?;
     let r = problem.residuals().unwrap_or(r0);
-    // Sensitivities and errors in ln p: ∂L/∂ln p = ∂L/∂u · p / (dp/du).
+    let (sensitivity_db, rel_std_error) = errors_in_ln_p(&problem, &p, &r, free);
+    Ok(Fitted {
+        names: free.iter().map(|f| f.name.clone()).collect(),
+        start: free
+            .iter()
+            .map(|f| base.get(&f.name).unwrap_or(f64::NAN).clamp(f.lo, f.hi))
+            .collect(),
+        values: free
+            .iter()
+            .map(|f| p.get(&f.name).unwrap_or(f64::NAN))
+            .collect(),
+        rms_start_db,
+        rms_db: rms(&r),
+        sensitivity_db,
+        rel_std_error,
+        evaluations: report.number_of_evaluations,
+        termination: termination_text(&report.termination),
+        level_db: levels(&p, &data.f, x)?,
+    })
+}
+
+/// The start of the search in the transformed coordinates u (p = lo + (hi − lo)(1 + sin u)/2),
+/// each parameter checked: named once, finite bounds lo < hi that the model accepts.
+fn start_point(base: &Params, free: &[Free]) -> Result<Vec<f64>, Error> {
+    let mut u0 = Vec::new();
+    for (i, fr) in free.iter().enumerate() {
+        let info = params::info(&fr.name)?;
+        // The same parameter twice makes the Jacobian singular (NaN standard errors).
+        if free[..i].iter().any(|other| other.name == fr.name) {
+            return Err(Error::input("fit", format!("{} is listed twice", fr.name)));
+        }
+        if !(fr.lo.is_finite() && fr.hi.is_finite() && fr.lo < fr.hi) {
+            return Err(Error::param(
+                info.name,
+                format!("bounds {}..{} must be finite with lo < hi", fr.lo, fr.hi),
+            ));
+        }
+        let mut probe = base.clone();
+        probe.set(&fr.name, fr.lo)?;
+        probe.set(&fr.name, fr.hi)?;
+        let v = base.get(&fr.name).unwrap_or(fr.lo).clamp(fr.lo, fr.hi);
+        let s = (2.0 * (v - fr.lo) / (fr.hi - fr.lo) - 1.0).clamp(-1.0, 1.0);
+        // Start inside (not on a bound, where the transform's derivative vanishes).
+        u0.push(s.asin().clamp(-1.4, 1.4));
+    }
+    Ok(u0)
+}
+
+/// Per fitted parameter: the sensitivity of the levels to ln p (dB, rms over the points) and
+/// the relative standard error of p, from the Jacobian at the solution:
+/// ∂L/∂ln p = ∂L/∂u · p / (dp/du).
+fn errors_in_ln_p(
+    problem: &Problem,
+    p: &Params,
+    r: &DVector<f64>,
+    free: &[Free],
+) -> (Vec<f64>, Vec<f64>) {
     let j = problem
         .jacobian()
         .unwrap_or_else(|| DMatrix::zeros(r.len(), free.len()));
@@ -325,24 +361,7 @@ pub fn fit(base: &Params, data: &Measured, x: f64, free: &[Free]) -> Result<Fitt
         Some(c) => (0..free.len()).map(|k| (c[(k, k)] * s2).sqrt()).collect(),
         None => vec![f64::NAN; free.len()],
     };
-    Ok(Fitted {
-        names: free.iter().map(|f| f.name.clone()).collect(),
-        start: free
-            .iter()
-            .map(|f| base.get(&f.name).unwrap_or(f64::NAN).clamp(f.lo, f.hi))
-            .collect(),
-        values: free
-            .iter()
-            .map(|f| p.get(&f.name).unwrap_or(f64::NAN))
-            .collect(),
-        rms_start_db,
-        rms_db: rms(&r),
-        sensitivity_db,
-        rel_std_error,
-        evaluations: report.number_of_evaluations,
-        termination: termination_text(&report.termination),
-        level_db: levels(&p, &data.f, x)?,
-    })
+    (sensitivity_db, rel_std_error)
 }
 
 #[cfg(test)]

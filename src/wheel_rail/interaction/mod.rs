@@ -51,13 +51,13 @@ use serde::{Deserialize, Serialize};
 
 /// Rolls the wheel over the track of `p` (periodic supports) as `setup` says.
 pub fn interaction(p: &Params, setup: &Setup) -> Result<Interaction, Error> {
-    interaction_as(p, setup, Resolution::Full)
+    interaction_with(p, setup, Resolution::Full, Figure::Here)
 }
 
 /// As [`interaction`] at a given [`Resolution`]: a preview resolves half the band (at least
 /// [`MIN_BAND`]) and skips the error figure's second run (its `band_error` is infinite).
 pub fn interaction_as(p: &Params, setup: &Setup, res: Resolution) -> Result<Interaction, Error> {
-    interaction_given(p, setup, res, None)
+    interaction_with(p, setup, res, Figure::Here)
 }
 
 /// The error figure's run ([`error_run`]): per wheel its contact forces, one per step of `dt`, N.
