@@ -12,7 +12,7 @@
 //! 3. [`time`]: time-domain Green's functions and moving loads (eq. 2.6–2.8) — [`green`],
 //!    [`moving`], the interaction's kernel ([`time::kernel`]), [`support_forces`];
 //! 4. [`wheel_rail`]: the rolling wheel — [`wheel`], [`roughness`], [`interaction`];
-//! 5. [`analysis`]: [`features`], [`models`], [`sweep`], [`fit`];
+//! 5. [`analysis`]: [`features`], [`models`], [`sweep`], [`fit`], [`shape`];
 //! 6. [`request`]: [`api`], the requests both front ends send;
 //! 7. the front ends: the CLI (`cli`) and the wasm API (`wasm`), thin layers on top.
 //!
@@ -38,7 +38,7 @@ pub mod track;
 pub mod wasm;
 pub mod wheel_rail;
 
-pub use analysis::{features, fit, models, sweep};
+pub use analysis::{features, fit, models, shape, sweep};
 pub use error::Error;
 pub use params::Params;
 pub use request::api;

@@ -1,9 +1,10 @@
 //! Analyses built on the track: notable frequencies of a curve ([`features`]), simpler models
-//! for comparison ([`models`]), parameter sweeps ([`sweep`]) and fitting to measured data
-//! ([`fit`]).
+//! for comparison ([`models`]), parameter sweeps ([`sweep`]), fitting to measured data
+//! ([`fit`]) and the track's deflection shape under a harmonic load ([`shape`]).
 //!
-//! Uses [`crate::track`] and the bottom layer.
+//! Uses [`crate::track`], [`crate::time`] (the support's rows) and the bottom layer.
 pub mod features;
 pub mod fit;
 pub mod models;
+pub mod shape;
 pub mod sweep;

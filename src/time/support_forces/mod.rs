@@ -23,7 +23,7 @@ use num_complex::Complex64 as C64;
 pub const ROWS: [&str; 8] = ["w_rail", "x", "z", "alpha", "u", "v", "f_pad", "f_subgrade"];
 
 /// Rows of [`ROWS`] from the rail's (w, θ) at the sleeper (any normalisation).
-fn rows(p: &Params, q: &Frequency, rail: [C64; 2]) -> [C64; 8] {
+pub(crate) fn rows(p: &Params, q: &Frequency, rail: [C64; 2]) -> [C64; 8] {
     Stiffness::new(p, q).rows(q, rail)
 }
 
