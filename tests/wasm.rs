@@ -289,3 +289,34 @@ fn wasm_api_interaction_matches_the_native_pins() {
         "wasm API wheel-rail interaction vs native pins: worst {worst:.1e}"
     );
 }
+
+/// The wasm API's deflection shape (the Shape view's call) is the native one's: every field
+/// the page reads, in camelCase, within 1e-12 of its array's largest value.
+#[wasm_bindgen_test]
+fn wasm_api_shape_matches_the_native_pins() {
+    let native = pins();
+    let mut worst: f64 = 0.0;
+    for (id, request) in cases_of("shape") {
+        let out = trackvib::wasm::shape(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let arr = |k: &str| get(&out, k).dyn_into::<Float64Array>().unwrap().to_vec();
+        for (js, rust) in [
+            ("x", "x"),
+            ("wRe", "w_re"),
+            ("wIm", "w_im"),
+            ("sleeperX", "sleeper_x"),
+            ("sleeperRe", "sleeper_re"),
+            ("ballastIm", "ballast_im"),
+        ] {
+            let (got, want) = (arr(js), numbers(&native[&id][rust]));
+            // A static shape's imaginary parts are all zero: then equal to zero.
+            let err = if want.iter().all(|v| *v == 0.0) {
+                got.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+            } else {
+                off(&got, &want)
+            };
+            assert!(err <= 1e-12, "{id} {js}: {err:e}");
+            worst = worst.max(err);
+        }
+    }
+    wasm_bindgen_test::console_log!("wasm API shape vs native pins: worst {worst:.1e}");
+}

@@ -47,6 +47,9 @@ pub(super) enum Command {
     /// sleeper/ballast dofs x, z, alpha, u, v per unit rail displacement w (re, im); with
     /// --source, the rail w and those dofs at the sleeper x = 0 per unit force on the track
     Support(SupportArgs),
+    /// The deflection shape under a unit harmonic force at --source, --freq Hz: CSV x_m, w_re,
+    /// w_im (m/N) along the rail, then the sleepers' rail, sleeper and ballast displacements
+    Shape(ShapeArgs),
     /// Print the parameter table as CSV (name, paper symbol, value, SI unit, the unit the page
     /// shows with SI = shown × 10^power, group, allowed range, description)
     Params(ParamsArgs),
@@ -209,6 +212,25 @@ pub(super) struct SupportArgs {
     /// Position of a unit vertical force on the rail, m (0 = above the sleeper)
     #[arg(long, value_name = "X", allow_hyphen_values = true)]
     pub(super) source: Option<f64>,
+}
+
+/// The options of `trackvib shape`.
+#[derive(Args)]
+pub(super) struct ShapeArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Frequency F in Hz (0: the static deflection)
+    #[arg(long, value_name = "F")]
+    pub(super) freq: f64,
+    /// Position of the unit force, m from the sleeper at 0 [default: mid-span, d/2]
+    #[arg(long, value_name = "X")]
+    pub(super) source: Option<f64>,
+    /// The rail from FROM to TO, m [default: five bays either side of the force]
+    #[arg(long, value_name = "FROM:TO")]
+    pub(super) range: Option<String>,
+    /// Positions along the rail
+    #[arg(long, value_name = "N", default_value_t = 201)]
+    pub(super) points: usize,
 }
 
 /// The options of `trackvib params`.

@@ -168,6 +168,28 @@ pub(super) fn support(a: SupportArgs) -> Result<String, Error> {
     })
 }
 
+/// `trackvib shape`.
+pub(super) fn shape(a: ShapeArgs) -> Result<String, Error> {
+    let p = load_model(&a.model)?;
+    let (from, to) = match &a.range {
+        Some(r) => {
+            let (from, to) = specs::pair(r, "range", "FROM:TO")?;
+            (Some(from), Some(to))
+        }
+        None => (None, None),
+    };
+    let s = api::ShapeRequest {
+        model: Some(p.to_json()),
+        freq: a.freq,
+        source: a.source,
+        from,
+        to,
+        points: Some(a.points),
+    }
+    .run()?;
+    Ok(api::shape_csv(&s))
+}
+
 /// `trackvib params`.
 pub(super) fn params_cmd(a: ParamsArgs) -> Result<String, Error> {
     let ParamsArgs { model } = a;

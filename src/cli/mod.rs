@@ -90,6 +90,7 @@ fn run(cli: Cli) -> Result<String, Error> {
         Command::Green(a) => green(a),
         Command::Matrix(a) => matrix(a),
         Command::Support(a) => support(a),
+        Command::Shape(a) => shape(a),
         Command::Params(a) => params_cmd(a),
         Command::SupportHistory(a) => support_history(a),
         Command::Interaction(a) => interaction(a),

@@ -129,3 +129,12 @@ pub fn decay_rates(request: JsValue) -> Result<JsValue, JsValue> {
     )?;
     Ok(obj.into())
 }
+
+/// `shape({model, freq, source?, from?, to?, points?})` → every field of
+/// [`crate::analysis::shape::Shape`] in camelCase: `{f, source, x, wRe, wIm, sleeperX, railRe,
+/// railIm, sleeperRe, sleeperIm, ballastRe, ballastIm}` (m/N per unit force at `source`).
+#[wasm_bindgen]
+pub fn shape(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: crate::request::api::ShapeRequest = from_js(request, "request")?;
+    to_page(&req.run().map_err(js_err)?)
+}

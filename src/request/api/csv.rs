@@ -289,3 +289,26 @@ pub fn params_csv(p: &crate::params::Params) -> String {
     }
     out
 }
+
+/// A deflection shape as CSV `x_m,w_re,w_im` (the rail, m/N), then after a comment line the
+/// sleepers `x_m,rail_re,rail_im,sleeper_re,sleeper_im,ballast_re,ballast_im`.
+pub fn shape_csv(s: &crate::analysis::shape::Shape) -> String {
+    let mut out = String::from("x_m,w_re,w_im\n");
+    for i in 0..s.x.len() {
+        out.push_str(&format!("{},{:e},{:e}\n", s.x[i], s.w_re[i], s.w_im[i]));
+    }
+    out.push_str("# sleepers\nx_m,rail_re,rail_im,sleeper_re,sleeper_im,ballast_re,ballast_im\n");
+    for n in 0..s.sleeper_x.len() {
+        out.push_str(&format!(
+            "{},{:e},{:e},{:e},{:e},{:e},{:e}\n",
+            s.sleeper_x[n],
+            s.rail_re[n],
+            s.rail_im[n],
+            s.sleeper_re[n],
+            s.sleeper_im[n],
+            s.ballast_re[n],
+            s.ballast_im[n]
+        ));
+    }
+    out
+}

@@ -181,6 +181,37 @@ impl SupportReceptanceRequest {
     }
 }
 
+/// The track's deflection shape under a unit harmonic load (the Shape view): at `freq` Hz,
+/// the load at `source` (default: mid-span of the bay from the sleeper at 0), the rail from
+/// `from` to `to` (default: five bays either side of the load) at `points` positions (default
+/// 201).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShapeRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub freq: f64,
+    #[serde(default)]
+    pub source: Option<f64>,
+    #[serde(default)]
+    pub from: Option<f64>,
+    #[serde(default)]
+    pub to: Option<f64>,
+    #[serde(default)]
+    pub points: Option<usize>,
+}
+
+impl ShapeRequest {
+    pub fn run(&self) -> Result<crate::analysis::shape::Shape, Error> {
+        let p = model(self.model.as_ref())?;
+        let source = self.source.unwrap_or(0.5 * p.d);
+        let from = self.from.unwrap_or(source - 5.0 * p.d);
+        let to = self.to.unwrap_or(source + 5.0 * p.d);
+        let points = self.points.unwrap_or(201);
+        crate::analysis::shape::shape(&p, self.freq, source, from, to, points)
+    }
+}
+
 /// Floquet propagation constants over a frequency grid (dispersion diagram).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
