@@ -250,7 +250,8 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 60, ..ProptestConfig::default() })]
 
     /// The computations beyond the paper: dispersion, decay rates, sweeps, simpler models,
-    /// support histories and fits give finite numbers or a named error on any input.
+    /// support histories, deflection shapes and fits give finite numbers or a named error on
+    /// any input.
     fn insight_requests_never_panic(
         model in prop::option::of(model()),
         fmin in prop_oneof![3 => 0.0f64..1500.0, 1 => num()],
@@ -271,7 +272,7 @@ proptest! {
         hi in prop_oneof![3 => 1e6f64..2e9, 1 => num()],
         wild in any::<bool>(),
     ) {
-        use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, Force, ModelsRequest, SupportHistoryRequest, SweepRequest};
+        use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, Force, ModelsRequest, ShapeRequest, SupportHistoryRequest, SweepRequest};
         // Half the cases as drawn, half with every number in its allowed range (and the
         // measured points in ascending frequency, the fitted parameter a real one around its
         // default), so that each computation meets random valid input too.
@@ -302,6 +303,9 @@ proptest! {
             |r| r.re.iter().chain(&r.im).flatten().all(|v| v.is_finite()))?;
         let sh = SupportHistoryRequest { model: model.clone(), speed, force: Force::Harmonic { freq, amplitude: 1.0, static_: 0.0, phase: 0.0 }, duration, x0: x, resolution: Default::default() };
         answer("support_history", sh.run(), |h| h.rows.iter().flatten().all(|v| v.is_finite()))?;
+        let (a, b) = if wild { (from, to) } else { (x - 3.0, x + 3.0) };
+        let shape = ShapeRequest { model: model.clone(), freq, source: Some(x), from: Some(a), to: Some(b), points: Some(if wild { n } else { 20 * n.max(1) }) };
+        answer("shape", shape.run(), |s| s.w_re.iter().chain(&s.w_im).chain(&s.sleeper_re).all(|v| v.is_finite()))?;
         let (f, mag): (Vec<f64>, Vec<f64>) = data.into_iter().unzip();
         let fit = FitRequest { model, data: DataSpec::Arrays { f, mag }, x, free: vec![trackvib::fit::Free { name: param.to_string(), lo, hi }] };
         answer("fit", fit.run(), |(_, r)| r.values.iter().all(|v| v.is_finite()) && r.rms_db.is_finite())?;
@@ -318,6 +322,7 @@ fn insight_requests_never_panic_and_reach_the_solver() {
             "sweep",
             "models",
             "support_history",
+            "shape",
             "fit",
         ],
         MIN_REACHED,
