@@ -1,4 +1,4 @@
-//! Moving loads: the Green's-function route (src/time/moving.rs) against an independent direct
+//! Moving loads: the Green's-function route (src/time/moving/) against an independent direct
 //! time-stepping simulation, limits, and the paper's observations (§3, Fig. 3.3–3.4).
 
 mod independent;

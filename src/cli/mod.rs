@@ -2,7 +2,7 @@
 //! print CSV. Errors go to stderr with exit code 2 and name the offending flag or parameter.
 //! clap parses the flags (a well-kept parser instead of a hand-written one).
 //!
-//! - [`args`]: the options of every command (clap);
+//! - `args`: the options of every command (clap);
 //! - `commands`: each command: its options into the request, the run, the output;
 //! - here: what several commands share (the model, files, notes) and the entry point.
 

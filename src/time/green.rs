@@ -8,7 +8,7 @@
 //!
 //! sampled on Ω_k = k ΔΩ with trapezoid weights times a window W(Ω) (1 up to `f_pass`, raised
 //! cosine to 0 at `f_stop`). ΔΩ = 2π/T_g sets the period T_g of the sampled g (aliasing), `f_stop`
-//! its time resolution. Each Ω_k is solved once ([`Frequency`]); for a receiver x at or ahead of
+//! its time resolution. Each Ω_k is solved once ([`crate::track::periodic::Frequency`]); for a receiver x at or ahead of
 //! the source ξ, H(x, ξ) = H(ξ, x) = row(ξ) · R_L⁻ᵐ · a_L(x) (left Floquet waves, m bays
 //! apart), so sources anywhere along the track cost the same — the track is never truncated.
 //! [`crate::time::path`] evaluates g along a moving load's path for all lines at once; the

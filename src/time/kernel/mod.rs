@@ -41,7 +41,7 @@ use crate::time::plan::Window;
 /// for a force P + f(t) with f = 0 before t = 0: w_s is the steady response to the constant
 /// force P moving at V (the start in static equilibrium), α_i the instantaneous compliance.
 /// c_i = H(x_i, x_i, 0) − Σ_j c_j g_W(x_i, x_i, t_j) dt restores what the band limit and the
-/// truncation take from the static compliance (the lag-0 correction of [`history`] at ω = 0,
+/// truncation take from the static compliance (the lag-0 correction of [`history`](fn@crate::time::moving::history) at ω = 0,
 /// exact for constant forces); the moving part of the tail beyond the memory is what is left
 /// out (reported as `tail`). s_j puts the rail's shear step back that the band limit smears
 /// over negative lags (`shear_step_taps`; s_j sum to 0 up to round-off).
@@ -110,7 +110,7 @@ impl Default for Steps {
 
 /// The spacing of the sources a contact's own kernel is summed for over the lines, at most,
 /// m: the others are interpolated along the bay cycles' diagonals (see `Thinned`; finer than
-/// the pair kernels' [`PAIR_NODES`], as the own kernel is larger and its early lags carry the
+/// the pair kernels' `PAIR_NODES`, as the own kernel is larger and its early lags carry the
 /// widened band). At 80 m/s and 2 kHz every second step (6.7 mm), at 100 km/h every fourth:
 /// against the direct sums the entries are within 1.6e-6 of the kernel's peak
 /// (`thinned_kernel_entries_are_the_direct_sum`); a wheel's force at 80 m/s moves by 0.11 N,

@@ -32,7 +32,7 @@ const COARSE_NYQUIST: f64 = 2.9;
 /// last [`BLEND`] as the fine ones fade out and in. Beyond the widened window's lags
 /// ([`wide_cycles`]) the kernel rows carry only the base band, which the steps sample r times
 /// finer than it needs; between the fades only every second lag is read, and a kernel built
-/// for it ([`Steps::coarse`]) leaves the other ones out (zero), in its pair kernels too.
+/// for it (`Steps::coarse`) leaves the other ones out (zero), in its pair kernels too.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CoarseLags {
     /// The memory L, steps.

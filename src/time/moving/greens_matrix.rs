@@ -11,7 +11,7 @@ use crate::time::samples::{check_speed, samples_within, step_count};
 /// The Green's matrix of the track (paper §2): g^w(x_i, x_i − V t_j, t_j) for the receivers
 /// x_i = x0 + i·V·dt of one sleeper bay (the partition repeats every bay) and lags t_j = j·dt:
 /// the loading point's response to the unit impulses the moving load gave t_j earlier.
-/// Band-limited like every sampled g (see [`History`] for the lag-0 correction it needs in a
+/// Band-limited like every sampled g (see [`super::history::History`] for the lag-0 correction it needs in a
 /// convolution).
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct GreensMatrix {

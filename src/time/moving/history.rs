@@ -1,7 +1,7 @@
 //! Loading-point histories (eq. 2.8): w(Vt, t) = ∫₀ᵗ g(Vt, Vτ, t − τ) P(τ) dτ on a time
 //! partition whose step makes the load cross a bay in a whole number of steps, so the Green's
 //! matrix g(Vt_n, Vt_j, t_n − t_j) repeats every bay. The plan, the stages, and the lag-0
-//! correction; the convolution itself is [`super::convolution`].
+//! correction; the convolution itself is `super::convolution`.
 
 use super::convolution::BlockState;
 use crate::error::Error;

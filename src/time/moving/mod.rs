@@ -2,9 +2,9 @@
 //! functions of [`crate::time::green`]:
 //!
 //! - [`receptance`]: the moving receptance H_V and its error figures;
-//! - [`history`]: loading-point histories (eq. 2.8) and their lag-0 correction, with
+//! - [`history`](mod@history): loading-point histories (eq. 2.8) and their lag-0 correction, with
 //!   `convolution` (the running sums, one block of spectral lines at a time);
-//! - [`greens_matrix`]: the Green's matrix of one bay as an output.
+//! - [`greens_matrix`](mod@greens_matrix): the Green's matrix of one bay as an output.
 //!
 //! The moving-load API of the crate's first layout, in one place for outside callers
 //! (`trackvib::moving::…`): the force ([`crate::time::force`]), the interaction's kernel

@@ -17,7 +17,7 @@ pub struct SupportHistory {
     pub t: Vec<f64>,
     /// Load position x0 + V t, m.
     pub x: Vec<f64>,
-    /// One series per [`ROWS`] entry (m, rad or N).
+    /// One series per [`super::ROWS`] entry (m, rad or N).
     pub rows: Vec<Vec<f64>>,
     /// Largest change of any row when the Green's-function band is narrowed by 20 %, relative
     /// to that row's peak, × 4 (the one band-error rule), for t ≥ 20 ms (after the switch-on).

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-/// One parameter of [`Vehicle`]: its name (the JSON field), SI unit, range and meaning (the
+/// One parameter of [`super::Vehicle`]: its name (the JSON field), SI unit, range and meaning (the
 /// page's form and the validation come from this table).
 #[derive(Clone, Copy, Debug, Serialize)]
 pub struct Field {
