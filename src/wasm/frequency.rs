@@ -132,7 +132,9 @@ pub fn decay_rates(request: JsValue) -> Result<JsValue, JsValue> {
 
 /// `shape({model, freq, source?, from?, to?, points?})` → every field of
 /// [`crate::analysis::shape::Shape`] in camelCase: `{f, source, x, wRe, wIm, sleeperX, railRe,
-/// railIm, sleeperRe, sleeperIm, ballastRe, ballastIm}` (m/N per unit force at `source`).
+/// railIm, sleeperRe, sleeperIm, ballastRe, ballastIm}` (m/N per unit force at `source`). In
+/// the full module: the first view's core module stays within its weight.
+#[cfg(feature = "full")]
 #[wasm_bindgen]
 pub fn shape(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::request::api::ShapeRequest = from_js(request, "request")?;

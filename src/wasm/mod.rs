@@ -53,6 +53,7 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
         .map_err(|e| js_err(Error::param("internal", e.to_string())))
 }
 
+#[cfg(feature = "full")]
 /// A result as the page reads it, from the result's own `Serialize`: its fields with their
 /// names in camelCase (`min_force` → `minForce`, `t_p1` → `tP1`), arrays of numbers as
 /// Float64Array, `None` as null. The numbers are the result's, bit for bit.
@@ -60,6 +61,7 @@ fn to_page<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
     page_form(to_js(v)?)
 }
 
+#[cfg(feature = "full")]
 fn page_form(v: JsValue) -> Result<JsValue, JsValue> {
     if Array::is_array(&v) {
         let a = Array::from(&v);
@@ -85,6 +87,7 @@ fn page_form(v: JsValue) -> Result<JsValue, JsValue> {
     Ok(out.into())
 }
 
+#[cfg(feature = "full")]
 /// `min_force` → `minForce`.
 fn camel_case(name: &str) -> String {
     let mut out = String::with_capacity(name.len());
