@@ -3,7 +3,7 @@
 use std::time::Instant;
 use trackvib::api::{
     DecayRequest, DispersionRequest, FitRequest, HistoryRequest, InteractionRequest, ModelsRequest,
-    MovingRequest, ReceptanceRequest, SupportHistoryRequest, SweepRequest,
+    MovingRequest, ReceptanceRequest, ShapeRequest, SupportHistoryRequest, SweepRequest,
 };
 
 fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
@@ -60,6 +60,7 @@ fn main() {
                 r.run().map(|_| ())
             }),
             Some("fit") => time::<FitRequest, _>(req, runs, |r| r.run().map(|_| ())),
+            Some("shape") => time::<ShapeRequest, _>(req, runs, |r| r.run().map(|_| ())),
             _ => time::<ReceptanceRequest, _>(req, runs, |r| r.run().map(|_| ())),
         };
         println!("  {name:<58} {ms:9.3} ms");
