@@ -42,10 +42,12 @@ fn small_roughness_gives_the_frequency_domain_force() {
     ] {
         let (f0, fp) = (v / wavelength, v / p.d);
         // Seven sidebands (with four the outermost lines were 2e-3 … 9e-3 off: a truncation).
-        let ls: Vec<i64> = (-7..=7).filter(|&l| f0 + l as f64 * fp > 0.0).collect();
-        let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
-        let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap();
-        let carrier = ls.iter().position(|&l| l == 0).unwrap();
+        let Lines {
+            ls,
+            freqs,
+            orders,
+            carrier,
+        } = lines(f0, fp, 7);
         // The wheel's receptance, written out: −1/(Mω²) + Σ 1/(m(ω_k² − ω² + 2iζω_kω)).
         let w = wheel.clone();
         let receptance = move |f: f64| {
@@ -57,10 +59,6 @@ fn small_roughness_gives_the_frequency_domain_force() {
             }
             DMatrix::from_element(1, 1, h)
         };
-        let kh = 1.5 * wheel.c_h.powf(2.0 / 3.0) * wheel.load.powf(1.0 / 3.0);
-        let constant: Vec<Vec<C>> = vec![(-orders..=orders)
-            .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
-            .collect()];
         // Per band: the roughness-driven force and the contact compliance along its smooth run.
         let mut runs = Vec::new();
         for &band in &bands {
@@ -82,15 +80,7 @@ fn small_roughness_gives_the_frequency_domain_force() {
                 impacts: vec![],
                 vehicle: None,
             };
-            let rough = interaction(&p, &s).unwrap();
-            let smooth = interaction(
-                &p,
-                &Setup {
-                    roughness: Roughness::Smooth,
-                    ..s.clone()
-                },
-            )
-            .unwrap();
+            let (rough, smooth) = rough_and_smooth(&p, &s);
             let x: Vec<f64> = rough
                 .force
                 .iter()
@@ -98,20 +88,12 @@ fn small_roughness_gives_the_frequency_domain_force() {
                 .map(|(r, s)| r - s)
                 .collect();
             let fit = fit_lines(&rough.t, &x, &freqs, 0.1);
-            let per_bay = (p.d / (v * rough.dt)).round() as usize;
-            let from = rough.t.iter().position(|&t| t >= 0.1).unwrap();
-            let modulated = vec![contact_compliance(
-                &smooth.force,
-                per_bay,
-                from,
-                orders,
-                wheel.c_h,
-            )];
-            runs.push((band, fit, modulated));
+            let (constant, modulated) = compliances(&p, &s, &smooth, 0.1, orders, wheel.load);
+            runs.push((band, fit, modulated, constant));
         }
         let mut cases: Vec<HillCase> = runs
             .iter()
-            .map(|(_, _, m)| {
+            .map(|(_, _, m, _)| {
                 (
                     &receptance as &dyn Fn(f64) -> DMatrix<C>,
                     true,
@@ -119,11 +101,12 @@ fn small_roughness_gives_the_frequency_domain_force() {
                 )
             })
             .collect();
-        cases.push((&receptance, true, &constant));
+        // The constant k_H is the same for every band (the static load's).
+        cases.push((&receptance, true, &runs[0].3));
         let (hill, ref_err) = hill_wheels(&p, v, x0, &[0.0], (wavelength, amp, phase), &ls, &cases);
         let fixed = &hill[runs.len()][0];
         let mut carrier_err = Vec::new();
-        for (r, (band, fit, _)) in runs.iter().enumerate() {
+        for (r, (band, fit, _, _)) in runs.iter().enumerate() {
             let h = &hill[r][0];
             let big = h[carrier].norm();
             carriers.push(big);
@@ -322,4 +305,91 @@ pub(super) fn fit_lines(
             }
         })
         .collect()
+}
+
+/// The same run on the harmonic roughness and on a smooth rail: each wheel's roughness-driven
+/// force is their difference (the sleeper passing's own force cancels).
+pub(super) fn rough_and_smooth(
+    p: &Params,
+    s: &Setup,
+) -> (
+    trackvib::interaction::Interaction,
+    trackvib::interaction::Interaction,
+) {
+    let rough = interaction(p, s).unwrap();
+    let smooth = Setup {
+        roughness: Roughness::Smooth,
+        ..s.clone()
+    };
+    (rough, interaction(p, &smooth).unwrap())
+}
+
+/// Every wheel's force, the first wheel's then the further ones', of a run.
+pub(super) fn wheel_forces(r: &trackvib::interaction::Interaction) -> Vec<&Vec<f64>> {
+    std::iter::once(&r.force)
+        .chain(r.axles.iter().map(|a| &a.force))
+        .collect()
+}
+
+/// The lines of a harmonic roughness at f0 with its sleeper-passing sidebands f0 + l·fp,
+/// |l| ≤ `n`, only those above 0 Hz: the indices l, their frequencies, the orders of the bay
+/// harmonics they couple (2 max |l|) and the carrier's place.
+pub(super) struct Lines {
+    pub(super) ls: Vec<i64>,
+    pub(super) freqs: Vec<f64>,
+    pub(super) orders: i64,
+    pub(super) carrier: usize,
+}
+
+pub(super) fn lines(f0: f64, fp: f64, n: i64) -> Lines {
+    let ls: Vec<i64> = (-n..=n).filter(|&l| f0 + l as f64 * fp > 0.0).collect();
+    let freqs = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
+    let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap();
+    let carrier = ls.iter().position(|&l| l == 0).unwrap();
+    Lines {
+        ls,
+        freqs,
+        orders,
+        carrier,
+    }
+}
+
+/// Per wheel, the contact compliance's bay harmonics: constant (1/k_H at the static `load`),
+/// and modulated along the wheel's smooth-rail force from `settled` s on
+/// ([`contact_compliance`]).
+pub(super) fn compliances(
+    p: &Params,
+    s: &Setup,
+    smooth: &trackvib::interaction::Interaction,
+    settled: f64,
+    orders: i64,
+    load: f64,
+) -> (
+    Vec<Vec<num_complex::Complex64>>,
+    Vec<Vec<num_complex::Complex64>>,
+) {
+    use num_complex::Complex64 as C;
+    let forces = wheel_forces(smooth);
+    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * load.powf(1.0 / 3.0);
+    let constant = (0..forces.len())
+        .map(|_| {
+            (-orders..=orders)
+                .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
+                .collect()
+        })
+        .collect();
+    let per_bay = (p.d / (s.speed * smooth.dt)).round() as usize;
+    let from = smooth.t.iter().position(|&t| t >= settled).unwrap();
+    let modulated = forces
+        .iter()
+        .map(|f| contact_compliance(f, per_bay, from, orders, s.wheel.c_h))
+        .collect();
+    (constant, modulated)
+}
+
+/// Largest |a_i − b_i| over the lines.
+pub(super) fn max_gap(a: &[num_complex::Complex64], b: &[num_complex::Complex64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
 }

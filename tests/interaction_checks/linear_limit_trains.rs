@@ -1,6 +1,8 @@
 //! The linear limit of two wheels and of two coupled coaches against Hill's method.
 
-use super::linear_limit::{contact_compliance, fit_lines, hill_wheels};
+use super::linear_limit::{
+    compliances, fit_lines, hill_wheels, lines, max_gap, rough_and_smooth, wheel_forces, Lines,
+};
 use super::*;
 
 /// Issue 15 (e): the linear limit of two wheels 2.4 m (four bays) apart. For a small harmonic
@@ -42,23 +44,18 @@ fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_recepta
         impacts: vec![],
         vehicle: None,
     };
-    let rough = interaction(&p, &s).unwrap();
-    let smooth = interaction(
-        &p,
-        &Setup {
-            roughness: Roughness::Smooth,
-            ..s.clone()
-        },
-    )
-    .unwrap();
+    let (rough, smooth) = rough_and_smooth(&p, &s);
     assert!((rough.axles[0].behind - spacing).abs() < 1e-12);
     assert!(rough.pair_kernels > 0, "the wheels are coupled");
     // Positive lines only: the one below (−33 Hz) carries next to nothing.
     let (f0, fp) = (v / lambda, v / p.d);
-    let ls: Vec<i64> = (-7..=7).filter(|&l| f0 + l as f64 * fp > 0.0).collect();
-    let freqs: Vec<f64> = ls.iter().map(|&l| f0 + l as f64 * fp).collect();
-    let orders = 2 * ls.iter().map(|l| l.abs()).max().unwrap();
-    let (nl, carrier) = (ls.len(), ls.iter().position(|&l| l == 0).unwrap());
+    let Lines {
+        ls,
+        freqs,
+        orders,
+        carrier,
+    } = lines(f0, fp, 7);
+    let nl = ls.len();
     let mass = s.wheel.mass;
     let lone = move |f: f64| {
         let om = 2.0 * PI * f;
@@ -66,20 +63,7 @@ fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_recepta
             C::new(if a == b { -1.0 / (mass * om * om) } else { 0.0 }, 0.0)
         })
     };
-    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * s.wheel.load.powf(1.0 / 3.0);
-    let constant: Vec<Vec<C>> = (0..2)
-        .map(|_| {
-            (-orders..=orders)
-                .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
-                .collect()
-        })
-        .collect();
-    let per_bay = (p.d / (v * rough.dt)).round() as usize;
-    let from = rough.t.iter().position(|&t| t >= 0.1).unwrap();
-    let modulated: Vec<Vec<C>> = [&smooth.force, &smooth.axles[0].force]
-        .iter()
-        .map(|f| contact_compliance(f, per_bay, from, orders, s.wheel.c_h))
-        .collect();
+    let (constant, modulated) = compliances(&p, &s, &smooth, 0.1, orders, s.wheel.load);
     let started = std::time::Instant::now();
     let (hill, ref_err) = hill_wheels(
         &p,
@@ -152,11 +136,7 @@ fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_recepta
         }
         let (near, every) = (gap(&fit, true), gap(&fit, false));
         let (coupling, fixed) = (gap(&hill[1][a], false), gap(&hill[2][a], false));
-        let with_fixed = fit
-            .iter()
-            .zip(&hill[2][a])
-            .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
-            / big;
+        let with_fixed = max_gap(&fit, &hill[2][a]) / big;
         println!(
             "  wheel {}: carrier and first sidebands {near:.1e}, every line {every:.1e} (with a constant k_H {with_fixed:.1e}); the cross receptances move the solution by {coupling:.1e} of the carrier, the k_H modulation by {fixed:.1e}",
             a + 1
@@ -186,7 +166,6 @@ fn two_wheels_small_roughness_give_the_frequency_domain_force_with_cross_recepta
 /// reference moves the wheels' forces by 1.4e-2 … 9.8e-2, the rail's cross terms 0.14 … 1.7).
 #[test]
 fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
-    use nalgebra::DMatrix;
     use num_complex::Complex64 as C;
     let p = Params::default();
     let (v, x0, lambda, amp, phase) = (40.0, 0.1, 8.0, 1e-6, 0.3);
@@ -220,15 +199,7 @@ fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
         vehicle: Some(car.clone()),
     };
     let started = std::time::Instant::now();
-    let rough = interaction(&p, &s).unwrap();
-    let smooth = interaction(
-        &p,
-        &Setup {
-            roughness: Roughness::Smooth,
-            ..s.clone()
-        },
-    )
-    .unwrap();
+    let (rough, smooth) = rough_and_smooth(&p, &s);
     println!("two GF runs: {:.1} s", started.elapsed().as_secs_f64());
     let at: Vec<f64> = std::iter::once(0.0)
         .chain(rough.axles.iter().map(|a| a.behind))
@@ -239,80 +210,14 @@ fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
     {
         assert!((x - want).abs() < 1e-9, "{x} vs {want}");
     }
-    // The train's matrices, independently: two cars of ind::fe_car and the coupling's energy
-    // ½ (k_c/2) e², e = (z₁ + (L/2) β₁) − (z₂ − (L/2) β₂) (body pitch about its centre).
-    let one = ind::fe_car(
-        (car.body_mass, car.body_pitch),
-        (car.bogie_mass, car.bogie_pitch),
-        car.wheelset_mass,
-        (car.k1, car.c1),
-        (car.k2, car.c2),
-        car.bogie_half,
-        car.axle_half,
-    );
-    let train = |with_coupler: bool| {
-        let (mut m, mut c, mut k) = (
-            DMatrix::<f64>::zeros(20, 20),
-            DMatrix::<f64>::zeros(20, 20),
-            DMatrix::<f64>::zeros(20, 20),
-        );
-        for o in [0, 10] {
-            for i in 0..10 {
-                m[(o + i, o + i)] = one.m[i];
-                for j in 0..10 {
-                    c[(o + i, o + j)] = one.c[i][j];
-                    k[(o + i, o + j)] = one.k[i][j];
-                }
-            }
-        }
-        if with_coupler {
-            let half_l = 0.5 * 25.2;
-            let mut e = [0.0; 20];
-            (e[0], e[1], e[10], e[11]) = (1.0, half_l, -1.0, half_l);
-            for i in 0..20 {
-                for j in 0..20 {
-                    k[(i, j)] += 0.5 * car.coupler_k * e[i] * e[j];
-                    c[(i, j)] += 0.5 * car.coupler_c * e[i] * e[j];
-                }
-            }
-        }
-        (m, c, k)
-    };
-    let wheel_dofs = [6, 7, 8, 9, 16, 17, 18, 19];
-    let receptance = |with_coupler: bool| {
-        let (m, c, k) = train(with_coupler);
-        move |f: f64| -> DMatrix<C> {
-            let om = 2.0 * PI * f;
-            let d = DMatrix::from_fn(20, 20, |i, j| {
-                C::new(k[(i, j)] - om * om * m[(i, j)], om * c[(i, j)])
-            });
-            let inv = d.try_inverse().unwrap();
-            DMatrix::from_fn(8, 8, |a, b| inv[(wheel_dofs[a], wheel_dofs[b])])
-        }
-    };
+    let receptance = |with_coupler: bool| train_receptance(&car, with_coupler);
     let load = rough.force[0];
     assert!((load - car.wheel_load()).abs() < 1e-6 * load);
     let ls: Vec<i64> = (-4..=4).collect();
     let orders = 8;
     // The contact compliance: constant (1/k_H at P), and modulated by each wheel's force on
     // the smooth rail (from the smooth run, settled: the parametric excitation's force).
-    let kh = 1.5 * s.wheel.c_h.powf(2.0 / 3.0) * load.powf(1.0 / 3.0);
-    let constant: Vec<Vec<C>> = (0..8)
-        .map(|_| {
-            (-orders..=orders)
-                .map(|m| C::new(if m == 0 { 1.0 / kh } else { 0.0 }, 0.0))
-                .collect()
-        })
-        .collect();
-    let per_bay = (p.d / (v * rough.dt)).round() as usize;
-    let from = rough.t.iter().position(|&t| t >= fit_from).unwrap();
-    let smooth_forces: Vec<&Vec<f64>> = std::iter::once(&smooth.force)
-        .chain(smooth.axles.iter().map(|a| &a.force))
-        .collect();
-    let modulated: Vec<Vec<C>> = smooth_forces
-        .iter()
-        .map(|f| contact_compliance(f, per_bay, from, orders, s.wheel.c_h))
-        .collect();
+    let (constant, modulated) = compliances(&p, &s, &smooth, fit_from, orders, load);
     println!(
         "contact compliance modulation, first wheel: |c₁|/c₀ = {:.2e}",
         modulated[0][orders as usize + 1].norm() / modulated[0][orders as usize].norm()
@@ -342,14 +247,9 @@ fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
         .iter()
         .map(|&l| v / lambda + l as f64 * v / p.d)
         .collect();
-    let forces: Vec<(&Vec<f64>, &Vec<f64>)> = std::iter::once((&rough.force, &smooth.force))
-        .chain(
-            rough
-                .axles
-                .iter()
-                .zip(&smooth.axles)
-                .map(|(r, s)| (&r.force, &s.force)),
-        )
+    let forces: Vec<(&Vec<f64>, &Vec<f64>)> = wheel_forces(&rough)
+        .into_iter()
+        .zip(wheel_forces(&smooth))
         .collect();
     println!(
         "two coupled coaches at {v} m/s, λ = {lambda:.2} m ({:.0} Hz):",
@@ -360,23 +260,12 @@ fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
         let fit = fit_lines(&rough.t, &x, &freqs, fit_from);
         let hill0 = &hill[0][a];
         let big = hill0.iter().fold(0.0f64, |m, h| m.max(h.norm()));
-        let gap = |y: &[C]| {
-            y.iter()
-                .zip(hill0)
-                .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
-                / big
-        };
+        let gap = |y: &[C]| max_gap(y, hill0) / big;
         let (diff, rail, coupler) = (gap(&fit), gap(&hill[1][a]), gap(&hill[2][a]));
         let fixed = gap(&hill[3][a]);
         println!(
             "    constant k_H: GF − Hill {:.1e}, the modulation {fixed:.1e}",
-            {
-                let h3 = &hill[3][a];
-                fit.iter()
-                    .zip(h3)
-                    .fold(0.0f64, |m, (u, h)| m.max((u - h).norm()))
-                    / big
-            }
+            max_gap(&fit, &hill[3][a]) / big
         );
         println!(
             "  wheel {}: carrier {:.3} N (time stepping {:.3} N); GF − Hill {diff:.1e} of the largest line; the rail's cross terms move it by {rail:.1e}, the coupling by {coupler:.1e}",
@@ -390,5 +279,60 @@ fn coupled_cars_small_roughness_give_the_frequency_domain_force() {
             "wheel {}: {rail}, {coupler}",
             a + 1
         );
+    }
+}
+
+/// The receptance matrix W(f) = Eᵀ(K + iωC − ω²M)⁻¹E of the two cars at their eight wheels,
+/// from matrices assembled independently: two cars of [`ind::fe_car`] and the coupling's
+/// energy ½ (k_c/2) e², e = (z₁ + (L/2) β₁) − (z₂ − (L/2) β₂) (body pitch about its centre),
+/// without it if not `with_coupler`.
+fn train_receptance(
+    car: &trackvib::vehicle::Vehicle,
+    with_coupler: bool,
+) -> impl Fn(f64) -> nalgebra::DMatrix<num_complex::Complex64> {
+    use nalgebra::DMatrix;
+    use num_complex::Complex64 as C;
+    let one = ind::fe_car(
+        (car.body_mass, car.body_pitch),
+        (car.bogie_mass, car.bogie_pitch),
+        car.wheelset_mass,
+        (car.k1, car.c1),
+        (car.k2, car.c2),
+        car.bogie_half,
+        car.axle_half,
+    );
+    let (mut m, mut c, mut k) = (
+        DMatrix::<f64>::zeros(20, 20),
+        DMatrix::<f64>::zeros(20, 20),
+        DMatrix::<f64>::zeros(20, 20),
+    );
+    for o in [0, 10] {
+        for i in 0..10 {
+            m[(o + i, o + i)] = one.m[i];
+            for j in 0..10 {
+                c[(o + i, o + j)] = one.c[i][j];
+                k[(o + i, o + j)] = one.k[i][j];
+            }
+        }
+    }
+    if with_coupler {
+        let half_l = 0.5 * 25.2;
+        let mut e = [0.0; 20];
+        (e[0], e[1], e[10], e[11]) = (1.0, half_l, -1.0, half_l);
+        for i in 0..20 {
+            for j in 0..20 {
+                k[(i, j)] += 0.5 * car.coupler_k * e[i] * e[j];
+                c[(i, j)] += 0.5 * car.coupler_c * e[i] * e[j];
+            }
+        }
+    }
+    let wheel_dofs = [6, 7, 8, 9, 16, 17, 18, 19];
+    move |f: f64| -> DMatrix<C> {
+        let om = 2.0 * PI * f;
+        let d = DMatrix::from_fn(20, 20, |i, j| {
+            C::new(k[(i, j)] - om * om * m[(i, j)], om * c[(i, j)])
+        });
+        let inv = d.try_inverse().unwrap();
+        DMatrix::from_fn(8, 8, |a, b| inv[(wheel_dofs[a], wheel_dofs[b])])
     }
 }
