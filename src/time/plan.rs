@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 /// the user types (the full result follows): the sampled g repeats after the lags needed +
 /// [`PREVIEW_MARGIN`] (+ 0.5 s in full), so a 0.3 s window solves half the spectral lines.
 /// On the paper's and the classic track previews are within their error figures of the full
-/// results (tests/moving_checks.rs: H_V 2.2e-3, histories 1.3e-4); the figures do not count
+/// results (tests/moving_checks/previews.rs: H_V 2.2e-3, histories 1.3e-4); the figures do not count
 /// the aliasing of a track so lightly damped that g rings past 0.1 s — its preview is coarser.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]

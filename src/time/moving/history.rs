@@ -158,7 +158,7 @@ impl HistoryPlan {
         res: Resolution,
     ) -> Result<Self, Error> {
         // The full result resolves twice the load's band: against the exact steady state
-        // (tests/moving_checks.rs) a 1074 Hz history was 1.7e-3 (40 m/s) and 3.1e-3 (80 m/s) of
+        // (tests/moving_checks/exact.rs) a 1074 Hz history was 1.7e-3 (40 m/s) and 3.1e-3 (80 m/s) of
         // max |w| off with the load's band, 3.8e-4 and 5.6e-4 with twice it (the error falls
         // about as band⁻²: the lag-0 correction restores the stationary leak of the band-limited
         // g, not its moving part). A preview keeps the load's band, and so does a history too

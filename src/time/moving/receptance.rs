@@ -219,7 +219,7 @@ impl HighBand {
     /// (at most 0.12 s). At low speed the high-frequency ringing of an undamped rail under
     /// the sleepers next to the load lasts as long as the load is near them: a fixed 30 ms left
     /// H_V at 20 m/s 6.5e-3 off the exact wavenumber-integral reference at 2 kHz mid-span
-    /// (2.4e-5 with two bays and the band to 3×, tests/moving_checks.rs).
+    /// (2.4e-5 with two bays and the band to 3×, tests/moving_checks/exact.rs).
     fn lags(p: &Params, v: f64) -> f64 {
         (2.0 * p.d / v).clamp(0.03, 0.12)
     }
