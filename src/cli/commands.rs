@@ -1,7 +1,7 @@
 //! Each `trackvib` command: its options into the request, the run, the output.
 
 use super::args::*;
-use super::{defects, load_model, note_loss, read_file, unit_harmonic};
+use super::{load_model, note_loss, read_file, unit_harmonic};
 use crate::error::Error;
 use crate::grid;
 use crate::request::api;
@@ -29,7 +29,7 @@ pub(super) fn receptance(a: ReceptanceArgs) -> Result<String, Error> {
         method: Some(m),
         bays,
         source,
-        defects: defects(&defect)?,
+        defects: specs::defect_list(&defect)?,
     };
     Ok(req.run()?.to_csv())
 }

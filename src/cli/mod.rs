@@ -12,7 +12,6 @@ mod commands;
 use crate::error::Error;
 use crate::params::Params;
 use crate::request::api;
-use crate::request::specs;
 use args::{Cli, Command, ModelArgs};
 use clap::{ArgAction, CommandFactory, FromArgMatches};
 use commands::*;
@@ -27,10 +26,6 @@ fn unit_harmonic(freq: f64, static_force: f64) -> api::Force {
         static_: static_force,
         phase: 0.0,
     }
-}
-
-fn defects(specs: &[String]) -> Result<Vec<crate::track::defects::Defect>, Error> {
-    specs.iter().map(|s| specs::defect(s)).collect()
 }
 
 /// A text file named by `flag`, at most `limit` bytes (a larger one, or a device such as

@@ -7,7 +7,6 @@
 use super::specs;
 use crate::error::Error;
 use crate::grid;
-use crate::track::defects::Defect;
 use crate::wheel_rail::interaction::{Setup, DEFAULT_BAND, DEFAULT_MEMORY};
 use crate::wheel_rail::vehicle::Vehicle;
 use crate::wheel_rail::wheel::Wheel;
@@ -118,7 +117,7 @@ impl InteractionSpecs {
                 radius: self.wheel_radius,
             },
             roughness: specs::roughness(&self.roughness, self.roughness_file.as_deref())?,
-            defects: self.defects()?,
+            defects: specs::defect_list(&self.defect)?,
             axles,
             impacts: self
                 .impact
@@ -127,10 +126,6 @@ impl InteractionSpecs {
                 .collect::<Result<_, _>>()?,
             vehicle,
         })
-    }
-
-    pub fn defects(&self) -> Result<Vec<Defect>, Error> {
-        self.defect.iter().map(|s| specs::defect(s)).collect()
     }
 
     /// The vehicle's inputs can be read as a vehicle (the CLI checks them before the model).

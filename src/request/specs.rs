@@ -112,6 +112,11 @@ pub fn defect(spec: &str) -> Result<Defect, Error> {
     Ok(d)
 }
 
+/// Defect specs one per entry (the command line's repeated --defect).
+pub fn defect_list(specs: &[String]) -> Result<Vec<Defect>, Error> {
+    specs.iter().map(|s| defect(s)).collect()
+}
+
 /// Defect specs separated by semicolons (the page's field; empty items are skipped).
 pub fn defects(text: &str) -> Result<Vec<Defect>, Error> {
     text.split(';')

@@ -31,9 +31,7 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
 pub fn interaction_setup(specs: JsValue, model: JsValue) -> Result<JsValue, JsValue> {
     let specs: crate::request::api::InteractionSpecs = from_js(specs, "specs")?;
     let setup = specs.setup().map_err(js_err)?;
-    let v: serde_json::Value = from_js(model, "model")?;
-    let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
-    crate::track::defects::check(&p, &setup.defects).map_err(js_err)?;
+    check_defects(model, &setup.defects)?;
     to_js(&setup)
 }
 
@@ -151,11 +149,17 @@ pub fn interaction_csv(request: JsValue) -> Result<String, JsValue> {
 /// `model`).
 #[wasm_bindgen(js_name = parseDefects)]
 pub fn parse_defects(text: String, model: JsValue) -> Result<JsValue, JsValue> {
+    let defects = crate::request::specs::defects(&text).map_err(js_err)?;
+    check_defects(model, &defects)?;
+    to_js(&defects)
+}
+
+/// The defects fit the track of `model` (their sleepers and parameters).
+fn check_defects(model: JsValue, defects: &[crate::track::defects::Defect]) -> Result<(), JsValue> {
     let v: serde_json::Value = from_js(model, "model")?;
     let p = crate::request::api::model(Some(&v)).map_err(js_err)?;
-    let defects = crate::request::specs::defects(&text).map_err(js_err)?;
-    crate::track::defects::check(&p, &defects).map_err(js_err)?;
-    to_js(&defects)
+    crate::track::defects::check(&p, defects).map_err(js_err)?;
+    Ok(())
 }
 
 /// `parseRoughness(spec, text?)`: a roughness as the CLI's --roughness spec (with a CSV file's

@@ -368,7 +368,7 @@ const peakNote = (peaks) => {
 };
 
 VIEW_DEFS.wheel = {
-  full: true, // needs the full module (parseRoughness, interaction)
+  full: true, // needs the full module (interactionSetup, interaction)
   calls: (ctx) => [
     { fn: 'interaction', arg: { model: ctx.model, setup: ctx.setup } },
     // With impacts: what the sleeper nearest the first one passes on (the run once more).
