@@ -1,7 +1,8 @@
 // Browser benchmarks in headless Chromium (the page must be built: scripts/dist.sh):
 //   1. the solver's standard cases in wasm (www/bench.html; the native ones: examples/bench.rs);
 //   2. the page's weight (what a visitor downloads, gzip and brotli compressed);
-//   3. time to first paint and to the first plot of the shipped page, served and from file://.
+//   3. time to first paint and to the first plot of the shipped page, served and from file://;
+//   4. each view's default computation; the Shape view's frames and its slider.
 import { readFileSync } from 'node:fs';
 import { gzipSync, brotliCompressSync, constants } from 'node:zlib';
 import { chromium } from 'playwright-core';
@@ -16,7 +17,7 @@ const distDir = arg('--dist') || `${root}dist`;
 const pageOnly = process.argv.includes('--page-only');
 // `--trains` runs only the last part: the train cases as the page runs them.
 const trainsOnly = process.argv.includes('--trains');
-const VIEWS = ['receptance', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
+const VIEWS = ['receptance', 'shape', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
 const www = await serve(`${root}www`);
 const dist = await serve(distDir);
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
@@ -111,6 +112,39 @@ try {
       console.log(`  ${v.padEnd(11)} first ${first.toFixed(0).padStart(5)} ms, then median ${median(ms).toFixed(0).padStart(5)} ms${early} (${n} solver call${n > 1 ? 's' : ''})`);
       await ctx.close();
     }
+  }
+  if (!trainsOnly) {
+    // The Shape view: the animation's frame times over 3 s (a frame past 1.5 display periods
+    // is a dropped one), and the slider: the time from its input event to the new shape drawn
+    // into the picture and the two plots (`trackvib.liveMs`), over 40 frequencies.
+    const ctx = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const p = await ctx.newPage();
+    await p.goto(`http://127.0.0.1:${dist.address().port}/#view=shape`);
+    await p.waitForFunction(() => window.trackvib && window.trackvib.done > 0, null, { timeout: 60_000 });
+    await p.waitForTimeout(1000);
+    const frames = await p.evaluate(async () => {
+      const anim = window.trackvib.plots[0];
+      const n = anim.frames().length;
+      await new Promise((r) => setTimeout(r, 3000));
+      return anim.frames().slice(n);
+    });
+    const period = median(frames);
+    const sorted = [...frames].sort((a, b) => a - b);
+    const dropped = frames.filter((t) => t > 1.5 * period).length;
+    console.log(`the Shape view's animation: ${frames.length} frames in 3 s, median ${period.toFixed(1)} ms, 99th percentile ${sorted[Math.floor(0.99 * (sorted.length - 1))].toFixed(1)} ms, longest ${sorted[sorted.length - 1].toFixed(1)} ms, ${dropped} dropped`);
+    const live = await p.evaluate(async () => {
+      const slider = document.querySelector('.freq-slider');
+      const ms = [];
+      for (let k = 0; k < 40; k++) {
+        slider.value = String(100 + 45 * k);
+        slider.dispatchEvent(new Event('input'));
+        ms.push(window.trackvib.liveMs);
+        await new Promise((r) => requestAnimationFrame(r));
+      }
+      return ms;
+    });
+    console.log(`  the slider: a new frequency's shape drawn in median ${median(live).toFixed(1)} ms, longest ${Math.max(...live).toFixed(1)} ms over 40 frequencies (target < 30 ms)`);
+    await ctx.close();
   }
   // The train cases as the page runs them: the run in one worker, its error figure's run in a
   // second (`beside` in views.js). Each recomputation follows a change of x0 (new kernels, as

@@ -320,3 +320,24 @@ fn wasm_api_shape_matches_the_native_pins() {
     }
     wasm_bindgen_test::console_log!("wasm API shape vs native pins: worst {worst:.1e}");
 }
+
+/// The Shape view's Data CSV (`shapeCsv`) carries the native pins' numbers: the rail's rows
+/// (x, w_re, w_im) and, after `# sleepers`, a row per sleeper.
+#[wasm_bindgen_test]
+fn wasm_api_shape_csv_matches_the_native_pins() {
+    let native = pins();
+    for (id, request) in cases_of("shape") {
+        let csv = trackvib::wasm::shape_csv(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let (rail, sleepers) = csv.split_once("# sleepers\n").expect("the sleepers' part");
+        let rows: Vec<Vec<f64>> = rail
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        let w_re = numbers(&native[&id]["w_re"]);
+        let col: Vec<f64> = rows.iter().map(|r| r[1]).collect();
+        assert!(off(&col, &w_re) <= 1e-12, "{id}: {:e}", off(&col, &w_re));
+        let n = numbers(&native[&id]["sleeper_x"]).len();
+        assert_eq!(sleepers.lines().count(), 1 + n, "{id}: a header and a row per sleeper");
+    }
+}

@@ -64,3 +64,11 @@ pub fn history_csv(request: JsValue) -> Result<String, JsValue> {
         &req.run().map_err(js_err)?,
     ))
 }
+
+/// The CSV `trackvib shape` prints for the same request (the rail along x, then the sleepers).
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = shapeCsv)]
+pub fn shape_csv(request: JsValue) -> Result<String, JsValue> {
+    let req: crate::request::api::ShapeRequest = from_js(request, "request")?;
+    Ok(crate::request::api::shape_csv(&req.run().map_err(js_err)?))
+}

@@ -8,42 +8,20 @@ import assert from 'node:assert/strict';
 import { readFile, writeFile, mkdir, mkdtemp, cp, readdir, utimes, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { spawnSync } from 'node:child_process';
 import { chromium } from 'playwright-core';
 import { serve, CHROMIUM_ARGS } from './server.mjs';
+import { cli, download, opener } from './harness.mjs';
 
 const root = new URL('../../', import.meta.url).pathname;
-let server, browser, base;
+let server, browser, base, open;
 
 before(async () => {
   server = await serve(`${root}dist`);
   base = `http://127.0.0.1:${server.address().port}/`;
   browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  open = opener(browser, base);
 });
 after(async () => { await browser?.close(); server?.close(); });
-
-/// The CLI's CSV for the same request: rows of numbers (header dropped). A train's history
-/// runs to several MB (the default 1 MB buffer overflowed with three steps per sample).
-function cli(...args) {
-  const run = spawnSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
-  if (run.status !== 0) throw new Error(`trackvib ${args.join(' ')} failed: ${run.stderr}`);
-  const [header, ...rows] = run.stdout.trim().split('\n');
-  return { header, rows: rows.map((r) => r.split(',').map(Number)), stderr: run.stderr };
-}
-
-/// Opens the page; collects page errors, console errors and every request it makes.
-async function open(hash = '', { width = 1280, height = 900, url = base, context = null, wait = true, colorScheme = null } = {}) {
-  const page = await (context || browser).newPage({ viewport: { width, height }, acceptDownloads: true, ...(colorScheme ? { colorScheme } : {}) });
-  const errors = [];
-  const requests = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('request', (r) => requests.push(r.url()));
-  await page.goto(url + hash);
-  if (wait) await page.waitForFunction(() => window.trackvib && window.trackvib.done > 0, null, { timeout: 30_000 });
-  else await page.waitForFunction(() => window.trackvib && window.trackvib.done === 0 && window.trackvib.plots);
-  return { page, errors, requests };
-}
 
 /// Runs an action and waits for the computation it starts to end.
 async function after_(page, action) {
@@ -73,10 +51,6 @@ function worstVsCli(res, rows, cols) {
   return worst;
 }
 
-async function download(page, selector) {
-  const [d] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
-  return { name: d.suggestedFilename(), path: await d.path() };
-}
 
 test('the default page is the paper\'s track: numbers equal the native pins, notable frequencies are marked, nothing leaves the page', async () => {
   const { page, errors, requests } = await open();
@@ -444,8 +418,8 @@ test('keyboard: tabs switch with the arrow keys, every control has a label', asy
   const { page, errors } = await open();
   await page.focus('#tab-receptance');
   await after_(page, () => page.keyboard.press('ArrowRight'));
-  assert.equal(await page.getAttribute('#tab-compare', 'aria-selected'), 'true');
-  assert.equal(await page.evaluate(() => document.activeElement.id), 'tab-compare');
+  assert.equal(await page.getAttribute('#tab-shape', 'aria-selected'), 'true');
+  assert.equal(await page.evaluate(() => document.activeElement.id), 'tab-shape');
   const unlabelled = await page.evaluate(() => [...document.querySelectorAll('input, select')]
     .filter((el) => el.type !== 'file' && el.labels.length === 0).map((el) => el.id));
   assert.deepEqual(unlabelled, []);
@@ -467,7 +441,7 @@ test('embed mode shows one view with minimal chrome; the single-file build plots
 });
 
 test('embeds fit the README\'s 720×520 frame in every view, show one chosen plot, and keep the theme the link fixes', async () => {
-  const views = ['receptance', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
+  const views = ['receptance', 'shape', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
   const fits = [];
   for (const v of views) {
     const e = await open(`#view=${v}&embed=1`, { width: 720, height: 520 });
@@ -764,7 +738,7 @@ test('wheel–rail view at V = 0 (a standing wheel): the static force F = P, no 
 test('screenshots of every view, desktop and phone, and dark mode (for docs/usage.md)', async () => {
   await mkdir(`${root}docs/screenshots`, { recursive: true });
   const sizes = { desktop: [1280, 860], phone: [360, 780] };
-  const views = { receptance: '', compare: '', moving: '&speeds=0,20,80', history: '', support: '', dispersion: '', decay: '', sweep: '', models: '', fit: '', wheel: '' };
+  const views = { receptance: '', shape: '', compare: '', moving: '&speeds=0,20,80', history: '', support: '', dispersion: '', decay: '', sweep: '', models: '', fit: '', wheel: '' };
   for (const [size, [width, height]] of Object.entries(sizes)) {
     for (const [v, extra] of Object.entries(views)) {
       const { page, errors } = await open(`#view=${v}${extra}`, { width, height });
@@ -782,5 +756,9 @@ test('screenshots of every view, desktop and phone, and dark mode (for docs/usag
   assert.equal(bg, 'rgb(15, 20, 25)');
   await page.screenshot({ path: `${root}docs/screenshots/moving-dark.png` });
   assert.deepEqual(errors, []);
+  const shape = await open('#view=shape', { context: dark });
+  await shape.page.evaluate(() => document.getElementById('results').scrollIntoView());
+  await shape.page.screenshot({ path: `${root}docs/screenshots/shape-dark.png` });
+  assert.deepEqual(shape.errors, []);
   await dark.close();
 });

@@ -19,7 +19,7 @@ let notice = ''; // problems found in the link, shown with the next status
 // Inputs whose text is part of the state (id = URL key), with their defaults.
 const INPUTS = ['fmin', 'fmax', 'df', 'scale', 'method', 'bays', 'at', 'cmp', 'cmpv', 'speeds', 'x', 'hv', 'hf', 'T', 'x0', 'P0', 'src',
   'sv', 'sF', 'sx0', 'sT', 'bmin', 'bmax', 'sparam', 'sfrom', 'sto', 'sn', 'slog', 'sxx', 'mx', 'mq', 'mdb', 'fx', 'free',
-  'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef', 'waxles', 'wimp', 'wR', 'wveh', 'wcars', 'wvset'];
+  'shf', 'shx', 'shb', 'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef', 'waxles', 'wimp', 'wR', 'wveh', 'wcars', 'wvset'];
 const SELECTS = ['scale', 'method', 'cmp', 'sparam', 'slog', 'mq', 'mdb', 'wr', 'wveh'];
 let measured = null; // the measured curve (receptance), from the Measured & fit view
 let fitNow = false;  // the next computation of the fit view runs the fit
@@ -254,6 +254,7 @@ function context() {
   const model = { preset: s.preset, ...overrides() };
   const ctx = {
     tv, s, model, overrides: overrides(), colors: palette(), root: $('plots'),
+    linkTo: (v, values) => hashOf({ ...s, ...values, view: v }), // this state in view v
   };
   return ctx;
 }
@@ -297,7 +298,11 @@ async function computeView(gen) {
     try { await solver.loadFull(); } catch (e) { status(`cannot load the solver for ${view}: ${e.message || e}`, 'error'); return; }
     if (gen !== generation) return;
   }
+  let lib = null; // a view's own drawing code, loaded with it
+  try { lib = def.load ? await def.load() : null; } catch (e) { status(`cannot load the ${view} view: ${e.message || e}`, 'error'); return; }
+  if (gen !== generation) return;
   const ctx = context();
+  ctx.lib = lib;
   $('cli').textContent = '';
   let checked;
   try {
@@ -349,6 +354,10 @@ async function computeView(gen) {
     fitNow = false;
   }
   if (view === 'models') ctx.modelList = tv.modelList();
+  if (view === 'shape') {
+    if (!/^\d+$/.test(ctx.s.shb) || !(Number(ctx.s.shb) >= 1 && Number(ctx.s.shb) <= 20)) { showError('--range: bays each side must be a whole number from 1 to 20', ['shb']); return; }
+    ctx.onFrequency = liveFrequency;
+  }
   if (view === 'wheel') {
     try { ctx.setup = wheelSetup(ctx, roughnessFile); } catch (e) { showError(e.message, e.ids); return; }
   }
@@ -487,18 +496,44 @@ function draw() {
   last.ctx.colors = palette();
   last.ctx.s.scale = $('scale').value;
   plots = VIEW_DEFS[last.view].render(last.ctx, last.results);
-  for (const p of plots) {
-    p.csvBtn.addEventListener('click', () => download(`trackvib-${p.spec.id}.csv`, new Blob([p.toCsv()], { type: 'text/csv' })));
-    // Every export says what made it: the version and the command line of this result.
-    const footer = () => [`trackvib ${tv.version()} · ${new Date().toISOString().slice(0, 10)} · ${location.href.split('#')[0]}`, VIEW_DEFS[last.view].cli(last.ctx)];
-    p.pngBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}.png`, await p.toPng(footer(), 1)));
-    p.printBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}-print.png`, await p.toPng(footer(), 3)));
-  }
+  plots.forEach(wire);
   window.trackvib.plots = plots;
   if (document.body.classList.contains('embed')) window.trackvib.embedFit = fitEmbed();
   const dc = VIEW_DEFS[last.view].dataCsv?.(last.ctx);
   $('datacsv').disabled = !dc || !!dc.why;
   $('datacsv').title = dc?.why || 'Complex values as the command line prints them';
+}
+
+/// A plot's export buttons. Every export says what made it: the version and the command line.
+function wire(p) {
+  p.csvBtn.addEventListener('click', () => download(`trackvib-${p.spec.id}.csv`, new Blob([p.toCsv()], { type: 'text/csv' })));
+  const footer = () => [`trackvib ${tv.version()} · ${new Date().toISOString().slice(0, 10)} · ${location.href.split('#')[0]}`, VIEW_DEFS[last.view].cli(last.ctx)];
+  p.pngBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}.png`, await p.toPng(footer(), 1)));
+  p.printBtn.addEventListener('click', async () => download(`trackvib-${p.spec.id}-print.png`, await p.toPng(footer(), 3)));
+  p.videoBtn?.addEventListener('click', async () => {
+    status('recording two cycles of the animation…', 'busy');
+    try { download(`trackvib-${p.spec.id}.webm`, await p.toVideo()); status('video saved'); } catch (e) { status(`error: ${e.message}`, 'error'); }
+  });
+}
+
+/// The Shape view's slider: the new frequency's shape at once, on the main thread (the view's
+/// `live`: the plots keep their places), without a round through the worker; the link follows. The time it took is kept
+/// for the benchmark (`trackvib.liveMs`).
+function liveFrequency(f) {
+  $('shf').value = String(f);
+  const def = VIEW_DEFS[view];
+  if (!def.live || last?.view !== view || last.preview) { schedule(); return; }
+  const started = performance.now();
+  clearErrors();
+  const s = { ...last.ctx.s, shf: String(f) };
+  try {
+    const shape = def.live({ ...last.ctx, s }, f, plots);
+    last.ctx.s = s;
+    last.results = [shape, ...last.results.slice(1)];
+  } catch (e) { showError(String(e.message || e), undefined, e.param); return; }
+  window.trackvib.liveMs = performance.now() - started;
+  $('cli').textContent = def.cli(last.ctx);
+  history.replaceState(null, '', hashOf(readState()));
 }
 
 /// Embeds fit their frame: only the chosen plot (if the link names one that exists); as many of

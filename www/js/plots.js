@@ -103,7 +103,7 @@ function linkZoom(u, key) {
 }
 
 /// The frame every plot shares: a figure with its title and a toolbar (CSV, PNG).
-function frame(parent, id, title) {
+export function frame(parent, id, title) {
   const fig = document.createElement('figure');
   fig.className = 'plot-card';
   fig.id = `plot-${id}`;
@@ -144,6 +144,17 @@ export function card(parent, spec) {
     const p = document.createElement('p');
     p.className = 'features';
     p.textContent = spec.note;
+    fig.append(p);
+  }
+  if (spec.links?.length) { // [{text, href}]: the same state in another view
+    const p = document.createElement('p');
+    p.className = 'features links';
+    for (const l of spec.links) {
+      const a = document.createElement('a');
+      a.href = l.href;
+      a.textContent = l.text;
+      p.append(a, ' ');
+    }
     fig.append(p);
   }
 
@@ -268,7 +279,16 @@ export function card(parent, spec) {
     if (tmp) { tmp.u.destroy(); tmp.host.remove(); }
     return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
   };
-  return { fig, u, spec, toCsv, toPng, csvBtn, pngBtn, printBtn, destroy: () => { linked.get(spec.xLabel)?.delete(u); u.destroy(); fig.remove(); } };
+  /// New data on the same axes (a slider moved): x, one y per series, and the title.
+  const update = (x, ys, title = spec.title) => {
+    spec.x = x;
+    ys.forEach((y, j) => { spec.series[j].y = y; });
+    spec.title = title;
+    fig.querySelector('h2').textContent = title;
+    data.splice(0, data.length, x, ...ys);
+    u.setData(data);
+  };
+  return { fig, u, spec, toCsv, toPng, update, csvBtn, pngBtn, printBtn, destroy: () => { linked.get(spec.xLabel)?.delete(u); u.destroy(); fig.remove(); } };
 }
 
 /// A heat map (frequency × parameter → level in dB) on a canvas, with axes, a colour bar, a

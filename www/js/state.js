@@ -28,7 +28,7 @@ export function fromSI(value, power) {
   return String(v);
 }
 
-export const VIEWS = ['receptance', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
+export const VIEWS = ['receptance', 'shape', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
 
 const num = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?$/;
 const list = (s) => s.split(',').every((x) => num.test(x.trim()));
@@ -92,6 +92,9 @@ export const KEYS = {
   wveh: [(s) => ['none', 'coach', 'powercar'].includes(s), 'none, coach or powercar'],
   wcars: [(s) => /^\d{1,2}$/.test(s), 'a whole number of cars'],
   wvset: [(s) => /^[A-Za-z0-9_ .,*=eE+-]*$/.test(s) && s.length < 300, 'NAME=VALUE, NAME*FACTOR, …'],
+  shf: [isNum, 'a frequency in Hz'],
+  shx: [isNum, 'a load position in m'],
+  shb: [(s) => /^\d{1,2}$/.test(s), 'a whole number of bays'],
   embed: [(s) => s === '1', '1'],
   theme: [(s) => s === 'light' || s === 'dark', 'light or dark (default: the reader\'s system setting)'],
   plot: [(s) => /^[a-z][a-z-]{0,40}$/.test(s), 'the id of one plot of the view (for example moving-phase)'],

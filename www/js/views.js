@@ -27,13 +27,13 @@ function receptanceRequest(s, model, at) {
 }
 
 /// Magnitude series on the chosen scale: log |H| (m/N) or dB re 1 m/N.
-function magnitude(ctx, id, title, f, curves, markers, note) {
+function magnitude(ctx, id, title, f, curves, markers, note, links) {
   const isDb = ctx.s.scale === 'db';
   return card(ctx.root, {
     id, title, xLabel: 'frequency (Hz)', x: f,
     yLabel: isDb ? `level (dB re 1 ${ctx.unit || 'm/N'})` : `|H| (${ctx.unit || 'm/N'})`,
     series: curves.map((c) => ({ label: c.label, y: isDb ? db(c.y) : c.y, color: c.color, dash: c.dash })),
-    log: !isDb, markers, note,
+    log: !isDb, markers, note, links,
     csvHeader: ['f_hz', ...curves.map((c) => `${isDb ? 'dB_re_1' : 'abs'}_${(ctx.unit || 'm/N').replace('/', '_per_')}_${c.key}`)],
   });
 }
@@ -51,10 +51,10 @@ function phasePlot(ctx, id, f, curves, range = [-180, 180]) {
 function notable(ctx, f, curves, minProminenceDb = 2) {
   const markers = [];
   const lines = [];
-  curves.forEach((c) => {
+  curves.forEach((c, j) => {
     const found = ctx.tv.notable(Float64Array.from(f), Float64Array.from(c.y), ctx.fpp, minProminenceDb);
     const short = { resonance: 'res', 'anti-resonance': 'anti', 'pinned-pinned': 'pp' };
-    for (const x of found) markers.push({ x: x.f, label: `${short[x.kind]} ${x.f.toFixed(0)}`, color: c.color });
+    for (const x of found) markers.push({ x: x.f, label: `${short[x.kind]} ${x.f.toFixed(0)}`, color: c.color, kind: x.kind, curve: j });
     if (found.length) lines.push(`${c.label}: ${found.map((x) => `${x.kind} ${x.f.toFixed(1)} Hz`).join(', ')}`);
   });
   return { markers, note: lines.length ? `Found from the curves — ${lines.join('; ')}.` : '' };
@@ -71,8 +71,12 @@ export const VIEW_DEFS = {
       const f = Array.from(r.f);
       const curves = Array.from(r.at, (x, j) => ({ label: where(x, ctx.d), key: `x${x}`, y: mag(r.re[j], r.im[j]), color: ctx.colors[j % 6] }));
       const { markers, note } = notable(ctx, f, curves);
+      // The deflection shape at each notable frequency of the first position, one click away.
+      const links = markers.filter((m) => m.curve === 0).map((m) => ({
+        text: `shape at ${m.x.toFixed(0)} Hz (${m.kind})`, href: ctx.linkTo('shape', { shf: String(m.x), shx: String(r.at[0]) }),
+      }));
       return [
-        magnitude(ctx, 'receptance', 'Receptance magnitude', f, curves, markers, note),
+        magnitude(ctx, 'receptance', 'Receptance magnitude', f, curves, markers, note, links),
         phasePlot(ctx, 'receptance-phase', f, Array.from(r.at, (x, j) => ({ ...curves[j], y: phase(r.re[j], r.im[j]) })), [-180, 0]),
       ];
     },
@@ -458,6 +462,34 @@ VIEW_DEFS.wheel = {
   cli: (ctx) => `trackvib interaction ${cliModel(ctx)} ${ctx.specsLine}`,
 };
 
+// The deflection shape along the track; its drawing (shape-view.js) is loaded with the view.
+const SHAPE_BAYS = 5; // each side of the load: the module's default range
+function shapeRequest(ctx) {
+  const source = num(ctx.s.shx);
+  const bays = Math.trunc(num(ctx.s.shb));
+  const r = { model: ctx.model, freq: num(ctx.s.shf), source };
+  if (bays === SHAPE_BAYS) return r;
+  return { ...r, from: source - bays * ctx.d, to: source + bays * ctx.d, points: 40 * bays + 1 };
+}
+
+VIEW_DEFS.shape = {
+  full: true, // `shape` is in the full module (the first view keeps its weight)
+  load: () => import('./shape-view.js'),
+  calls: (ctx) => [
+    { fn: 'shape', arg: shapeRequest(ctx) },
+    // The load point's receptance: its notable frequencies are the slider's snap points.
+    { fn: 'receptance', arg: { model: ctx.model, fmin: 1, fmax: Math.max(2000, Math.ceil(num(ctx.s.shf))), df: 1, at: [num(ctx.s.shx)] } },
+  ],
+  render: (ctx, results) => ctx.lib.render(ctx, results),
+  // A frequency from the slider: the shape on the main thread (0.2 ms), the plots kept.
+  live: (ctx, f, plots) => ctx.lib.live(ctx, { ...shapeRequest(ctx), freq: f }, plots),
+  dataCsv: (ctx) => ({ fn: 'shapeCsv', arg: shapeRequest(ctx), name: 'trackvib-shape.csv' }),
+  cli(ctx) {
+    const r = shapeRequest(ctx);
+    return `trackvib shape ${cliModel(ctx)} --freq ${ctx.s.shf} --source ${ctx.s.shx}${r.from === undefined ? '' : ` --range ${r.from}:${r.to} --points ${r.points}`}`;
+  },
+};
+
 function fitRequest(ctx) {
   return { model: ctx.model, data: { f: Array.from(ctx.measured.f), mag: Array.from(ctx.measured.mag) }, x: num(ctx.s.fx), free: ctx.freeSI };
 }
@@ -492,6 +524,7 @@ export function inputsFor(flag, view) {
   if (view === 'support' && flag === '--speed') return ['sv'];
   if (view === 'models' && flag === '--at') return ['mx'];
   if (view === 'sweep' && flag === '--at') return ['sxx'];
+  if (view === 'shape') return { '--freq': ['shf'], freq: ['shf'], '--source': ['shx'], source: ['shx'], '--range': ['shb'], range: ['shb'], '--points': ['shb'], points: ['shb'] }[flag] || null;
   if (view === 'fit' && flag === '--at') return ['fx'];
   if (view === 'wheel') {
     return {

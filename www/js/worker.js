@@ -33,6 +33,8 @@ const CALLS = [
   'interactionRoll',
   'interactionErrorRun',
   'sleeperLoads',
+  'shape',
+  'shapeCsv',
 ];
 
 let ready = null;

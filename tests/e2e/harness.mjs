@@ -1,0 +1,34 @@
+// What the page tests share: the CLI's output for a request, a page opened with its errors
+// and requests collected, a download.
+import { spawnSync } from 'node:child_process';
+
+const root = new URL('../../', import.meta.url).pathname;
+
+/// The CLI's CSV for the same request: rows of numbers (header dropped). A train's history
+/// runs to several MB (the default 1 MB buffer overflowed with three steps per sample).
+export function cli(...args) {
+  const run = spawnSync('cargo', ['run', '--release', '--quiet', '--bin', 'trackvib', '--', ...args], { cwd: root, encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
+  if (run.status !== 0) throw new Error(`trackvib ${args.join(' ')} failed: ${run.stderr}`);
+  const [header, ...rows] = run.stdout.trim().split('\n');
+  return { header, rows: rows.map((r) => r.split(',').map(Number)), stderr: run.stderr };
+}
+
+/// Opens the page; collects page errors, console errors and every request it makes.
+export const opener = (browser, base) => async function open(hash = '', { width = 1280, height = 900, url = base, context = null, wait = true, colorScheme = null, reducedMotion = null } = {}) {
+  const page = await (context || browser).newPage({ viewport: { width, height }, acceptDownloads: true, ...(colorScheme ? { colorScheme } : {}), ...(reducedMotion ? { reducedMotion } : {}) });
+  const errors = [];
+  const requests = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(url + hash);
+  if (wait) await page.waitForFunction(() => window.trackvib && window.trackvib.done > 0, null, { timeout: 30_000 });
+  else await page.waitForFunction(() => window.trackvib && window.trackvib.done === 0 && window.trackvib.plots);
+  return { page, errors, requests };
+};
+
+/// Clicks `selector` and returns the download it starts.
+export async function download(page, selector) {
+  const [d] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  return { name: d.suggestedFilename(), path: await d.path() };
+}
