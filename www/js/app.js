@@ -608,6 +608,22 @@ function showInputsFor(name) {
   for (const id of ['wl', 'wa', 'wcls', 'wseed', 'wfile']) field(id).hidden = !(ROUGHNESS_FIELDS[kind] || []).includes(id);
 }
 
+/// The model diagram beside the form, loaded after the first plot: a part names its
+/// parameters with the form's values and opens them for editing.
+async function showDiagram() {
+  const { attachDiagram } = await import('./diagram.js');
+  attachDiagram($('diagram-box'), $('diagram-caption'), {
+    describe: (name) => { const p = info(name); return `${symbolText(p.symbol)} = ${$(`p-${name}`).value} ${p.display_unit === '–' ? '' : p.display_unit}`.trim(); },
+    open: (name) => {
+      $('model').open = true;
+      const el = $(`p-${name}`);
+      el.scrollIntoView({ block: 'center' });
+      el.focus();
+    },
+  });
+  window.trackvib.diagram = true;
+}
+
 function setBig(on) {
   document.body.classList.toggle('big', on);
   $('big').setAttribute('aria-pressed', String(on));
@@ -751,6 +767,7 @@ async function main() {
     await afterPaint();
     $('params').hidden = false;
   }
+  showDiagram();
   // The offline copy after the first plot: its install fetches every file again, which on a
   // 2-core machine held up the first view.
   if ('serviceWorker' in navigator && /^https?:$/.test(location.protocol) && !$('trackvib-wasm')) {
