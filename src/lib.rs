@@ -42,6 +42,6 @@ pub use analysis::{features, fit, models, shape, sweep};
 pub use error::Error;
 pub use params::Params;
 pub use request::api;
-pub use time::{defect_path, green, moving, support_forces};
+pub use time::{defect_path, green, moving, moving_shape, support_forces};
 pub use track::{defects, dispersion, finite, loss, periodic, rail, receptance, support};
 pub use wheel_rail::{impacts, interaction, roughness, sleeper_loads, vehicle, wheel};

@@ -327,7 +327,8 @@ fn wasm_api_shape_matches_the_native_pins() {
 fn wasm_api_shape_csv_matches_the_native_pins() {
     let native = pins();
     for (id, request) in cases_of("shape") {
-        let csv = trackvib::wasm::shape_csv(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
+        let csv =
+            trackvib::wasm::shape_csv(to_js(&request)).unwrap_or_else(|e| panic!("{id}: {e:?}"));
         let (rail, sleepers) = csv.split_once("# sleepers\n").expect("the sleepers' part");
         let rows: Vec<Vec<f64>> = rail
             .lines()
@@ -338,6 +339,10 @@ fn wasm_api_shape_csv_matches_the_native_pins() {
         let col: Vec<f64> = rows.iter().map(|r| r[1]).collect();
         assert!(off(&col, &w_re) <= 1e-12, "{id}: {:e}", off(&col, &w_re));
         let n = numbers(&native[&id]["sleeper_x"]).len();
-        assert_eq!(sleepers.lines().count(), 1 + n, "{id}: a header and a row per sleeper");
+        assert_eq!(
+            sleepers.lines().count(),
+            1 + n,
+            "{id}: a header and a row per sleeper"
+        );
     }
 }

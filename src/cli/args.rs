@@ -50,6 +50,9 @@ pub(super) enum Command {
     /// The deflection shape under a unit harmonic force at --source, --freq Hz: CSV x_m, w_re,
     /// w_im (m/N) along the rail, then the sleepers' rail, sleeper and ballast displacements
     Shape(ShapeArgs),
+    /// The track around a load moving at V, in frames as it crosses a bay: CSV frame, t_s,
+    /// load_m, x_m, part (rail, sleeper, ballast), w_m (per newton; down positive)
+    MovingShape(MovingShapeArgs),
     /// Print the parameter table as CSV (name, paper symbol, value, SI unit, the unit the page
     /// shows with SI = shown × 10^power, group, allowed range, description)
     Params(ParamsArgs),
@@ -231,6 +234,37 @@ pub(super) struct ShapeArgs {
     /// Positions along the rail
     #[arg(long, value_name = "N", default_value_t = 201)]
     pub(super) points: usize,
+}
+
+/// The options of `trackvib moving-shape`.
+#[derive(Args)]
+pub(super) struct MovingShapeArgs {
+    #[command(flatten)]
+    pub(super) model: ModelArgs,
+    /// Load speed V in m/s (at least 1)
+    #[arg(long, value_name = "V")]
+    pub(super) speed: f64,
+    /// Constant part of the load, N [default: 1, or 0 with --amplitude]
+    #[arg(long = "static", value_name = "P0", allow_hyphen_values = true)]
+    pub(super) static_force: Option<f64>,
+    /// Amplitude of the harmonic part amplitude·cos(2π F t), N
+    #[arg(long, value_name = "A", allow_hyphen_values = true)]
+    pub(super) amplitude: Option<f64>,
+    /// Frequency F of the harmonic part, Hz
+    #[arg(long, value_name = "F")]
+    pub(super) freq: Option<f64>,
+    /// Bays drawn either side of the load
+    #[arg(long, value_name = "N", default_value_t = 5)]
+    pub(super) bays: usize,
+    /// Rail points per bay
+    #[arg(long, value_name = "K", default_value_t = 12)]
+    pub(super) points: usize,
+    /// Bays the load travels over the frames
+    #[arg(long, value_name = "B", default_value_t = 1)]
+    pub(super) travel: usize,
+    /// Frames per bay of travel
+    #[arg(long, value_name = "M", default_value_t = 24)]
+    pub(super) frames: usize,
 }
 
 /// The options of `trackvib params`.

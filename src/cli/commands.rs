@@ -190,6 +190,30 @@ pub(super) fn shape(a: ShapeArgs) -> Result<String, Error> {
     Ok(api::shape_csv(&s))
 }
 
+/// `trackvib moving-shape`.
+pub(super) fn moving_shape(a: MovingShapeArgs) -> Result<String, Error> {
+    let p = load_model(&a.model)?;
+    note_loss(&p, 2000.0);
+    let s = api::MovingShapeRequest {
+        model: Some(p.to_json()),
+        speed: a.speed,
+        static_: a.static_force,
+        amplitude: a.amplitude,
+        freq: a.freq,
+        bays: Some(a.bays),
+        points: Some(a.points),
+        travel: Some(a.travel),
+        frames: Some(a.frames),
+        resolution: Default::default(),
+    }
+    .run()?;
+    eprintln!(
+        "trackvib: note: {} frames, the load from {} to {} m; estimated error {:.1e} of the largest rail displacement (band)",
+        s.t.len(), s.load[0], s.load[s.load.len() - 1], s.band_error
+    );
+    Ok(api::moving_shape_csv(&s))
+}
+
 /// `trackvib params`.
 pub(super) fn params_cmd(a: ParamsArgs) -> Result<String, Error> {
     let ParamsArgs { model } = a;

@@ -86,6 +86,7 @@ fn run(cli: Cli) -> Result<String, Error> {
         Command::Matrix(a) => matrix(a),
         Command::Support(a) => support(a),
         Command::Shape(a) => shape(a),
+        Command::MovingShape(a) => moving_shape(a),
         Command::Params(a) => params_cmd(a),
         Command::SupportHistory(a) => support_history(a),
         Command::Interaction(a) => interaction(a),

@@ -16,6 +16,7 @@
 //! - `matmul`: the dense product of the Green's-function sums (an own simd128 kernel in wasm).
 //! - [`support_forces`]: what a support passes on (rail, sleeper, ballast, pad and subgrade
 //!   forces), stationary and under a moving load.
+//! - [`moving_shape`]: the track around a moving load, in frames as it travels.
 //!
 //! Uses [`crate::track`] and the bottom layer; the loss factors enter in causal form
 //! ([`crate::track::loss`]).
@@ -26,6 +27,7 @@ pub mod green;
 pub mod kernel;
 mod matmul;
 pub mod moving;
+pub mod moving_shape;
 pub mod path;
 pub mod plan;
 pub mod samples;

@@ -72,3 +72,13 @@ pub fn shape_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::request::api::ShapeRequest = from_js(request, "request")?;
     Ok(crate::request::api::shape_csv(&req.run().map_err(js_err)?))
 }
+
+/// The CSV `trackvib moving-shape` prints for the same request.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = movingShapeCsv)]
+pub fn moving_shape_csv(request: JsValue) -> Result<String, JsValue> {
+    let req: crate::request::api::MovingShapeRequest = from_js(request, "request")?;
+    Ok(crate::request::api::moving_shape_csv(
+        &req.run().map_err(js_err)?,
+    ))
+}

@@ -47,3 +47,13 @@ pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
     set(&obj, "fStop", &h.window.f_stop.into())?;
     Ok(obj.into())
 }
+
+/// `movingShape({model, speed, static?, amplitude?, freq?, bays?, points?, travel?, frames?,
+/// resolution?})` → every field of [`crate::time::moving_shape::MovingShape`] in camelCase
+/// (`w`, `z`, `u`: an array per frame). In the full module, with the Shape view.
+#[cfg(feature = "full")]
+#[wasm_bindgen(js_name = movingShape)]
+pub fn moving_shape(request: JsValue) -> Result<JsValue, JsValue> {
+    let req: crate::request::api::MovingShapeRequest = from_js(request, "request")?;
+    to_page(&req.run().map_err(js_err)?)
+}

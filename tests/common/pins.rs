@@ -8,8 +8,8 @@ use serde::{de::DeserializeOwned, Serialize};
 use serde_json::{json, Value};
 use trackvib::api::{
     DecayRequest, DispersionRequest, FitRequest, GreenRequest, GreensMatrixRequest, HistoryRequest,
-    InteractionRequest, ModelsRequest, MovingRequest, ReceptanceRequest, ShapeRequest,
-    SupportHistoryRequest, SupportReceptanceRequest, SupportRequest, SweepRequest,
+    InteractionRequest, ModelsRequest, MovingRequest, MovingShapeRequest, ReceptanceRequest,
+    ShapeRequest, SupportHistoryRequest, SupportReceptanceRequest, SupportRequest, SweepRequest,
 };
 use trackvib::Error;
 
@@ -47,6 +47,7 @@ pub fn output(kind: &str, request: &Value) -> Value {
         "support_receptance" => run(request, |r: SupportReceptanceRequest| r.run()),
         "shape" => run(request, |r: ShapeRequest| r.run()),
         "support_history" => run(request, |r: SupportHistoryRequest| r.run()),
+        "moving_shape" => run(request, |r: MovingShapeRequest| r.run()),
         "dispersion" => run(request, |r: DispersionRequest| r.run().map(|(_, w)| w)),
         "decay" => run(request, |r: DecayRequest| r.run()),
         "sweep" => run(request, |r: SweepRequest| r.run(1)),

@@ -11,6 +11,7 @@ import { serve, CHROMIUM_ARGS } from './server.mjs';
 import { spawnSync } from 'node:child_process';
 import { opener } from './harness.mjs';
 import { PARTS, GLOBAL, diagramSvg } from '../../www/js/diagram.js';
+import { STYLE } from '../../scripts/diagram.mjs';
 
 const root = new URL('../../', import.meta.url).pathname;
 let server, browser, open;
@@ -34,7 +35,7 @@ test('every parameter of the model sits at exactly one element of the diagram', 
 });
 
 test('docs/model-diagram.svg is the page\'s drawing (node scripts/diagram.mjs writes it)', async () => {
-  assert.equal(await readFile(`${root}docs/model-diagram.svg`, 'utf8'), `${diagramSvg({ standalone: true })}\n`);
+  assert.equal(await readFile(`${root}docs/model-diagram.svg`, 'utf8'), `${diagramSvg({ style: STYLE })}\n`);
 });
 
 test('in the page a part names its parameters with the form\'s values, and a click opens the first for editing', async () => {

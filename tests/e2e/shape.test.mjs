@@ -204,3 +204,47 @@ test('bad input is named at its field; the receptance view opens the shape at it
   assert.ok(Math.abs((await shapeOf(r.page)).f - f) < 1, `${text}`);
   assert.deepEqual([...errors, ...r.errors], []);
 });
+
+test('a moving load: the frames are the CLI\'s moving-shape, the bowl lags behind the load, and the load\'s frame shows the same numbers', async () => {
+  const { page, errors } = await open('#view=shape&shm=moving&shv=80');
+  await page.waitForFunction(() => !window.trackvib.last.preview);
+  const m = await page.evaluate(() => {
+    const r = window.trackvib.last.results[0];
+    return { x: Array.from(r.x), sleeperX: Array.from(r.sleeperX), load: Array.from(r.load), w: r.w.map((a) => Array.from(a)), z: r.z.map((a) => Array.from(a)) };
+  });
+  const { rows } = cli('moving-shape', '--speed', '80');
+  const per = m.x.length + 2 * m.sleeperX.length;
+  assert.equal(rows.length, per * m.load.length);
+  const peak = Math.max(...m.w.flat().map(Math.abs));
+  let worst = 0;
+  m.load.forEach((X, k) => {
+    assert.ok(Math.abs(rows[k * per][2] - X) < 1e-12, 'the same load positions');
+    m.x.forEach((x, i) => { worst = Math.max(worst, Math.abs(rows[k * per + i][5] - m.w[k][i]) / peak); });
+    m.sleeperX.forEach((x, n) => { worst = Math.max(worst, Math.abs(rows[k * per + m.x.length + 2 * n][5] - m.z[k][n]) / peak); });
+  });
+  console.log(`  moving load 80 m/s: page vs CLI ${worst.toExponential(1)} of the peak`);
+  assert.ok(worst <= 1e-12, `${worst}`);
+  // The text alternative: the bowl is deepest behind the load.
+  assert.match(await page.getAttribute('.shape-canvas', 'aria-label'), /deepest \d+ mm behind the load/);
+  assert.equal(await page.isVisible('.freq-slider'), false, 'no frequency slider for a moving load');
+  // It moves through the frames; Step goes one frame on.
+  const a = await pixels(page);
+  await page.waitForTimeout(150);
+  assert.notDeepEqual(await pixels(page), a);
+  await page.click('.play');
+  const n = m.load.length;
+  const before = await page.evaluate(() => window.trackvib.plots[0].phase());
+  await page.click('.step');
+  const after = await page.evaluate(() => window.trackvib.plots[0].phase());
+  assert.ok(Math.abs(((after - before + 2 * Math.PI) % (2 * Math.PI)) - (2 * Math.PI) / n) < 1e-9);
+  // Seen from the load: the same numbers, the positions relative to it.
+  const l = await open('#view=shape&shm=moving&shv=80&shfr=load');
+  await l.page.waitForFunction(() => !window.trackvib.last.preview);
+  assert.deepEqual(await l.page.evaluate(() => window.trackvib.last.results[0].w.map((a) => Array.from(a))), m.w);
+  assert.match(await l.page.textContent('#cli'), /trackvib moving-shape --preset mazilu2010 --speed 80/);
+  // A speed the frames cannot take is named at its field.
+  await l.page.fill('#shv', '0.5');
+  await l.page.waitForFunction(() => document.getElementById('shv').getAttribute('aria-invalid') === 'true');
+  assert.match(await l.page.textContent('#status'), /V ≥ 1 m\/s/);
+  assert.deepEqual([...errors, ...l.errors], []);
+});

@@ -19,8 +19,8 @@ let notice = ''; // problems found in the link, shown with the next status
 // Inputs whose text is part of the state (id = URL key), with their defaults.
 const INPUTS = ['fmin', 'fmax', 'df', 'scale', 'method', 'bays', 'at', 'cmp', 'cmpv', 'speeds', 'x', 'hv', 'hf', 'T', 'x0', 'P0', 'src',
   'sv', 'sF', 'sx0', 'sT', 'bmin', 'bmax', 'sparam', 'sfrom', 'sto', 'sn', 'slog', 'sxx', 'mx', 'mq', 'mdb', 'fx', 'free',
-  'shf', 'shx', 'shb', 'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef', 'waxles', 'wimp', 'wR', 'wveh', 'wcars', 'wvset'];
-const SELECTS = ['scale', 'method', 'cmp', 'sparam', 'slog', 'mq', 'mdb', 'wr', 'wveh'];
+  'shm', 'shf', 'shx', 'shv', 'shfr', 'shb', 'wv', 'wT', 'wx0', 'wband', 'wM', 'wP', 'wCH', 'wmodes', 'wr', 'wl', 'wa', 'wcls', 'wseed', 'wdef', 'waxles', 'wimp', 'wR', 'wveh', 'wcars', 'wvset'];
+const SELECTS = ['scale', 'method', 'cmp', 'sparam', 'slog', 'mq', 'mdb', 'wr', 'wveh', 'shm', 'shfr'];
 let measured = null; // the measured curve (receptance), from the Measured & fit view
 let fitNow = false;  // the next computation of the fit view runs the fit
 let roughnessFile = null; // {name, text} of the wheel–rail view's roughness CSV
@@ -266,7 +266,7 @@ const MAX_SWEEP_ROWS = 200;
 
 // What a preview computes: the time-domain calls at `resolution: 'preview'` (fewer spectral
 // lines; the wheel–rail run to half the band without its error run), a sweep on fewer values.
-const PREVIEW_FNS = new Set(['movingReceptance', 'history', 'supportHistory', 'interaction', 'sleeperLoads']);
+const PREVIEW_FNS = new Set(['movingReceptance', 'history', 'supportHistory', 'interaction', 'sleeperLoads', 'movingShape']);
 const PREVIEW_ABOVE_MS = 100;
 const fullMs = {}; // view → how long its last full computation took, ms
 function previewOf(def, ctx, calls) {
@@ -522,7 +522,7 @@ function wire(p) {
 function liveFrequency(f) {
   $('shf').value = String(f);
   const def = VIEW_DEFS[view];
-  if (!def.live || last?.view !== view || last.preview) { schedule(); return; }
+  if (!def.live || last?.view !== view || last.preview || last.ctx.s.shm === 'moving') { schedule(); return; }
   const started = performance.now();
   clearErrors();
   const s = { ...last.ctx.s, shf: String(f) };
@@ -604,6 +604,9 @@ function showInputsFor(name) {
   field('scale').hidden = !USES.scale.includes(name);
   for (const id of ['method', 'bays']) field(id).hidden = !USES.method.includes(name);
   $('freq-inputs').hidden = !USES.freqs.includes(name) && !USES.scale.includes(name);
+  const moving = $('shm').value === 'moving'; // the Shape view's load: harmonic or moving
+  for (const id of ['shf', 'shx']) field(id).hidden = moving;
+  for (const id of ['shv', 'shfr']) field(id).hidden = !moving;
   const kind = $('wr').value;
   for (const id of ['wl', 'wa', 'wcls', 'wseed', 'wfile']) field(id).hidden = !(ROUGHNESS_FIELDS[kind] || []).includes(id);
 }
@@ -659,6 +662,7 @@ async function main() {
   $('reset').addEventListener('click', () => { loadPreset(sel.value); compute(); });
   for (const k of INPUTS) $(k).addEventListener(SELECTS.includes(k) ? 'change' : 'input', schedule);
   $('wr').addEventListener('change', () => showInputsFor(view));
+  $('shm').addEventListener('change', () => showInputsFor(view));
   $('sparam').addEventListener('change', () => syncSweepUnit(true));
   const readMeasured = async () => {
     const file = $('mfile').files[0];

@@ -2,7 +2,7 @@
 // support every d, each support a three-directional rail pad, a semi-sleeper, a ballast mass
 // with longitudinal and rotational resistance and a Kelvin–Voigt subgrade with a Maxwell branch)
 // on which every parameter of the model sits at its element. `diagramSvg` is plain text (no
-// DOM: scripts/diagram.mjs writes the same drawing to docs/model-diagram.svg); `attachDiagram`
+// DOM: scripts/diagram.mjs writes the same drawing, coloured, to docs/model-diagram.svg); `attachDiagram`
 // makes its parts name their parameters and open them in the form.
 
 /// The model's parts: where each sits (an SVG group drawn by `drawings`), what it is and the
@@ -61,16 +61,11 @@ function support(x, labels) {
   };
 }
 
-/// The drawing: two supports d apart under the rail (labels on the first). `standalone` adds
-/// the colours (for a file on its own; the page colours it from its style sheet, which its
-/// Content-Security-Policy requires).
-export function diagramSvg({ standalone = false } = {}) {
+/// The drawing: two supports d apart under the rail (labels on the first). `style` (a
+/// `<style>` element) colours it for a file on its own; the page colours it from its style
+/// sheet, as its Content-Security-Policy requires.
+export function diagramSvg({ style = '' } = {}) {
   const [a, b] = [support(170, true), support(400, false)]; // the second cut by the frame's edge
-  const style = standalone ? `<style>
-.line{fill:none;stroke:#444;stroke-width:1.4}.label{font:13px system-ui,sans-serif;fill:#222}.sub{font-size:10px}
-.rail-fill{fill:#c0392b}.sleeper-fill{fill:#1f5fbf}.ballast-fill{fill:#8fbc8f}.ground{stroke:#666;fill:none}.what{font:12px system-ui,sans-serif;fill:#555}
-@media (prefers-color-scheme: dark){.line{stroke:#ccc}.label{fill:#eee}.what{fill:#bbb}.ground{stroke:#aaa}}
-</style>` : '';
   const ground = `<path class="ground" d="M4 330L420 330${Array.from({ length: 21 }, (_, i) => `M${14 + 20 * i} 330l-10 10`).join('')}"/>`;
   // Each part answers the pointer over its whole band of the drawing (its lines are thin).
   const bands = { rail: [24, 94], pad: [94, 136], sleeper: [136, 170], ballast: [170, 252], subgrade: [252, 330] };

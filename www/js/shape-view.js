@@ -54,8 +54,8 @@ function layout(s, width, height) {
   const to = s.x[s.x.length - 1];
   const px = (x) => pad.l + ((x - from) / (to - from)) * (width - pad.l - pad.r);
   const bay = s.sleeperX.length > 1 ? px(s.sleeperX[1]) - px(s.sleeperX[0]) : (width - pad.l - pad.r) / 10;
-  let amax = 0;
-  for (const [re, im] of [[s.wRe, s.wIm], [s.sleeperRe, s.sleeperIm], [s.ballastRe, s.ballastIm]]) {
+  let amax = s.amax || 0; // frames of a moving load share one scale
+  for (const [re, im] of s.amax ? [] : [[s.wRe, s.wIm], [s.sleeperRe, s.sleeperIm], [s.ballastRe, s.ballastIm]]) {
     for (let i = 0; i < re.length; i++) amax = Math.max(amax, Math.hypot(re[i], im[i]));
   }
   const amp = 0.12 * height; // px for the largest amplitude
@@ -115,12 +115,14 @@ function paint(c, s, width, height, phi, t) {
     c.fillStyle = colors[1];
     c.fillRect(x - sw / 2, z - hs / 2, sw, hs);
   });
-  // The amplitude's envelope ±|w| about the rail's rest line, then the rail.
+  // The amplitude's envelope ±|w| about the rail's rest line (a harmonic load) or the
+  // reference (a moving load's static bowl), then the rail.
   c.strokeStyle = muted;
   c.setLineDash([3, 3]);
-  for (const sign of s.f === 0 ? [] : [1, -1]) {
+  const dashed = s.reference ? [s.reference] : s.f === 0 ? [] : [1, -1].map((sign) => s.wRe.map((r, i) => sign * Math.hypot(r, s.wIm[i])));
+  for (const line of dashed) {
     c.beginPath();
-    s.x.forEach((x, i) => c.lineTo(g.px(x), g.rail + sign * g.scale * Math.hypot(s.wRe[i], s.wIm[i])));
+    s.x.forEach((x, i) => c.lineTo(g.px(x), g.rail + g.scale * line[i]));
     c.stroke();
   }
   c.setLineDash([]);
@@ -134,10 +136,11 @@ function paint(c, s, width, height, phi, t) {
   c.fillStyle = fg;
   c.textAlign = 'left';
   const stat = s.f === 0;
-  c.fillText(stat ? 'f = 0 Hz: the static deflection bowl under 1 N' : `f = ${eng(s.f, 5)} Hz · ωt = ${Math.round((((phi % TAU) + TAU) % TAU) * 180 / Math.PI)}°`, g.pad.l, 14);
+  c.fillText(s.caption ?? (stat ? 'f = 0 Hz: the static deflection bowl under 1 N' : `f = ${eng(s.f, 5)} Hz · ωt = ${Math.round((((phi % TAU) + TAU) % TAU) * 180 / Math.PI)}°`), g.pad.l, 14);
   c.textAlign = 'right';
   c.fillStyle = muted;
-  if (!stat && width >= 560) c.fillText(`1 cycle (${eng(1e3 / s.f, 3)} ms) shown in ${kept.period} s`, width - g.pad.r, 14);
+  const aside = s.aside ?? (stat ? '' : `1 cycle (${eng(1e3 / s.f, 3)} ms) shown in ${kept.period} s`);
+  if (width >= 560) c.fillText(aside, width - g.pad.r, 14);
 }
 
 /// The load's arrow at ξ: F(t) = cos ωt newtons, down when positive (a constant 1 N at f = 0).
@@ -208,9 +211,12 @@ function control(tag, props, text) {
 }
 
 /// The animated picture as a plot card. spec: {id, title, shape, alt (text alternative),
-/// snaps: [{f, label}], fmax, onFrequency(f) (the slider and the snap buttons)}.
+/// snaps: [{f, label}], fmax, onFrequency(f) (the slider and the snap buttons)} for a
+/// harmonic load, animated in its phase; or {id, title, frames: [shape-like frame], alt} for a
+/// moving load, animated through its frames (one bay of travel per shown period).
 /// Returns the card's interface (toCsv, toPng, toVideo, update, destroy, frames, …).
 export function shapeAnimation(parent, spec) {
+  const film = spec.frames || null;
   const { fig, csvBtn, pngBtn, printBtn } = frame(parent, spec.id, spec.title);
   const videoBtn = control('button', { type: 'button', className: 'video', title: 'Download two cycles of the animation as a WebM video' }, 'WebM');
   fig.querySelector('.tools').append(videoBtn);
@@ -218,16 +224,16 @@ export function shapeAnimation(parent, spec) {
   canvas.setAttribute('role', 'img');
   const bar = control('div', { className: 'anim-controls' });
   const play = control('button', { type: 'button', className: 'play' });
-  const step = control('button', { type: 'button', className: 'step', title: 'One twelfth of a cycle on (30°)' }, 'Step');
-  const speed = control('select', { className: 'speed', title: 'Seconds per shown cycle' });
+  const step = control('button', { type: 'button', className: 'step', title: film ? 'One frame on' : 'One twelfth of a cycle on (30°)' }, 'Step');
+  const speed = control('select', { className: 'speed', title: film ? 'Seconds per bay the load crosses' : 'Seconds per shown cycle' });
   const speedLabel = control('label', {}, 'speed ');
   speedLabel.append(speed);
-  for (const p of PERIODS) speed.append(control('option', { value: String(p) }, `${p} s per cycle`));
+  for (const p of PERIODS) speed.append(control('option', { value: String(p) }, `${p} s per ${film ? 'bay' : 'cycle'}`));
   speed.value = String(kept.period);
   const slider = control('input', { type: 'range', min: '0', max: String(spec.fmax), step: '1', className: 'freq-slider' });
   slider.setAttribute('aria-label', 'Frequency (Hz)');
   const snaps = control('span', { className: 'snaps' });
-  for (const sn of spec.snaps) {
+  for (const sn of spec.snaps || []) {
     const b = control('button', { type: 'button', title: `Show the shape at ${sn.label}` }, sn.label);
     b.addEventListener('click', () => spec.onFrequency(sn.f));
     snaps.append(b);
@@ -235,11 +241,14 @@ export function shapeAnimation(parent, spec) {
   const label = control('label', { className: 'slider' }, 'f ');
   const shown = control('output');
   label.append(slider, shown);
-  bar.append(play, step, speedLabel, label, snaps);
+  bar.append(play, step, speedLabel, ...(film ? [] : [label, snaps]));
   const note = control('p', { className: 'features' });
   fig.append(canvas, bar, note);
 
-  let shape = spec.shape;
+  let shape = film ? film[0] : spec.shape;
+  // What is drawn now: the harmonic shape at the phase, or the moving load's frame.
+  const current = () => (film ? film[Math.min(film.length - 1, Math.floor((kept.phase / TAU) * film.length))] : shape);
+  const phiNow = () => (film ? 0 : kept.phase);
   const look = theme();
   const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
   let width = 0;
@@ -258,7 +267,7 @@ export function shapeAnimation(parent, spec) {
     const c = canvas.getContext('2d');
     const dpr = devicePixelRatio || 1;
     c.setTransform(dpr, 0, 0, dpr, 0, 0);
-    paint(c, shape, width, height, kept.phase, look);
+    paint(c, current(), width, height, phiNow(), look);
   };
 
   // The loop: the phase advances with the display's frames (their times kept for the tests).
@@ -277,7 +286,7 @@ export function shapeAnimation(parent, spec) {
   };
   const moving = () => raf !== 0;
   const setPlay = (on) => {
-    const can = shape.f > 0;
+    const can = film ? film.length > 1 : shape.f > 0;
     if (on && can && !moving()) { prev = null; raf = requestAnimationFrame(tick); }
     if ((!on || !can) && moving()) { cancelAnimationFrame(raf); raf = 0; }
     play.textContent = moving() ? 'Pause' : 'Play';
@@ -286,7 +295,7 @@ export function shapeAnimation(parent, spec) {
     play.title = can ? 'Play or pause the animation (Space when focused)' : 'A static load: nothing moves';
   };
   play.addEventListener('click', () => { kept.paused = moving(); setPlay(!moving()); });
-  step.addEventListener('click', () => { kept.paused = true; setPlay(false); kept.phase = (kept.phase + TAU / 12) % TAU; render(); });
+  step.addEventListener('click', () => { kept.paused = true; setPlay(false); kept.phase = (kept.phase + TAU / (film ? film.length : 12)) % TAU; render(); });
   speed.addEventListener('change', () => { kept.period = Number(speed.value); if (!moving()) render(); });
   // While dragged the slider snaps to a notable frequency within 1 % of its range (the keys
   // step by 1 Hz without snapping, so that every frequency stays reachable).
@@ -306,9 +315,11 @@ export function shapeAnimation(parent, spec) {
     shown.textContent = `${eng(s.f, 5)} Hz`;
     canvas.setAttribute('aria-label', alt);
     note.textContent = alt;
-    if (s.f === 0) kept.phase = 0;
-    // Reduced motion: a still at the load point's largest displacement, with a play button.
-    if (reduced && kept.paused === null) {
+    if (s.f === 0 && !film) kept.phase = 0;
+    // Reduced motion: a still at the load point's largest displacement (a moving load's
+    // first frame), with a play button.
+    if (film && reduced && kept.paused === null) kept.phase = 0;
+    else if (reduced && kept.paused === null) {
       let i = 0;
       while (i < s.x.length - 1 && s.x[i + 1] <= s.source) i++;
       kept.phase = -Math.atan2(s.wIm[i], s.wRe[i]);
@@ -319,6 +330,14 @@ export function shapeAnimation(parent, spec) {
   update(shape, spec.alt);
 
   const toCsv = () => {
+    if (film) {
+      const rows = ['frame,load_m,x_m,part,w_m_per_n'];
+      film.forEach((f, k) => {
+        f.x.forEach((x, i) => rows.push(`${k},${f.source},${x},rail,${f.wRe[i]}`));
+        f.sleeperX.forEach((x, n) => rows.push(`${k},${f.source},${x},sleeper,${f.sleeperRe[n]}`, `${k},${f.source},${x},ballast,${f.ballastRe[n]}`));
+      });
+      return `${rows.join('\n')}\n`;
+    }
     const rows = ['x_m,part,re_m_per_n,im_m_per_n'];
     shape.x.forEach((x, i) => rows.push(`${x},rail,${shape.wRe[i]},${shape.wIm[i]}`));
     shape.sleeperX.forEach((x, n) => {
@@ -342,7 +361,7 @@ export function shapeAnimation(parent, spec) {
     c.font = `600 ${13 * dpr}px system-ui, sans-serif`;
     c.fillText(spec.title, 6 * dpr, 13 * dpr);
     c.setTransform(dpr, 0, 0, dpr, 0, 1.4 * line);
-    paint(c, shape, width, height, kept.phase, look);
+    paint(c, current(), width, height, phiNow(), look);
     c.setTransform(1, 0, 0, 1, 0, 0);
     c.font = `${11 * dpr}px system-ui, sans-serif`;
     c.fillStyle = look.muted;
@@ -448,8 +467,70 @@ function cards(ctx, s) {
   ];
 }
 
-/// The view's plots for [shape, the load point's receptance].
+// ---- a moving load: its frames, in the track's frame or the load's ----------------------------
+
+/// The picture's frames of a moving load `m` (the module's movingShape): in the track's frame
+/// (the load moves) or the load's (the track moves past it, the window ±bays·d about the
+/// load), each with the static bowl of a load standing where it is (dashed, the module's
+/// shape at f = 0).
+function movingFrames(ctx, m, inLoadFrame) {
+  const half = Math.trunc(Number(ctx.s.shb)) * ctx.d;
+  const atSleeper = Array.from(m.sleeperX, (xs) => nearest(m.x, xs));
+  const frames = Array.from(m.load, (X, k) => {
+    const keep = (x) => !inLoadFrame || Math.abs(x - X) <= half + 1e-9;
+    const idx = [...m.x.keys()].filter((i) => keep(m.x[i]));
+    const sl = [...m.sleeperX.keys()].filter((n) => keep(m.sleeperX[n]));
+    const shift = inLoadFrame ? X : 0;
+    const zeros = (n) => new Array(n).fill(0);
+    const still = ctx.tv.shape({ model: ctx.model, freq: 0, source: X, from: m.x[idx[0]], to: m.x[idx[idx.length - 1]], points: idx.length });
+    return {
+      f: 0, source: X - shift, x: idx.map((i) => m.x[i] - shift), wRe: idx.map((i) => m.w[k][i]), wIm: zeros(idx.length),
+      sleeperX: sl.map((n) => m.sleeperX[n] - shift), railRe: sl.map((n) => m.w[k][atSleeper[n]]), railIm: zeros(sl.length),
+      sleeperRe: sl.map((n) => m.z[k][n]), sleeperIm: zeros(sl.length), ballastRe: sl.map((n) => m.u[k][n]), ballastIm: zeros(sl.length),
+      reference: Array.from(still.wRe),
+      caption: `V = ${m.speed} m/s · the load at x = ${X.toFixed(3)} m${inLoadFrame ? ' (the track moves past it)' : ''}`,
+      aside: 'dashed: the same load standing there',
+    };
+  });
+  const amax = Math.max(...frames.flatMap((f) => [...f.wRe, ...f.sleeperRe, ...f.ballastRe, ...f.reference].map(Math.abs)));
+  for (const f of frames) f.amax = amax;
+  return frames;
+}
+
+/// Where the bowl is deepest relative to the load (the parabola through the deepest drawn point
+/// and its neighbours), m: negative behind.
+function deepest(f) {
+  const w = f.wRe;
+  const i = Math.min(w.length - 2, Math.max(1, w.indexOf(Math.max(...w))));
+  const h = f.x[i + 1] - f.x[i];
+  return f.x[i] + (0.5 * h * (w[i - 1] - w[i + 1])) / (w[i - 1] - 2 * w[i] + w[i + 1]) - f.source;
+}
+
+function describeMoving(m, frames) {
+  const lags = frames.map(deepest);
+  const mean = lags.reduce((a, b) => a + b, 0) / lags.length;
+  const top = Math.max(...frames.flatMap((f) => f.wRe));
+  const still = Math.max(...frames.flatMap((f) => f.reference));
+  return `A 1 N load moving at ${m.speed} m/s crosses a bay in ${frames.length} frames: the rail deflects at most ${eng(top)} m/N, ${Math.abs((100 * (top - still)) / still).toFixed(1)} % ${top < still ? 'less' : 'more'} than under the same load standing (${eng(still)} m/N); `
+    + `the bowl is deepest ${Math.abs(1e3 * mean).toFixed(0)} mm ${mean < 0 ? 'behind' : 'ahead of'} the load on average (${(1e3 * Math.min(...lags)).toFixed(0)} … ${(1e3 * Math.max(...lags)).toFixed(0)} mm over the bay; the standing load's bowl, dashed, is centred under it). `
+    + `Green's functions band-limit error ≤ ${(100 * m.bandError).toFixed(2)} % of the largest deflection.`;
+}
+
+function renderMoving(ctx, m) {
+  const frames = movingFrames(ctx, m, ctx.s.shfr === 'load');
+  const first = ctx.s.shfr === 'load' ? frames[0] : movingFrames(ctx, m, true)[0];
+  const anim = shapeAnimation(ctx.root, { id: 'shape', title: `The track around a 1 N load moving at ${m.speed} m/s`, frames, alt: describeMoving(m, frames) });
+  return [anim, card(ctx.root, {
+    id: 'shape-moving', title: 'The rail around the load: moving and standing (the load above a sleeper)', xLabel: 'x − load (m)', yLabel: 'w (m/N)', x: first.x,
+    series: [{ label: `moving at ${m.speed} m/s`, y: first.wRe, color: ctx.colors[0] }, { label: 'standing', y: first.reference, color: ctx.colors[4], dash: [5, 3] }],
+    csvHeader: ['x_minus_load_m', 'w_moving_m_per_n', 'w_standing_m_per_n'], heightScale: 0.7,
+  })];
+}
+
+/// The view's plots for [shape, the load point's receptance] (a harmonic load) or [the
+/// moving load's frames].
 export function render(ctx, [s, r]) {
+  if (ctx.s.shm === 'moving') return renderMoving(ctx, s);
   const anim = shapeAnimation(ctx.root, {
     id: 'shape', title: `Deflection shape under a unit harmonic load at ξ = ${s.source} m`, shape: s, alt: describe(s),
     snaps: snapsOf(ctx, r), fmax: Math.max(2000, Math.ceil(s.f)), onFrequency: ctx.onFrequency,

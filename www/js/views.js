@@ -472,19 +472,23 @@ function shapeRequest(ctx) {
   return { ...r, from: source - bays * ctx.d, to: source + bays * ctx.d, points: 40 * bays + 1 };
 }
 
+const movingShapeRequest = (ctx) => ({ model: ctx.model, speed: num(ctx.s.shv), bays: Math.trunc(num(ctx.s.shb)) });
+
 VIEW_DEFS.shape = {
   full: true, // `shape` is in the full module (the first view keeps its weight)
   load: () => import('./shape-view.js'),
-  calls: (ctx) => [
+  calls: (ctx) => (ctx.s.shm === 'moving' ? [{ fn: 'movingShape', arg: movingShapeRequest(ctx) }] : [
     { fn: 'shape', arg: shapeRequest(ctx) },
     // The load point's receptance: its notable frequencies are the slider's snap points.
     { fn: 'receptance', arg: { model: ctx.model, fmin: 1, fmax: Math.max(2000, Math.ceil(num(ctx.s.shf))), df: 1, at: [num(ctx.s.shx)] } },
-  ],
+  ]),
   render: (ctx, results) => ctx.lib.render(ctx, results),
   // A frequency from the slider: the shape on the main thread (0.2 ms), the plots kept.
   live: (ctx, f, plots) => ctx.lib.live(ctx, { ...shapeRequest(ctx), freq: f }, plots),
-  dataCsv: (ctx) => ({ fn: 'shapeCsv', arg: shapeRequest(ctx), name: 'trackvib-shape.csv' }),
+  dataCsv: (ctx) => (ctx.s.shm === 'moving' ? { fn: 'movingShapeCsv', arg: movingShapeRequest(ctx), name: 'trackvib-moving-shape.csv' }
+    : { fn: 'shapeCsv', arg: shapeRequest(ctx), name: 'trackvib-shape.csv' }),
   cli(ctx) {
+    if (ctx.s.shm === 'moving') return `trackvib moving-shape ${cliModel(ctx)} --speed ${ctx.s.shv}${ctx.s.shb === '5' ? '' : ` --bays ${ctx.s.shb}`}`;
     const r = shapeRequest(ctx);
     return `trackvib shape ${cliModel(ctx)} --freq ${ctx.s.shf} --source ${ctx.s.shx}${r.from === undefined ? '' : ` --range ${r.from}:${r.to} --points ${r.points}`}`;
   },
@@ -524,7 +528,7 @@ export function inputsFor(flag, view) {
   if (view === 'support' && flag === '--speed') return ['sv'];
   if (view === 'models' && flag === '--at') return ['mx'];
   if (view === 'sweep' && flag === '--at') return ['sxx'];
-  if (view === 'shape') return { '--freq': ['shf'], freq: ['shf'], '--source': ['shx'], source: ['shx'], '--range': ['shb'], range: ['shb'], '--points': ['shb'], points: ['shb'] }[flag] || null;
+  if (view === 'shape') return { '--speed': ['shv'], speed: ['shv'], '--bays': ['shb'], bays: ['shb'], '--freq': ['shf'], freq: ['shf'], '--source': ['shx'], source: ['shx'], '--range': ['shb'], range: ['shb'], '--points': ['shb'], points: ['shb'] }[flag] || null;
   if (view === 'fit' && flag === '--at') return ['fx'];
   if (view === 'wheel') {
     return {

@@ -35,6 +35,8 @@ const CALLS = [
   'sleeperLoads',
   'shape',
   'shapeCsv',
+  'movingShape',
+  'movingShapeCsv',
 ];
 
 let ready = null;

@@ -312,3 +312,20 @@ pub fn shape_csv(s: &crate::analysis::shape::Shape) -> String {
     }
     out
 }
+
+/// `trackvib moving-shape`: one row per frame and drawn point, the rail, then per sleeper the
+/// semi-sleeper and the ballast mass (m, down positive; x in the track's frame, the sleeper at 0).
+pub fn moving_shape_csv(s: &crate::time::moving_shape::MovingShape) -> String {
+    let mut out = String::from("frame,t_s,load_m,x_m,part,w_m\n");
+    for k in 0..s.t.len() {
+        let head = format!("{k},{},{}", s.t[k], s.load[k]);
+        for (x, w) in s.x.iter().zip(&s.w[k]) {
+            out.push_str(&format!("{head},{x},rail,{w:e}\n"));
+        }
+        for (i, x) in s.sleeper_x.iter().enumerate() {
+            out.push_str(&format!("{head},{x},sleeper,{:e}\n", s.z[k][i]));
+            out.push_str(&format!("{head},{x},ballast,{:e}\n", s.u[k][i]));
+        }
+    }
+    out
+}

@@ -172,3 +172,58 @@ impl SupportHistoryRequest {
         )
     }
 }
+
+/// The track around a moving load, in frames as it travels ([`crate::time::moving_shape`]):
+/// P(t) = static + amplitude·cos(2π freq t) N at `speed`; the rail `bays` bays either side at
+/// `points` per bay, frames every 1/`frames` of a bay over `travel` bays.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingShapeRequest {
+    #[serde(default)]
+    pub model: Option<Value>,
+    pub speed: f64,
+    #[serde(default, rename = "static")]
+    pub static_: Option<f64>,
+    #[serde(default)]
+    pub amplitude: Option<f64>,
+    #[serde(default)]
+    pub freq: Option<f64>,
+    #[serde(default)]
+    pub bays: Option<usize>,
+    #[serde(default)]
+    pub points: Option<usize>,
+    #[serde(default)]
+    pub travel: Option<usize>,
+    #[serde(default)]
+    pub frames: Option<usize>,
+    /// `preview`: the page's first answer (fewer spectral lines).
+    #[serde(default)]
+    pub resolution: crate::time::plan::Resolution,
+}
+
+impl MovingShapeRequest {
+    /// The defaults: a 1 N constant load, 5 bays either side at 12 points per bay (6 for a
+    /// preview), 24 frames over one bay of travel.
+    pub fn spec(&self) -> crate::time::moving_shape::MovingShapeSpec {
+        crate::time::moving_shape::MovingShapeSpec {
+            speed: self.speed,
+            static_: self
+                .static_
+                .unwrap_or(if self.amplitude.is_some() { 0.0 } else { 1.0 }),
+            amplitude: self.amplitude.unwrap_or(0.0),
+            freq: self.freq.unwrap_or(0.0),
+            bays: self.bays.unwrap_or(5),
+            points: self.points.unwrap_or(match self.resolution {
+                crate::time::plan::Resolution::Preview => 6,
+                _ => 12,
+            }),
+            travel: self.travel.unwrap_or(1),
+            frames: self.frames.unwrap_or(24),
+        }
+    }
+
+    pub fn run(&self) -> Result<crate::time::moving_shape::MovingShape, Error> {
+        let p = model(self.model.as_ref())?;
+        crate::time::moving_shape::moving_shape(&p, &self.spec(), self.resolution)
+    }
+}

@@ -8,9 +8,11 @@
 //! block's balance, valid for rigid ground too).
 //!
 //! - here: the rows, the support's stiffness, the stationary receptance;
-//! - [`history`]: the sleeper under a moving load (time domain).
+//! - [`history`]: the sleeper under a moving load (time domain);
+//! - `sums`: the moving-load sums at a fixed point (the sleeper, or the rail at any point).
 
 pub mod history;
+pub(crate) mod sums;
 
 pub use history::{moving_history, moving_history_as, SupportHistory};
 
