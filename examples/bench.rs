@@ -3,7 +3,8 @@
 use std::time::Instant;
 use trackvib::api::{
     DecayRequest, DispersionRequest, FitRequest, HistoryRequest, InteractionRequest, ModelsRequest,
-    MovingRequest, ReceptanceRequest, ShapeRequest, SupportHistoryRequest, SweepRequest,
+    MovingRequest, MovingShapeRequest, ReceptanceRequest, ShapeRequest, SupportHistoryRequest,
+    SweepRequest,
 };
 
 fn median_ms(mut f: impl FnMut(), runs: usize) -> f64 {
@@ -61,6 +62,9 @@ fn main() {
             }),
             Some("fit") => time::<FitRequest, _>(req, runs, |r| r.run().map(|_| ())),
             Some("shape") => time::<ShapeRequest, _>(req, runs, |r| r.run().map(|_| ())),
+            Some("moving_shape") => {
+                time::<MovingShapeRequest, _>(req, runs, |r| r.run().map(|_| ()))
+            }
             _ => time::<ReceptanceRequest, _>(req, runs, |r| r.run().map(|_| ())),
         };
         println!("  {name:<58} {ms:9.3} ms");

@@ -272,7 +272,7 @@ proptest! {
         hi in prop_oneof![3 => 1e6f64..2e9, 1 => num()],
         wild in any::<bool>(),
     ) {
-        use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, Force, ModelsRequest, ShapeRequest, SupportHistoryRequest, SweepRequest};
+        use trackvib::api::{DataSpec, DecayRequest, DispersionRequest, FitRequest, Force, ModelsRequest, MovingShapeRequest, ShapeRequest, SupportHistoryRequest, SweepRequest};
         // Half the cases as drawn, half with every number in its allowed range (and the
         // measured points in ascending frequency, the fitted parameter a real one around its
         // default), so that each computation meets random valid input too.
@@ -306,6 +306,11 @@ proptest! {
         let (a, b) = if wild { (from, to) } else { (x - 3.0, x + 3.0) };
         let shape = ShapeRequest { model: model.clone(), freq, source: Some(x), from: Some(a), to: Some(b), points: Some(if wild { n } else { 20 * n.max(1) }) };
         answer("shape", shape.run(), |s| s.w_re.iter().chain(&s.w_im).chain(&s.sleeper_re).all(|v| v.is_finite()))?;
+        // The moving load's frames: a few points and bays (as drawn, or anything when wild).
+        let small = |k: usize, hi: usize| if wild { k } else { 1 + k % hi };
+        let ms = MovingShapeRequest { model: model.clone(), speed: if wild { speed } else { speed.max(20.0) }, static_: Some(1.0), amplitude: Some(if n % 3 == 0 { 1.0 } else { 0.0 }), freq: Some(freq),
+            bays: Some(small(n, 2)), points: Some(small(n + 1, 3) + 1), travel: Some(1), frames: Some(small(n, 4)), resolution: Default::default() };
+        answer("moving_shape", ms.run(), |s| s.w.iter().chain(&s.z).chain(&s.u).flatten().all(|v| v.is_finite()) && s.band_error.is_finite())?;
         let (f, mag): (Vec<f64>, Vec<f64>) = data.into_iter().unzip();
         let fit = FitRequest { model, data: DataSpec::Arrays { f, mag }, x, free: vec![trackvib::fit::Free { name: param.to_string(), lo, hi }] };
         answer("fit", fit.run(), |(_, r)| r.values.iter().all(|v| v.is_finite()) && r.rms_db.is_finite())?;
@@ -323,6 +328,7 @@ fn insight_requests_never_panic_and_reach_the_solver() {
             "models",
             "support_history",
             "shape",
+            "moving_shape",
             "fit",
         ],
         MIN_REACHED,

@@ -756,6 +756,12 @@ test('screenshots of every view, desktop and phone, and dark mode (for docs/usag
   assert.equal(bg, 'rgb(15, 20, 25)');
   await page.screenshot({ path: `${root}docs/screenshots/moving-dark.png` });
   assert.deepEqual(errors, []);
+  const mv = await open('#view=shape&shm=moving', { width: 1280, height: 860 });
+  await mv.page.waitForFunction(() => !window.trackvib.last.preview);
+  await mv.page.evaluate(() => document.getElementById('results').scrollIntoView());
+  await mv.page.screenshot({ path: `${root}docs/screenshots/shape-moving-desktop.png` });
+  assert.deepEqual(mv.errors, []);
+  await mv.page.close();
   const shape = await open('#view=shape', { context: dark });
   await shape.page.evaluate(() => document.getElementById('results').scrollIntoView());
   await shape.page.screenshot({ path: `${root}docs/screenshots/shape-dark.png` });
