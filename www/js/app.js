@@ -153,9 +153,10 @@ function readState() {
   return s;
 }
 
-function hashOf(s) {
+/// The link of state `s`; `params` (SI) on top of the form's changed parameters.
+function hashOf(s, params = {}) {
   const e = { view: s.view, preset: s.preset };
-  for (const [k, v] of Object.entries(overrides())) e[k] = String(v);
+  for (const [k, v] of Object.entries({ ...overrides(), ...params })) e[k] = String(v);
   for (const k of INPUTS) {
     if (k === 'cmpv') continue;
     if (s[k] !== DEFAULTS[k]) e[k] = s[k];
@@ -183,14 +184,18 @@ function applyHash(hash) {
   }
   for (const [k, v] of Object.entries(params)) $(`p-${k}`).value = fromSI(v === 'rigid' ? v : Number(v), info(k).power);
   if (values.view) view = values.view;
+  // A link with a view or a preset is the whole state: an input it leaves out has its default
+  // (a link made in the page from another state, or Try this, restores it whole).
+  const whole = values.view !== undefined || values.preset !== undefined;
   for (const k of INPUTS) {
-    if (values[k] === undefined || k === 'cmpv') continue;
+    const value = values[k] ?? (whole ? DEFAULTS[k] : undefined);
+    if (value === undefined || k === 'cmpv') continue;
     const el = $(k);
-    if (el.tagName === 'SELECT' && ![...el.options].some((o) => o.value === values[k])) {
-      problems.push(`${k}: '${values[k]}' is not one of the choices`);
+    if (el.tagName === 'SELECT' && ![...el.options].some((o) => o.value === value)) {
+      problems.push(`${k}: '${value}' is not one of the choices`);
       continue;
     }
-    el.value = values[k];
+    el.value = value;
   }
   if (values.cmpv !== undefined) {
     const p = info($('cmp').value);
@@ -435,6 +440,7 @@ async function computeView(gen) {
   if (view === 'fit') showFit(ctx);
   notice = '';
   history.replaceState(null, '', hashOf(ctx.s));
+  showTry();
   $('open-full').href = location.href.replace(/([#&])embed=1&?/, '$1').replace(/[#&]$/, '');
   // Time to the first plot, from the start of navigation (performance.now()'s origin): when
   // the frame that shows it has been painted (uPlot draws in a microtask, the browser lays the
@@ -587,6 +593,7 @@ function showView(name, focus = false) {
   document.body.dataset.view = name;
   $('at2').value = $('at').value;
   showInputsFor(name);
+  showTry();
 }
 
 // Which shared inputs a view reads: the others are hidden there (a frequency grid on the time
@@ -609,6 +616,21 @@ function showInputsFor(name) {
   for (const id of ['shv', 'shfr']) field(id).hidden = !moving;
   const kind = $('wr').value;
   for (const id of ['wl', 'wa', 'wcls', 'wseed', 'wfile']) field(id).hidden = !(ROUGHNESS_FIELDS[kind] || []).includes(id);
+}
+
+/// The view's "Try this" experiments (loaded after the first plot): links to this state with
+/// a few inputs or parameters changed.
+let tryModule = null;
+function showTry() {
+  if (!tryModule) return;
+  tryModule.tryThis($('try'), view, (values) => {
+    const s = { ...readState(), view };
+    const params = {};
+    for (const [k, v] of Object.entries(values)) {
+      if (info(k)) params[k] = v; else s[k] = v;
+    }
+    return hashOf(s, params);
+  });
 }
 
 /// The model diagram beside the form, loaded after the first plot: a part names its
@@ -772,6 +794,8 @@ async function main() {
     $('params').hidden = false;
   }
   showDiagram();
+  tryModule = await import('./try-this.js');
+  showTry();
   // The offline copy after the first plot: its install fetches every file again, which on a
   // 2-core machine held up the first view.
   if ('serviceWorker' in navigator && /^https?:$/.test(location.protocol) && !$('trackvib-wasm')) {
