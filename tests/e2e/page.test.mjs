@@ -727,7 +727,7 @@ test('wheel–rail view at V = 0 (a standing wheel): the static force F = P, no 
   const status = await page.textContent('#status');
   assert.match(status, /wheel: 1 solver call/, status);
   const ids = await page.evaluate(() => window.trackvib.plots.map((p) => p.spec.id));
-  assert.deepEqual(ids, ['wheel-force', 'wheel-disp']);
+  assert.deepEqual(ids, ['wheel-anim', 'wheel-force', 'wheel-disp']);
   assert.match(await page.textContent('#plots'), /A standing wheel \(V = 0\)/);
   const force = await page.evaluate(() => Array.from(window.trackvib.last.results[0].force));
   const load = 98.1e3;

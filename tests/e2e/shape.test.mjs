@@ -248,3 +248,43 @@ test('a moving load: the frames are the CLI\'s moving-shape, the bowl lags behin
   assert.match(await l.page.textContent('#status'), /V ≥ 1 m\/s/);
   assert.deepEqual([...errors, ...l.errors], []);
 });
+
+test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces and the force plot\'s cursor is there; reduced motion is a still', async () => {
+  const { page, errors } = await open('#view=wheel&wT=0.3&wveh=coach');
+  await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  const sel = '#plot-wheel-anim canvas';
+  const shot = () => page.evaluate((s) => {
+    const c = document.querySelector(s);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let h = 0;
+    for (let i = 0; i < d.length; i += 4) h = (h * 31 + d[i] + 7 * d[i + 1] + 13 * d[i + 2]) % 1e9;
+    return h;
+  }, sel);
+  const a = await shot();
+  await page.waitForTimeout(150);
+  assert.notEqual(await shot(), a, 'it moves');
+  await page.click('#plot-wheel-anim .play');
+  const still = await shot();
+  await page.waitForTimeout(150);
+  assert.equal(await shot(), still, 'paused');
+  // At a chosen time: each wheel's bar is its contact force there, and the force plot's cursor
+  // stands at that time.
+  const check = await page.evaluate(() => {
+    const anim = window.trackvib.plots[0];
+    const r = window.trackvib.last.results[0];
+    const t = 0.2 + 0.37 * r.dt; // between two steps
+    anim.seek(t);
+    const i = Math.floor((t - r.t[0]) / r.dt);
+    const lin = (y) => y[i] + ((t - r.t[i]) / r.dt) * (y[i + 1] - y[i]);
+    const want = [lin(r.force), ...r.axles.map((x) => lin(x.force))];
+    const force = window.trackvib.plots.find((p) => p.spec.id === 'wheel-force').u;
+    return { got: anim.forcesAt(anim.time()), want, cursor: r.t[force.cursor.idx], t, dt: r.dt };
+  });
+  assert.equal(check.got.length, 4);
+  check.got.forEach((f, k) => assert.ok(Math.abs(f - check.want[k]) <= 1e-9 * Math.abs(check.want[k]), `wheel ${k + 1}`));
+  assert.ok(Math.abs(check.cursor - check.t) <= check.dt, `cursor ${check.cursor} at ${check.t}`);
+  const r = await open('#view=wheel&wT=0.3', { reducedMotion: 'reduce' });
+  await r.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  assert.equal(await r.page.evaluate(() => window.trackvib.plots[0].playing()), false);
+  assert.deepEqual([...errors, ...r.errors], []);
+});

@@ -31,12 +31,17 @@ async function follow(view, i) {
 
 const notes = (page) => page.evaluate(() => [...document.querySelectorAll('#plots .features')].map((p) => p.textContent).join(' '));
 
+// The views' states the experiments start from: the default, shortened where a run is long
+// (what a link changes is kept; the rest of the state is the start's).
+const START = { wheel: '&wT=0.25', sweep: '&sn=20' };
+
 test('every experiment sets its state and computes, in every view', async () => {
   for (const [view, list] of Object.entries(TRY)) {
-    // One page per view: each link applies its values to the state the previous one left.
-    const { page, errors } = await open(`#view=${view}`);
+    // One page per view, back to the start before each experiment.
+    const start = `view=${view}${START[view] || ''}`;
+    const { page, errors } = await open(`#${start}`);
     for (let i = 0; i < list.length; i++) {
-      if (i) await page.evaluate((v) => { location.hash = `view=${v}`; }, view); // back to the view
+      if (i) await page.evaluate((h) => { location.hash = h; }, start);
       await page.waitForSelector(`#try a[data-try="${i}"]`);
       const n = await page.evaluate(() => window.trackvib.done);
       await page.click(`#try a[data-try="${i}"]`);

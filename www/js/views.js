@@ -373,6 +373,7 @@ const peakNote = (peaks) => {
 
 VIEW_DEFS.wheel = {
   full: true, // needs the full module (interactionSetup, interaction)
+  load: () => import('./wheel-anim.js'), // the picture of the wheels rolling
   calls: (ctx) => [
     { fn: 'interaction', arg: { model: ctx.model, setup: ctx.setup } },
     // With impacts: what the sleeper nearest the first one passes on (the run once more).
@@ -402,7 +403,10 @@ VIEW_DEFS.wheel = {
     ctx.root.ownerDocument.getElementById('wsummary').textContent = r.summary;
     const lost = r.firstLoss === null ? 'contact never lost' : `contact lost for ${(1e3 * r.lossTimeWindow).toFixed(2)} ms ${settle} (${(1e3 * r.lossTime).toFixed(2)} ms in the whole run, first at ${r.firstLoss.toFixed(4)} s)`;
     const standing = !(ctx.setup.speed > 0); // V = 0: nothing moves, no spectrum to show
-    const histories = [
+    const anim = ctx.lib.wheelAnimation(ctx.root, {
+      id: 'wheel-anim', title: `The wheel${r.axles.length ? 's' : ''} rolling over the track`, r, setup: ctx.setup, d: ctx.d, alt: ctx.lib.describeWheels(r),
+    });
+    const histories = [anim,
       card(ctx.root, {
         id: 'wheel-force', title: r.axles.length ? `Contact force F(t) of each wheel (${r.axles.length + 1} on one rail)` : 'Contact force F(t)', xLabel: 'time (s)', yLabel: 'F (kN)', x: t,
         series: [
@@ -442,6 +446,9 @@ VIEW_DEFS.wheel = {
         note: `Every wheel's contact force as a moving load on the support's Green's functions, from 3 m before the sleeper to 1.5 m past the last wheel (the static load before the run). Largest: pad ${(Math.max(...sleeper.fPad) / 1e3).toFixed(1)} kN, subgrade ${(Math.max(...sleeper.fSubgrade) / 1e3).toFixed(1)} kN; estimated error ${(100 * sleeper.bandError).toFixed(2)} % of each peak (band). CLI: --output sleeper.`,
       }));
     }
+    // The picture's time is the force plot's cursor.
+    const force = histories[1].u;
+    anim.spec.onTime = (t) => force.setCursor({ left: force.valToPos(t, 'x'), top: force.bbox.height / (2 * (devicePixelRatio || 1)) });
     if (standing) return histories;
     return [
       ...histories,

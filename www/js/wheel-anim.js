@@ -1,0 +1,271 @@
+// The Wheel–rail view's picture, loaded with the view: the wheels rolling over the track in
+// the train's frame (the sleepers pass under them), each wheel and the rail under it at their
+// computed displacements, the contact force of each wheel as a bar, a flat turning with its
+// wheel, the car bodies bouncing and pitching on their suspensions. All vertical displacements
+// are drawn on one scale, exaggerated by a stated factor; the wheels are drawn to scale. The
+// time runs slowed down over the result (play, pause, step, a scrubber) and moves the force
+// plot's cursor. No physics here: every number is the interaction's result.
+import { eng, frame, palette } from './plots.js';
+
+const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+const RATES = [0.01, 0.02, 0.05, 0.2]; // simulated seconds per shown second
+
+/// Linear interpolation of series `y` on the uniform time grid `t` at time `at`.
+function sample(t, y, at) {
+  const dt = t[1] - t[0];
+  const u = Math.min(t.length - 1.000001, Math.max(0, (at - t[0]) / dt));
+  const i = Math.floor(u);
+  return y[i] + (u - i) * (y[i + 1] - y[i]);
+}
+
+/// The largest of f(v) over every value of the arrays (no spread: a run has 10⁵ samples).
+function most(arrays, f = (v) => v) {
+  let m = -Infinity;
+  for (const a of arrays) for (const v of a) m = Math.max(m, f(v));
+  return m;
+}
+
+function control(tag, props, text) {
+  const el = document.createElement(tag);
+  Object.assign(el, props);
+  if (text) el.textContent = text;
+  return el;
+}
+
+/// The wheels of the result: their place behind the first (m) and their series.
+const wheelsOf = (r) => [{ behind: 0, force: r.force, wheel: r.wheel, rail: r.rail }, ...r.axles];
+
+/// One frame at simulated time `at` on a context scaled to CSS px.
+function paint(c, view, at, width, height) {
+  const { r, radius, flats, look, d } = view;
+  const wheels = wheelsOf(r);
+  const pad = 12;
+  const span = Math.max(...wheels.map((w) => w.behind)) + 4;
+  const px = (width - 2 * pad) / span; // px per m, wheels and track to scale
+  const xOf = (rel) => width - pad - (2 + rel) * px; // rel: m behind the first wheel
+  const base = height * 0.45; // the rail's rest line
+  const vs = view.vscale; // px per m of vertical displacement
+  c.fillStyle = look.panel;
+  c.fillRect(0, 0, width, height);
+  c.font = look.font;
+  // The sleepers pass under the train: sleeper n at n·d, the first wheel at x(t).
+  const x1 = sample(r.t, r.x, at);
+  c.fillStyle = look.colors[1];
+  for (let n = Math.floor((x1 - span + 2) / d) - 1; n * d <= x1 + 2 + d; n++) {
+    const rel = x1 - n * d;
+    c.fillRect(xOf(rel) - 0.13 * px, base + 5, 0.26 * px, 8);
+  }
+  c.strokeStyle = look.muted;
+  c.setLineDash([4, 3]);
+  c.beginPath();
+  c.moveTo(pad, base);
+  c.lineTo(width - pad, base);
+  c.stroke();
+  c.setLineDash([]);
+  const fmax = most(wheels.map((w) => w.force));
+  wheels.forEach((w, k) => {
+    const x = xOf(w.behind);
+    const rail = base + vs * sample(r.t, w.rail, at);
+    const wheel = sample(r.t, w.wheel, at);
+    const f = sample(r.t, w.force, at);
+    // The rail under the wheel: a short stretch at its displacement there.
+    c.strokeStyle = look.colors[0];
+    c.lineWidth = 4;
+    c.beginPath();
+    c.moveTo(x - 0.35 * px, rail);
+    c.lineTo(x + 0.35 * px, rail);
+    c.stroke();
+    // The wheel (to scale) at its own displacement; a flat turning with it.
+    const cy = base - radius * px + vs * wheel;
+    c.lineWidth = 2;
+    c.strokeStyle = look.fg;
+    c.beginPath();
+    c.arc(x, cy, radius * px, 0, 2 * Math.PI);
+    c.stroke();
+    for (const fl of flats.filter((q) => q.wheel === k + 1)) {
+      const rolled = x1 - r.x[0];
+      const th = (rolled - fl.first) / radius; // from the bottom, clockwise on screen
+      const half = Math.asin(Math.min(1, fl.length / (2 * radius)));
+      const p = (a) => [x - Math.sin(a) * radius * px, cy + Math.cos(a) * radius * px];
+      c.strokeStyle = look.colors[3];
+      c.lineWidth = 3;
+      c.beginPath();
+      c.moveTo(...p(th - half));
+      c.lineTo(...p(th + half));
+      c.stroke();
+    }
+    // The contact force on the rail, as a bar down from under the sleepers (a red box when
+    // contact is lost).
+    const h = (0.3 * height * f) / fmax;
+    const top = base + 18;
+    c.fillStyle = look.colors[3];
+    c.globalAlpha = 0.8;
+    c.fillRect(x - 5, top, 10, h);
+    c.globalAlpha = 1;
+    if (f <= 0) { c.strokeStyle = look.bad; c.lineWidth = 2; c.strokeRect(x - 5, top, 10, 10); }
+    c.fillStyle = look.fg;
+    c.textAlign = 'center';
+    if (k === 0 || wheels.length < 6) c.fillText(`${(f / 1e3).toFixed(1)} kN`, x, top + h + 12);
+  });
+  paintBodies(c, view, at, xOf, base, px);
+  c.textAlign = 'left';
+  c.fillStyle = look.fg;
+  c.fillText(`t = ${at.toFixed(4)} s · x = ${x1.toFixed(3)} m · V = ${view.speed} m/s`, pad, 14);
+  c.textAlign = 'right';
+  c.fillStyle = look.muted;
+  c.fillText(`vertical displacements ×${view.exaggeration.toFixed(0)}; wheels and track to scale`, width - pad, 14);
+}
+
+/// The car bodies: each over its four wheels, at its bounce (down positive) and pitch.
+function paintBodies(c, view, at, xOf, base, px) {
+  const { r, radius, look } = view;
+  const wheels = wheelsOf(r);
+  r.bodies.forEach((b, k) => {
+    const own = wheels.slice(4 * k, 4 * k + 4);
+    if (own.length < 4) return;
+    const [front, rear] = [xOf(own[0].behind) + 1.2 * px, xOf(own[3].behind) - 1.2 * px];
+    const y = base - (2 * radius + 0.25) * px + view.vscale * sample(r.t, b.bounce, at); // its underside
+    const tilt = Math.atan((view.vscale / px) * sample(r.t, b.pitch, at));
+    c.save();
+    c.translate((front + rear) / 2, y);
+    c.rotate(tilt);
+    c.fillStyle = look.colors[4];
+    c.globalAlpha = 0.35;
+    c.fillRect((rear - front) / 2, -0.7 * px, front - rear, 0.7 * px);
+    c.globalAlpha = 1;
+    c.strokeStyle = look.colors[4];
+    c.strokeRect((rear - front) / 2, -0.7 * px, front - rear, 0.7 * px);
+    c.restore();
+  });
+}
+
+/// The picture as a plot card. spec: {id, title, r (the interaction's result), setup (its
+/// request's setup), d (bay, m), alt (text alternative), onTime(t) (moves the force plot's
+/// cursor)}. Returns the card's interface (as the other plots', plus time/playing/frames).
+export function wheelAnimation(parent, spec) {
+  const { fig, csvBtn, pngBtn, printBtn } = frame(parent, spec.id, spec.title);
+  const canvas = control('canvas', { className: 'shape-canvas' });
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', spec.alt);
+  const bar = control('div', { className: 'anim-controls' });
+  const play = control('button', { type: 'button', className: 'play' });
+  const step = control('button', { type: 'button', className: 'step', title: 'One step of the result on' }, 'Step');
+  const rate = control('select', { className: 'speed', title: 'Simulated time per shown second' });
+  for (const v of RATES) rate.append(control('option', { value: String(v) }, `${1 / v}× slower`));
+  rate.value = '0.02';
+  const rateLabel = control('label', {}, 'speed ');
+  rateLabel.append(rate);
+  const r = spec.r;
+  const t0 = r.settle > 0 && r.settle < r.t[r.t.length - 1] ? Math.min(r.settle, r.t[r.t.length - 1] * 0.5) : 0;
+  const t1 = r.t[r.t.length - 1];
+  const scrub = control('input', { type: 'range', min: String(t0), max: String(t1), step: String(r.dt), className: 'freq-slider' });
+  scrub.setAttribute('aria-label', 'Time (s)');
+  const timeLabel = control('label', { className: 'slider' }, 't ');
+  timeLabel.append(scrub);
+  bar.append(play, step, rateLabel, timeLabel);
+  const note = control('p', { className: 'features' }, spec.alt);
+  fig.append(canvas, bar, note);
+
+  const colors = palette();
+  const big = document.body.classList.contains('big');
+  const look = { fg: css('--fg'), muted: css('--muted') || css('--fg'), panel: css('--panel') || css('--bg'), bg: css('--bg'), bad: css('--bad') || 'red', colors, font: `${big ? 15 : 11}px system-ui, sans-serif` };
+  const wheels = wheelsOf(r);
+  let width = 0;
+  let height = 0;
+  const view = {
+    r, look, d: spec.d, speed: spec.setup.speed, radius: spec.setup.wheel?.radius ?? 0.46,
+    flats: (spec.setup.impacts || []).filter((i) => i.kind === 'flat').map((i) => ({ wheel: i.wheel ?? 1, length: i.length, first: i.first ?? 0 })),
+  };
+  const size = () => {
+    const dpr = devicePixelRatio || 1;
+    width = Math.max(280, fig.clientWidth - 12 || parent.clientWidth - 20);
+    height = Math.round(Math.min(300, Math.max(200, width * 0.3)));
+    canvas.width = Math.round(width * dpr);
+    canvas.height = Math.round(height * dpr);
+    canvas.style.width = `${width}px`;
+    canvas.style.height = `${height}px`;
+    // One vertical scale: the largest wheel or rail displacement (or body bounce) at 12 % of
+    // the height; the factor over the horizontal scale is stated on the picture.
+    const span = Math.max(...wheels.map((w) => w.behind)) + 4;
+    const amax = Math.max(most([...wheels.flatMap((w) => [w.wheel, w.rail]), ...r.bodies.map((b) => b.bounce)], Math.abs), 1e-9);
+    view.vscale = (0.12 * height) / amax;
+    view.exaggeration = view.vscale / ((width - 24) / span);
+  };
+  size();
+  let at = t0;
+  const render = () => {
+    const c = canvas.getContext('2d');
+    const dpr = devicePixelRatio || 1;
+    c.setTransform(dpr, 0, 0, dpr, 0, 0);
+    paint(c, view, at, width, height);
+    scrub.value = String(at);
+    spec.onTime?.(at);
+  };
+  const times = [];
+  let raf = 0;
+  let prev = null;
+  const tick = (now) => {
+    if (prev !== null) {
+      times.push(now - prev);
+      if (times.length > 600) times.shift();
+      at += ((now - prev) / 1000) * Number(rate.value);
+      if (at > t1) at = t0 + ((at - t0) % (t1 - t0 || 1));
+    }
+    prev = now;
+    render();
+    raf = requestAnimationFrame(tick);
+  };
+  const moving = () => raf !== 0;
+  const setPlay = (on) => {
+    if (on && !moving() && t1 > t0) { prev = null; raf = requestAnimationFrame(tick); }
+    if (!on && moving()) { cancelAnimationFrame(raf); raf = 0; }
+    play.textContent = moving() ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(moving()));
+  };
+  play.addEventListener('click', () => setPlay(!moving()));
+  step.addEventListener('click', () => { setPlay(false); at = Math.min(t1, at + r.dt); render(); });
+  scrub.addEventListener('input', () => { setPlay(false); at = Number(scrub.value); render(); });
+  const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
+  render();
+  setPlay(!reduced && spec.setup.speed > 0);
+
+  const forcesAt = (tt) => wheels.map((w) => sample(r.t, w.force, tt));
+  const toCsv = () => {
+    const rows = [['t_s', 'x_m', ...wheels.map((_, k) => `force_n_${k + 1}`)].join(',')];
+    r.t.forEach((tt, i) => rows.push([tt, r.x[i], ...wheels.map((w) => w.force[i])].join(',')));
+    return `${rows.join('\n')}\n`;
+  };
+  const toPng = (footer = [], k = 1) => {
+    const dpr = (devicePixelRatio || 1) * k;
+    const line = 16 * dpr;
+    const out = control('canvas');
+    out.width = Math.round(width * dpr);
+    out.height = Math.round(height * dpr + line * (1.4 + footer.length));
+    const c = out.getContext('2d');
+    c.fillStyle = look.bg;
+    c.fillRect(0, 0, out.width, out.height);
+    c.fillStyle = look.fg;
+    c.font = `600 ${13 * dpr}px system-ui, sans-serif`;
+    c.fillText(spec.title, 6 * dpr, 13 * dpr);
+    c.setTransform(dpr, 0, 0, dpr, 0, 1.4 * line);
+    paint(c, view, at, width, height);
+    c.setTransform(1, 0, 0, 1, 0, 0);
+    c.font = `${11 * dpr}px system-ui, sans-serif`;
+    c.fillStyle = look.muted;
+    footer.forEach((t, i) => c.fillText(t, 6 * dpr, height * dpr + line * (1.4 + i + 0.8)));
+    return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
+  };
+  const destroy = () => { cancelAnimationFrame(raf); raf = 0; fig.remove(); };
+  return {
+    fig, spec, csvBtn, pngBtn, printBtn, canvas, toCsv, toPng, destroy,
+    time: () => at, forcesAt, playing: moving, frames: () => times.slice(),
+    seek: (tt) => { setPlay(false); at = Math.min(t1, Math.max(t0, tt)); render(); },
+  };
+}
+
+/// The picture's text alternative: what it shows and its numbers.
+export function describeWheels(r) {
+  const wheels = wheelsOf(r);
+  const parts = wheels.map((w, k) => `wheel ${k + 1}${k ? ` (${w.behind.toFixed(2)} m behind)` : ''} ${eng(-most([w.force], (v) => -v) / 1e3)} … ${eng(most([w.force]) / 1e3)} kN`);
+  return `${wheels.length} wheel${wheels.length > 1 ? 's' : ''} rolling at the result's speed over the sleepers, each with its contact force as a bar: ${parts.join('; ')}${r.bodies.length ? `; ${r.bodies.length} car bod${r.bodies.length > 1 ? 'ies' : 'y'} bouncing on the suspensions` : ''}. The bogie frames are not drawn (the result does not carry them).`;
+}
