@@ -756,6 +756,12 @@ test('screenshots of every view, desktop and phone, and dark mode (for docs/usag
   assert.equal(bg, 'rgb(15, 20, 25)');
   await page.screenshot({ path: `${root}docs/screenshots/moving-dark.png` });
   assert.deepEqual(errors, []);
+  const wa = await open('#view=wheel&wveh=coach', { width: 1280, height: 860 });
+  await wa.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  await wa.page.evaluate(() => document.getElementById('plots').scrollIntoView());
+  await wa.page.screenshot({ path: `${root}docs/screenshots/wheel-anim-desktop.png` });
+  assert.deepEqual(wa.errors, []);
+  await wa.page.close();
   const mv = await open('#view=shape&shm=moving', { width: 1280, height: 860 });
   await mv.page.waitForFunction(() => !window.trackvib.last.preview);
   await mv.page.evaluate(() => document.getElementById('results').scrollIntoView());
