@@ -7,6 +7,7 @@
 // while dragged; PNG of the frame and a WebM video of two cycles. No physics here: every
 // displacement is the module's `shape`.
 import { card, eng, frame, niceTicks, palette, uPlot } from './plots.js';
+import { recordCanvas } from './record.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const TAU = 2 * Math.PI;
@@ -368,26 +369,13 @@ export function shapeAnimation(parent, spec) {
     footer.forEach((t, i) => c.fillText(t, 6 * dpr, height * dpr + line * (1.4 + i + 0.8)));
     return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
   };
-  /// Two cycles of the animation recorded from the canvas (the browser's own WebM encoder).
-  const toVideo = async () => {
-    const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => globalThis.MediaRecorder?.isTypeSupported(t));
-    if (!type || !canvas.captureStream) throw new Error('this browser cannot record a video of a canvas');
-    const stream = canvas.captureStream(30);
-    const rec = new MediaRecorder(stream, { mimeType: type });
-    const chunks = [];
-    rec.ondataavailable = (e) => { if (e.data.size) chunks.push(e.data); };
-    const stopped = new Promise((resolve) => { rec.onstop = resolve; });
+  /// Two cycles (two bays) of the animation recorded from the canvas.
+  const toVideo = () => recordCanvas(canvas, 2000 * kept.period, () => {
     const was = moving();
     kept.phase = 0;
     setPlay(true);
-    rec.start();
-    await new Promise((resolve) => setTimeout(resolve, 2000 * kept.period));
-    rec.stop();
-    await stopped;
-    for (const t of stream.getTracks()) t.stop();
-    if (!was) setPlay(false);
-    return new Blob(chunks, { type: 'video/webm' });
-  };
+    return () => { if (!was) setPlay(false); };
+  });
   const destroy = () => { cancelAnimationFrame(raf); raf = 0; fig.remove(); };
   return {
     fig, spec, csvBtn, pngBtn, printBtn, videoBtn, canvas, toCsv, toPng, toVideo, update, destroy,

@@ -6,6 +6,7 @@
 // time runs slowed down over the result (play, pause, step, a scrubber) and moves the force
 // plot's cursor. No physics here: every number is the interaction's result.
 import { eng, frame, palette } from './plots.js';
+import { recordCanvas } from './record.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const RATES = [0.01, 0.02, 0.05, 0.2]; // simulated seconds per shown second
@@ -144,6 +145,8 @@ function paintBodies(c, view, at, xOf, base, px) {
 /// cursor)}. Returns the card's interface (as the other plots', plus time/playing/frames).
 export function wheelAnimation(parent, spec) {
   const { fig, csvBtn, pngBtn, printBtn } = frame(parent, spec.id, spec.title);
+  const videoBtn = control('button', { type: 'button', className: 'video', title: 'Download four seconds of the animation as a WebM video' }, 'WebM');
+  fig.querySelector('.tools').append(videoBtn);
   const canvas = control('canvas', { className: 'shape-canvas' });
   canvas.setAttribute('role', 'img');
   canvas.setAttribute('aria-label', spec.alt);
@@ -221,6 +224,7 @@ export function wheelAnimation(parent, spec) {
     if (!on && moving()) { cancelAnimationFrame(raf); raf = 0; }
     play.textContent = moving() ? 'Pause' : 'Play';
     play.setAttribute('aria-pressed', String(moving()));
+    play.disabled = step.disabled = videoBtn.disabled = !(t1 > t0 && spec.setup.speed > 0);
   };
   play.addEventListener('click', () => setPlay(!moving()));
   step.addEventListener('click', () => { setPlay(false); at = Math.min(t1, at + r.dt); render(); });
@@ -255,9 +259,16 @@ export function wheelAnimation(parent, spec) {
     footer.forEach((t, i) => c.fillText(t, 6 * dpr, height * dpr + line * (1.4 + i + 0.8)));
     return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
   };
+  /// Four seconds of the animation from the start of the shown time.
+  const toVideo = () => recordCanvas(canvas, 4000, () => {
+    const was = moving();
+    at = t0;
+    setPlay(true);
+    return () => { if (!was) setPlay(false); };
+  });
   const destroy = () => { cancelAnimationFrame(raf); raf = 0; fig.remove(); };
   return {
-    fig, spec, csvBtn, pngBtn, printBtn, canvas, toCsv, toPng, destroy,
+    fig, spec, csvBtn, pngBtn, printBtn, videoBtn, canvas, toCsv, toPng, toVideo, destroy,
     time: () => at, forcesAt, playing: moving, frames: () => times.slice(),
     seek: (tt) => { setPlay(false); at = Math.min(t1, Math.max(t0, tt)); render(); },
   };
