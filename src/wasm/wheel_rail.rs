@@ -24,13 +24,16 @@ pub fn interaction(request: JsValue) -> Result<JsValue, JsValue> {
 
 /// `interactionSetup(specs, model)`: the interaction's inputs as the command line's options
 /// ([`crate::request::api::InteractionSpecs`], keys `speed`, `wheel-mode`, `impact`, …, files
-/// as their text) → the `setup` that `interaction` takes (its defects checked against
-/// `model`): the page's Wheel–rail form and the CLI assemble the request in one place.
+/// as their text) → the `setup` that `interaction` takes (checked as the run checks it, its
+/// defects against `model`): the page's Wheel–rail form and the CLI assemble the request in
+/// one place.
 #[cfg(feature = "full")]
 #[wasm_bindgen(js_name = interactionSetup)]
 pub fn interaction_setup(specs: JsValue, model: JsValue) -> Result<JsValue, JsValue> {
     let specs: crate::request::api::InteractionSpecs = from_js(specs, "specs")?;
     let setup = specs.setup().map_err(js_err)?;
+    // The run's own checks now, so that the page names a bad input before it computes.
+    setup.validate().map_err(js_err)?;
     check_defects(model, &setup.defects)?;
     to_js(&setup)
 }

@@ -594,6 +594,15 @@ function showView(name, focus = false) {
   $('at2').value = $('at').value;
   showInputsFor(name);
   showTry();
+  if (name === 'wheel') showImpactRows();
+}
+
+/// The Wheel–rail view's impacts as rows (loaded when the view first shows), drawn again from
+/// the text field whenever the link sets it.
+let impactRows = null;
+async function showImpactRows() {
+  impactRows ??= import('./impact-rows.js').then((m) => m.attachImpactRows($('wimp')));
+  (await impactRows).refresh();
 }
 
 // Which shared inputs a view reads: the others are hidden there (a frequency grid on the time

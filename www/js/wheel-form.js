@@ -57,7 +57,17 @@ export function wheelSetup(ctx, roughnessFile) {
     // not used: the solver says so if further wheels are typed too).
     vehicle: car ? s.wveh : null, cars: car ? num(s.wcars) : null, 'vehicle-set': car && s.wvset.trim() ? s.wvset : null,
   };
-  const setup = tv.interactionSetup(ctx.specs, ctx.model);
+  let setup;
+  try {
+    setup = tv.interactionSetup(ctx.specs, ctx.model);
+  } catch (e) {
+    // A bad impact: the first row the module refuses on its own (the Impacts rows' ids).
+    if (/^--impact/.test(e.message)) {
+      const i = ctx.specs.impact.findIndex((item) => { try { tv.interactionSetup({ ...ctx.specs, impact: [item] }, ctx.model); return false; } catch { return true; } });
+      if (i >= 0) e.ids = $('wimp').hidden ? [`wimp-row-${i}`] : ['wimp']; // at the row, or the text
+    }
+    throw e;
+  }
   ctx.specsLine = tv.interactionCommandLine(ctx.specs);
   showVehicle(setup.vehicle);
   return setup;
