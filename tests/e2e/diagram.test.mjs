@@ -3,25 +3,17 @@
 // (headless Chromium) pointing at a part names its parameters with the form's values and a
 // click opens the first of them for editing.
 // Run: scripts/dist.sh && node --test tests/e2e/
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { chromium } from 'playwright-core';
-import { serve, CHROMIUM_ARGS } from './server.mjs';
 import { spawnSync } from 'node:child_process';
-import { opener } from './harness.mjs';
+import { pageSession } from './harness.mjs';
 import { PARTS, GLOBAL, diagramSvg } from '../../www/js/diagram.js';
 import { STYLE } from '../../scripts/diagram.mjs';
 
 const root = new URL('../../', import.meta.url).pathname;
-let server, browser, open;
-
-before(async () => {
-  server = await serve(`${root}dist`);
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
-  open = opener(browser, `http://127.0.0.1:${server.address().port}/`);
-});
-after(async () => { await browser?.close(); server?.close(); });
+const session = pageSession();
+const open = (...args) => session.open(...args);
 
 test('every parameter of the model sits at exactly one element of the diagram', () => {
   // The parameter table as the CLI prints it (the solver's own), not the page's copy.

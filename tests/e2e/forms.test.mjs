@@ -3,22 +3,13 @@
 // compact spec the link and the CLI line carry, rows are added and removed, and a bad row is
 // named at the row by the module's message.
 // Run: scripts/dist.sh && node --test tests/e2e/
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
-import { serve, CHROMIUM_ARGS } from './server.mjs';
-import { opener } from './harness.mjs';
+import { pageSession } from './harness.mjs';
 import { KINDS, itemOf, parseItem } from '../../www/js/impact-rows.js';
 
-const root = new URL('../../', import.meta.url).pathname;
-let server, browser, open;
-
-before(async () => {
-  server = await serve(`${root}dist`);
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
-  open = opener(browser, `http://127.0.0.1:${server.address().port}/`);
-});
-after(async () => { await browser?.close(); server?.close(); });
+const session = pageSession();
+const open = (...args) => session.open(...args);
 
 // Every form of every kind the CLI's grammar allows (docs/usage.md).
 const SPECS = [
@@ -78,4 +69,23 @@ test('the rows show what the link carries, write what is typed into the link and
   await page.uncheck('#wimp-astext');
   assert.deepEqual(await page.evaluate(() => [...document.querySelectorAll('.spec-row')].map((r) => [...r.querySelectorAll('select, input')].map((i) => i.value))), [['step', '1', '0.001']]);
   assert.deepEqual([...errors, ...again.errors], []);
+});
+
+test('the result as tables: each wheel\'s extremes, contact loss and error figure, each impact\'s P1 and P2, as the result has them', async () => {
+  const { page, errors } = await open('#view=wheel&wv=27.78&wr=smooth&wT=0.3&waxles=2.5&wimp=flat:0.05');
+  await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  const [wheels, impacts, want] = await page.evaluate(() => {
+    const cells = (t) => [...t.querySelectorAll('tbody tr')].map((tr) => [...tr.children].map((td) => td.textContent));
+    const [a, b] = document.querySelectorAll('#wtable table');
+    const r = window.trackvib.last.results[0];
+    return [cells(a), b ? cells(b) : [], { min: [r.minForce, ...r.axles.map((x) => x.minForce)], max: [r.maxForce, ...r.axles.map((x) => x.maxForce)], peaks: r.peaks.map((k) => [k.wheel, k.p1, k.p2]) }];
+  });
+  assert.equal(wheels.length, 2);
+  wheels.forEach((row, k) => {
+    assert.equal(row[2], (want.min[k] / 1e3).toFixed(2));
+    assert.equal(row[3], (want.max[k] / 1e3).toFixed(2));
+  });
+  assert.ok(impacts.length >= 1 && impacts.length === want.peaks.length, `${impacts.length} impacts`);
+  impacts.forEach((row, i) => assert.deepEqual([Number(row[0]), row[3], row[4]], [want.peaks[i][0], (want.peaks[i][1] / 1e3).toFixed(2), (want.peaks[i][2] / 1e3).toFixed(2)]));
+  assert.deepEqual(errors, []);
 });

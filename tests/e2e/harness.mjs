@@ -1,6 +1,9 @@
 // What the page tests share: the CLI's output for a request, a page opened with its errors
-// and requests collected, a download.
+// and requests collected, a download, a test file's page session.
 import { spawnSync } from 'node:child_process';
+import { before, after } from 'node:test';
+import { chromium } from 'playwright-core';
+import { serve, CHROMIUM_ARGS } from './server.mjs';
 
 const root = new URL('../../', import.meta.url).pathname;
 
@@ -31,4 +34,17 @@ export const opener = (browser, base) => async function open(hash = '', { width 
 export async function download(page, selector) {
   const [d] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
   return { name: d.suggestedFilename(), path: await d.path() };
+}
+
+/// A test file's page session: the dist/ build served and Chromium started before its tests,
+/// both stopped after them; `session.open(hash, options)` opens the page (as `opener`).
+export function pageSession() {
+  const session = {};
+  before(async () => {
+    session.server = await serve(`${root}dist`);
+    session.browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
+    session.open = opener(session.browser, `http://127.0.0.1:${session.server.address().port}/`);
+  });
+  after(async () => { await session.browser?.close(); session.server?.close(); });
+  return session;
 }

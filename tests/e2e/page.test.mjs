@@ -678,6 +678,7 @@ test('wheel–rail view as a train: further wheels and impacts, every wheel\'s f
   assert.ok(worstPad <= 1e-9);
   assert.match(await page.textContent('#plot-wheel-sleeper'), /rail pad → sleeper/);
   assert.match(await page.textContent('#cli'), /--axles 2\.5 --impact flat:0\.03:new:4 --impact weld:6:0\.3:1e-4/);
+  await page.check('#wimp-astext'); // the impacts as text (the rows are tests/e2e/forms.test.mjs's)
   await after_(page, () => page.fill('#wimp', 'flat:3'));
   assert.match(await page.textContent('#wimp-msg'), /wheel radius/);
   assert.equal(await page.inputValue('#wimp'), 'flat:3');

@@ -2,22 +2,13 @@
 // Chromium: its numbers are the CLI's, its physics is that of the other views at the same
 // frequency, and the animation draws, moves, pauses, honours reduced motion and embeds.
 // Run: scripts/dist.sh && node --test tests/e2e/
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { chromium } from 'playwright-core';
-import { serve, CHROMIUM_ARGS } from './server.mjs';
-import { cli, download, opener } from './harness.mjs';
+import { cli, download, pageSession } from './harness.mjs';
 
-const root = new URL('../../', import.meta.url).pathname;
-let server, browser, open;
-
-before(async () => {
-  server = await serve(`${root}dist`);
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
-  open = opener(browser, `http://127.0.0.1:${server.address().port}/`);
-});
-after(async () => { await browser?.close(); server?.close(); });
+const session = pageSession();
+const open = (...args) => session.open(...args);
 
 /// The page's last shape, as plain arrays.
 const shapeOf = (page) => page.evaluate(() => {

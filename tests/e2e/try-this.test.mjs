@@ -2,22 +2,13 @@
 // page's state and computes without error, and the key numbers its sentence quotes are what
 // the page then shows.
 // Run: scripts/dist.sh && node --test tests/e2e/
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
-import { serve, CHROMIUM_ARGS } from './server.mjs';
-import { opener } from './harness.mjs';
+import { pageSession } from './harness.mjs';
 import { TRY } from '../../www/js/try-this.js';
 
-const root = new URL('../../', import.meta.url).pathname;
-let server, browser, open;
-
-before(async () => {
-  server = await serve(`${root}dist`);
-  browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
-  open = opener(browser, `http://127.0.0.1:${server.address().port}/`);
-});
-after(async () => { await browser?.close(); server?.close(); });
+const session = pageSession();
+const open = (...args) => session.open(...args);
 
 /// Opens `view`, follows its experiment `i` and waits for the full result.
 async function follow(view, i) {

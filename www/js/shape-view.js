@@ -7,7 +7,7 @@
 // while dragged; PNG of the frame and a WebM video of two cycles. No physics here: every
 // displacement is the module's `shape`.
 import { card, eng, frame, niceTicks, palette, uPlot } from './plots.js';
-import { recordCanvas } from './record.js';
+import { picturePng, recordCanvas } from './picture.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const TAU = 2 * Math.PI;
@@ -349,26 +349,7 @@ export function shapeAnimation(parent, spec) {
     return `${rows.join('\n')}\n`;
   };
   /// The frame on screen, `k` times larger, with the title and `footer` lines below.
-  const toPng = (footer = [], k = 1) => {
-    const dpr = (devicePixelRatio || 1) * k;
-    const line = 16 * dpr;
-    const out = control('canvas');
-    out.width = Math.round(width * dpr);
-    out.height = Math.round(height * dpr + line * (1.4 + footer.length));
-    const c = out.getContext('2d');
-    c.fillStyle = look.bg;
-    c.fillRect(0, 0, out.width, out.height);
-    c.fillStyle = look.fg;
-    c.font = `600 ${13 * dpr}px system-ui, sans-serif`;
-    c.fillText(spec.title, 6 * dpr, 13 * dpr);
-    c.setTransform(dpr, 0, 0, dpr, 0, 1.4 * line);
-    paint(c, current(), width, height, phiNow(), look);
-    c.setTransform(1, 0, 0, 1, 0, 0);
-    c.font = `${11 * dpr}px system-ui, sans-serif`;
-    c.fillStyle = look.muted;
-    footer.forEach((t, i) => c.fillText(t, 6 * dpr, height * dpr + line * (1.4 + i + 0.8)));
-    return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
-  };
+  const toPng = (footer = [], k = 1) => picturePng({ width, height, title: spec.title, look, draw: (c) => paint(c, current(), width, height, phiNow(), look) }, footer, k);
   /// Two cycles (two bays) of the animation recorded from the canvas.
   const toVideo = () => recordCanvas(canvas, 2000 * kept.period, () => {
     const was = moving();

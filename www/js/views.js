@@ -401,6 +401,7 @@ VIEW_DEFS.wheel = {
     const marks = r.harmonics.slice(1, 7).map((h) => ({ x: h.f, label: `${h.n}·V/d`, color: ctx.colors[4] }));
     const spec = r.spectra;
     ctx.root.ownerDocument.getElementById('wsummary').textContent = r.summary;
+    resultTables(ctx.root.ownerDocument.getElementById('wtable'), r);
     const lost = r.firstLoss === null ? 'contact never lost' : `contact lost for ${(1e3 * r.lossTimeWindow).toFixed(2)} ms ${settle} (${(1e3 * r.lossTime).toFixed(2)} ms in the whole run, first at ${r.firstLoss.toFixed(4)} s)`;
     const standing = !(ctx.setup.speed > 0); // V = 0: nothing moves, no spectrum to show
     const anim = ctx.lib.wheelAnimation(ctx.root, {
@@ -500,6 +501,43 @@ VIEW_DEFS.shape = {
     return `trackvib shape ${cliModel(ctx)} --freq ${ctx.s.shf} --source ${ctx.s.shx}${r.from === undefined ? '' : ` --range ${r.from}:${r.to} --points ${r.points}`}`;
   },
 };
+
+/// A table of `rows` under `headers` (text cells).
+function table(caption, headers, rows) {
+  const t = document.createElement('table');
+  t.className = 'params';
+  const c = document.createElement('caption');
+  c.textContent = caption;
+  const row = (cells, tag) => {
+    const tr = document.createElement('tr');
+    for (const text of cells) { const td = document.createElement(tag); td.textContent = text; tr.append(td); }
+    return tr;
+  };
+  const head = document.createElement('thead');
+  head.append(row(headers, 'th'));
+  const body = document.createElement('tbody');
+  body.append(...rows.map((r) => row(r, 'td')));
+  t.append(c, head, body);
+  return t;
+}
+
+/// The Wheel–rail result as tables: per wheel its extremes, contact loss and error figure;
+/// per impact met, P1 and P2 (the numbers of the summary and of `--output peaks`).
+function resultTables(box, r) {
+  const kn = (f) => (f / 1e3).toFixed(2);
+  const wheels = [{ behind: 0, minForce: r.minForce, maxForce: r.maxForce, lossTimeWindow: r.lossTimeWindow, firstLoss: r.firstLoss, bandError: r.bandError }, ...r.axles];
+  const perWheel = wheels.map((w, k) => [
+    String(k + 1), w.behind.toFixed(3), kn(w.minForce), kn(w.maxForce),
+    w.firstLoss === null ? 'never' : `${(1e3 * w.lossTimeWindow).toFixed(2)} ms`,
+    Number.isFinite(w.bandError) ? `${(100 * w.bandError).toFixed(2)} %` : 'preview',
+  ]);
+  const tables = [table(`Each wheel after ${r.settle} s`, ['wheel', 'behind the first (m)', 'least F (kN)', 'largest F (kN)', 'contact lost', 'error ≤ (of P)'], perWheel)];
+  if (r.peaks.length) {
+    tables.push(table('Each impact met (P2: the force low-passed at 200 Hz)', ['wheel', 'impact', 'at (s)', 'P1 (kN)', 'P2 (kN)'],
+      r.peaks.map((k) => [String(k.wheel), k.kind, Math.max(k.enter, 0).toFixed(4), kn(k.p1), kn(k.p2)])));
+  }
+  box.replaceChildren(...tables);
+}
 
 function fitRequest(ctx) {
   return { model: ctx.model, data: { f: Array.from(ctx.measured.f), mag: Array.from(ctx.measured.mag) }, x: num(ctx.s.fx), free: ctx.freeSI };

@@ -6,7 +6,7 @@
 // time runs slowed down over the result (play, pause, step, a scrubber) and moves the force
 // plot's cursor. No physics here: every number is the interaction's result.
 import { eng, frame, palette } from './plots.js';
-import { recordCanvas } from './record.js';
+import { picturePng, recordCanvas } from './picture.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const RATES = [0.01, 0.02, 0.05, 0.2]; // simulated seconds per shown second
@@ -239,26 +239,7 @@ export function wheelAnimation(parent, spec) {
     r.t.forEach((tt, i) => rows.push([tt, r.x[i], ...wheels.map((w) => w.force[i])].join(',')));
     return `${rows.join('\n')}\n`;
   };
-  const toPng = (footer = [], k = 1) => {
-    const dpr = (devicePixelRatio || 1) * k;
-    const line = 16 * dpr;
-    const out = control('canvas');
-    out.width = Math.round(width * dpr);
-    out.height = Math.round(height * dpr + line * (1.4 + footer.length));
-    const c = out.getContext('2d');
-    c.fillStyle = look.bg;
-    c.fillRect(0, 0, out.width, out.height);
-    c.fillStyle = look.fg;
-    c.font = `600 ${13 * dpr}px system-ui, sans-serif`;
-    c.fillText(spec.title, 6 * dpr, 13 * dpr);
-    c.setTransform(dpr, 0, 0, dpr, 0, 1.4 * line);
-    paint(c, view, at, width, height);
-    c.setTransform(1, 0, 0, 1, 0, 0);
-    c.font = `${11 * dpr}px system-ui, sans-serif`;
-    c.fillStyle = look.muted;
-    footer.forEach((t, i) => c.fillText(t, 6 * dpr, height * dpr + line * (1.4 + i + 0.8)));
-    return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
-  };
+  const toPng = (footer = [], k = 1) => picturePng({ width, height, title: spec.title, look, draw: (c) => paint(c, view, at, width, height) }, footer, k);
   /// Four seconds of the animation from the start of the shown time.
   const toVideo = () => recordCanvas(canvas, 4000, () => {
     const was = moving();
