@@ -17,7 +17,7 @@ const distDir = arg('--dist') || `${root}dist`;
 const pageOnly = process.argv.includes('--page-only');
 // `--trains` runs only the last part: the train cases as the page runs them.
 const trainsOnly = process.argv.includes('--trains');
-const VIEWS = ['receptance', 'shape', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
+const VIEWS = ['receptance', 'shape', 'shape&shm=moving', 'compare', 'moving', 'history', 'support', 'dispersion', 'decay', 'sweep', 'models', 'fit', 'wheel'];
 const www = await serve(`${root}www`);
 const dist = await serve(distDir);
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium', args: CHROMIUM_ARGS });
@@ -109,7 +109,7 @@ try {
       }
       const n = await p.evaluate(() => window.trackvib.last.results.flat().length);
       const early = pre.length ? `, its preview after ${median(pre).toFixed(0).padStart(4)} ms` : '';
-      console.log(`  ${v.padEnd(11)} first ${first.toFixed(0).padStart(5)} ms, then median ${median(ms).toFixed(0).padStart(5)} ms${early} (${n} solver call${n > 1 ? 's' : ''})`);
+      console.log(`  ${v.padEnd(16)} first ${first.toFixed(0).padStart(5)} ms, then median ${median(ms).toFixed(0).padStart(5)} ms${early} (${n} solver call${n > 1 ? 's' : ''})`);
       await ctx.close();
     }
   }

@@ -30,7 +30,7 @@ test('every impact spec reads into a row and back to the same spec', () => {
 
 test('the rows show what the link carries, write what is typed into the link and the CLI line, and name a bad row', async () => {
   const all = 'flat:0.04:worn:1:2; joint:1.5:0.01:0.008:0.4; step:2:0.0005; gap:3:0.02; weld:4:0.2:0.0002';
-  const { page, errors } = await open(`#view=wheel&wT=0.2&waxles=2.5&wimp=${encodeURIComponent(all)}`);
+  const { page, errors } = await open(`#view=wheel&wT=0.1&wband=1000&waxles=2.5&wimp=${encodeURIComponent(all)}`);
   await page.waitForSelector('#wimp-row-4');
   const shown = await page.evaluate(() => [...document.querySelectorAll('.spec-row')].map((r) => [...r.querySelectorAll('select, input')].map((i) => i.value)));
   assert.deepEqual(shown, [['flat', '0.04', 'worn', '1', '2'], ['joint', '1.5', '0.01', '0.008', '0.4'], ['step', '2', '0.0005'], ['gap', '3', '0.02'], ['weld', '4', '0.2', '0.0002']]);
@@ -53,7 +53,7 @@ test('the rows show what the link carries, write what is typed into the link and
   await page.waitForFunction((k) => window.trackvib.done > k, n, { timeout: 60_000 });
   assert.equal(await page.inputValue('#wimp'), 'flat:0.04:worn:1:2; joint:1.5:0.01:0.008:0.4; gap:3:0.03; weld:4:0.2:0.0002; weld:2:0.2:0.0002');
   // The same link in a new page: the same rows, the same request.
-  const again = await open(`#view=wheel&wT=0.2&waxles=2.5&wimp=${encodeURIComponent(all)}`);
+  const again = await open(`#view=wheel&wT=0.1&wband=1000&waxles=2.5&wimp=${encodeURIComponent(all)}`);
   await again.page.waitForSelector('#wimp-row-4');
   assert.equal(await again.page.evaluate(() => JSON.stringify(window.trackvib.last.ctx.setup.impacts)), request);
   // A bad row is named at the row (the module's message), and what was typed stays.
@@ -72,7 +72,7 @@ test('the rows show what the link carries, write what is typed into the link and
 });
 
 test('the result as tables: each wheel\'s extremes, contact loss and error figure, each impact\'s P1 and P2, as the result has them', async () => {
-  const { page, errors } = await open('#view=wheel&wv=27.78&wr=smooth&wT=0.3&waxles=2.5&wimp=flat:0.05');
+  const { page, errors } = await open('#view=wheel&wv=27.78&wr=smooth&wT=0.15&waxles=2.5&wimp=flat:0.05');
   await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   const [wheels, impacts, want] = await page.evaluate(() => {
     const cells = (t) => [...t.querySelectorAll('tbody tr')].map((tr) => [...tr.children].map((td) => td.textContent));

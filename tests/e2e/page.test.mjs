@@ -1,7 +1,7 @@
 // End-to-end tests of the real page (the dist/ build a static host serves, and the single-file
 // build from file://) in Debian's headless Chromium driven by playwright-core. Every number the
-// page shows is checked against the native CLI for the same model. Screenshots of every view,
-// desktop and phone, go to docs/screenshots/ (docs/usage.md shows them).
+// page shows is checked against the native CLI for the same model. (The screenshots in
+// docs/screenshots/ are scripts/screenshots.mjs's.)
 // Run: scripts/dist.sh && node --test tests/e2e/
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -736,42 +736,11 @@ test('wheel–rail view at V = 0 (a standing wheel): the static force F = P, no 
   assert.deepEqual(errors, []);
 });
 
-test('screenshots of every view, desktop and phone, and dark mode (for docs/usage.md)', async () => {
-  await mkdir(`${root}docs/screenshots`, { recursive: true });
-  const sizes = { desktop: [1280, 860], phone: [360, 780] };
-  const views = { receptance: '', shape: '', compare: '', moving: '&speeds=0,20,80', history: '', support: '', dispersion: '', decay: '', sweep: '', models: '', fit: '', wheel: '' };
-  for (const [size, [width, height]] of Object.entries(sizes)) {
-    for (const [v, extra] of Object.entries(views)) {
-      const { page, errors } = await open(`#view=${v}${extra}`, { width, height });
-      // On a phone the wheel–rail view's many inputs fill the screen: show its first plot.
-      if (size === 'phone') await page.evaluate((id) => document.getElementById(id).scrollIntoView(), v === 'wheel' ? 'plots' : 'results');
-      await page.screenshot({ path: `${root}docs/screenshots/${v}-${size}.png` });
-      assert.deepEqual(errors, []);
-      await page.close();
-    }
-  }
-  // Dark mode follows the system: the plot colours come from the theme.
+test('dark mode follows the system: the page and the plots take the dark theme', async () => {
   const dark = await browser.newContext({ colorScheme: 'dark', viewport: { width: 1280, height: 860 } });
   const { page, errors } = await open('#view=moving&speeds=0,20,80', { context: dark });
   const bg = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
   assert.equal(bg, 'rgb(15, 20, 25)');
-  await page.screenshot({ path: `${root}docs/screenshots/moving-dark.png` });
   assert.deepEqual(errors, []);
-  const wa = await open('#view=wheel&wveh=coach', { width: 1280, height: 860 });
-  await wa.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
-  await wa.page.evaluate(() => document.getElementById('plots').scrollIntoView());
-  await wa.page.screenshot({ path: `${root}docs/screenshots/wheel-anim-desktop.png` });
-  assert.deepEqual(wa.errors, []);
-  await wa.page.close();
-  const mv = await open('#view=shape&shm=moving', { width: 1280, height: 860 });
-  await mv.page.waitForFunction(() => !window.trackvib.last.preview);
-  await mv.page.evaluate(() => document.getElementById('results').scrollIntoView());
-  await mv.page.screenshot({ path: `${root}docs/screenshots/shape-moving-desktop.png` });
-  assert.deepEqual(mv.errors, []);
-  await mv.page.close();
-  const shape = await open('#view=shape', { context: dark });
-  await shape.page.evaluate(() => document.getElementById('results').scrollIntoView());
-  await shape.page.screenshot({ path: `${root}docs/screenshots/shape-dark.png` });
-  assert.deepEqual(shape.errors, []);
   await dark.close();
 });

@@ -241,7 +241,7 @@ test('a moving load: the frames are the CLI\'s moving-shape, the bowl lags behin
 });
 
 test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces and the force plot\'s cursor is there; reduced motion is a still', async () => {
-  const { page, errors } = await open('#view=wheel&wT=0.3&wveh=coach');
+  const { page, errors } = await open('#view=wheel&wT=0.2&wband=1000&wveh=coach');
   await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   const sel = '#plot-wheel-anim canvas';
   const shot = () => page.evaluate((s) => {
@@ -263,7 +263,7 @@ test('the wheel–rail picture: draws, moves, pauses; at its time the bars are t
   const check = await page.evaluate(() => {
     const anim = window.trackvib.plots[0];
     const r = window.trackvib.last.results[0];
-    const t = 0.2 + 0.37 * r.dt; // between two steps
+    const t = 0.15 + 0.37 * r.dt; // between two steps
     anim.seek(t);
     const i = Math.floor((t - r.t[0]) / r.dt);
     const lin = (y) => y[i] + ((t - r.t[i]) / r.dt) * (y[i + 1] - y[i]);
@@ -274,7 +274,7 @@ test('the wheel–rail picture: draws, moves, pauses; at its time the bars are t
   assert.equal(check.got.length, 4);
   check.got.forEach((f, k) => assert.ok(Math.abs(f - check.want[k]) <= 1e-9 * Math.abs(check.want[k]), `wheel ${k + 1}`));
   assert.ok(Math.abs(check.cursor - check.t) <= check.dt, `cursor ${check.cursor} at ${check.t}`);
-  const r = await open('#view=wheel&wT=0.3', { reducedMotion: 'reduce' });
+  const r = await open('#view=wheel&wT=0.1', { reducedMotion: 'reduce' });
   await r.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   assert.equal(await r.page.evaluate(() => window.trackvib.plots[0].playing()), false);
   assert.deepEqual([...errors, ...r.errors], []);
