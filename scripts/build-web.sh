@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the page's two wasm modules and copies the plotting library (all generated, not
 # committed); the page is then fully static and works offline:
-#   www/pkg/       the first module: every view but the wheel–rail interaction and the fitting
+#   www/pkg/       the first module: every view but Shape, Support, Wheel–rail and Measured & fit
 #   www/pkg-full/  the whole API (cargo feature `full`), loaded when those views open
 # Profile `dist`: whole-program LTO, one codegen unit (Cargo.toml).
 set -euo pipefail

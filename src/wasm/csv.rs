@@ -16,6 +16,7 @@ pub fn decay_csv(request: JsValue) -> Result<String, JsValue> {
     Ok(crate::request::api::decay_csv(&req.run().map_err(js_err)?))
 }
 
+#[cfg(feature = "full")]
 #[wasm_bindgen(js_name = supportHistoryCsv)]
 pub fn support_history_csv(request: JsValue) -> Result<String, JsValue> {
     let req: crate::request::api::SupportHistoryRequest = from_js(request, "request")?;

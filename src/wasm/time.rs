@@ -35,6 +35,9 @@ pub fn history(request: JsValue) -> Result<JsValue, JsValue> {
 
 /// `supportHistory({model, speed, force, duration, x0?})` → `{t, x, rows: [w_rail, x, z, alpha,
 /// u, v, f_pad, f_subgrade], bandError, fStop}`.
+/// In the full module: the support's sums (shared with the moving load's frames) kept out of
+/// the first view's weight.
+#[cfg(feature = "full")]
 #[wasm_bindgen(js_name = supportHistory)]
 pub fn support_history(request: JsValue) -> Result<JsValue, JsValue> {
     let req: crate::request::api::SupportHistoryRequest = from_js(request, "request")?;

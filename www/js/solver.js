@@ -4,7 +4,8 @@
 // terminated and a fresh one started (a wasm call cannot be interrupted otherwise).
 //
 // Two builds of the module (scripts/build-web.sh): the first one, small, for every view but
-// two; the full one (adds the wheel–rail interaction and the fitting) is fetched and compiled
+// four; the full one (adds the deflection shapes, the support's moving-load history, the
+// wheel–rail interaction and the fitting) is fetched and compiled
 // the first time a view that needs it opens (`loadFull`), and from then on serves every call.
 import init, * as core from '../pkg/trackvib.js';
 

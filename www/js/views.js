@@ -200,6 +200,7 @@ export const VIEW_DEFS = {
   },
 
   support: {
+    full: true, // the moving-load history is in the full module (the first view's weight)
     parallel: true, // receptance and history in two workers
     calls: (ctx) => [
       { fn: 'supportReceptance', arg: { model: ctx.model, ...freqs(ctx.s), source: num(ctx.s.src) } },
