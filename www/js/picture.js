@@ -1,6 +1,19 @@
 // Exports of an animated picture (the Shape view's and the Wheel–rail view's, loaded with
 // them): the frame on screen as a PNG, a WebM video.
 
+/// Sizes `canvas` to the width of its card `fig` (or its parent's) and a height of `ratio` of
+/// that within [lo, hi] CSS px, at the display's pixel density. → {width, height} in CSS px.
+export function fitCanvas(canvas, fig, parent, [lo, hi, ratio]) {
+  const dpr = devicePixelRatio || 1;
+  const width = Math.max(280, fig.clientWidth - 12 || parent.clientWidth - 20);
+  const height = Math.round(Math.min(hi, Math.max(lo, width * ratio)));
+  canvas.width = Math.round(width * dpr);
+  canvas.height = Math.round(height * dpr);
+  canvas.style.width = `${width}px`;
+  canvas.style.height = `${height}px`;
+  return { width, height };
+}
+
 /// The frame as a PNG, `k` times larger, the title above and `footer` lines below: `draw(c)`
 /// paints it on a context scaled to the picture's CSS px (`width` × `height`).
 export function picturePng({ width, height, title, look, draw }, footer = [], k = 1) {

@@ -7,7 +7,7 @@
 // while dragged; PNG of the frame and a WebM video of two cycles. No physics here: every
 // displacement is the module's `shape`.
 import { card, eng, frame, niceTicks, palette, uPlot } from './plots.js';
-import { picturePng, recordCanvas } from './picture.js';
+import { fitCanvas, picturePng, recordCanvas } from './picture.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const TAU = 2 * Math.PI;
@@ -254,15 +254,7 @@ export function shapeAnimation(parent, spec) {
   const reduced = matchMedia('(prefers-reduced-motion: reduce)').matches;
   let width = 0;
   let height = 0;
-  const size = () => {
-    const dpr = devicePixelRatio || 1;
-    width = Math.max(280, fig.clientWidth - 12 || parent.clientWidth - 20);
-    height = Math.round(Math.min(360, Math.max(230, width * 0.38)));
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    canvas.style.width = `${width}px`;
-    canvas.style.height = `${height}px`;
-  };
+  const size = () => { ({ width, height } = fitCanvas(canvas, fig, parent, [230, 360, 0.38])); };
   size();
   const render = () => {
     const c = canvas.getContext('2d');

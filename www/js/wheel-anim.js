@@ -6,7 +6,7 @@
 // time runs slowed down over the result (play, pause, step, a scrubber) and moves the force
 // plot's cursor. No physics here: every number is the interaction's result.
 import { eng, frame, palette } from './plots.js';
-import { picturePng, recordCanvas } from './picture.js';
+import { fitCanvas, picturePng, recordCanvas } from './picture.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const RATES = [0.01, 0.02, 0.05, 0.2]; // simulated seconds per shown second
@@ -180,13 +180,7 @@ export function wheelAnimation(parent, spec) {
     flats: (spec.setup.impacts || []).filter((i) => i.kind === 'flat').map((i) => ({ wheel: i.wheel ?? 1, length: i.length, first: i.first ?? 0 })),
   };
   const size = () => {
-    const dpr = devicePixelRatio || 1;
-    width = Math.max(280, fig.clientWidth - 12 || parent.clientWidth - 20);
-    height = Math.round(Math.min(300, Math.max(200, width * 0.3)));
-    canvas.width = Math.round(width * dpr);
-    canvas.height = Math.round(height * dpr);
-    canvas.style.width = `${width}px`;
-    canvas.style.height = `${height}px`;
+    ({ width, height } = fitCanvas(canvas, fig, parent, [200, 300, 0.3]));
     // One vertical scale: the largest wheel or rail displacement (or body bounce) at 12 % of
     // the height; the factor over the horizontal scale is stated on the picture.
     const span = Math.max(...wheels.map((w) => w.behind)) + 4;
