@@ -1,6 +1,30 @@
 // Exports of an animated picture (the Shape view's and the Wheel–rail view's, loaded with
 // them): the frame on screen as a PNG, a WebM video.
 
+/// The animation loop of a picture: at every display frame `advance(ms since the last)`, then
+/// `render()`. → {start, stop, running, times} (the frame times, the last 600, for the tests).
+export function frameLoop(advance, render) {
+  const times = [];
+  let raf = 0;
+  let prev = null;
+  const tick = (now) => {
+    if (prev !== null) {
+      times.push(now - prev);
+      if (times.length > 600) times.shift();
+      advance(now - prev);
+    }
+    prev = now;
+    render();
+    raf = requestAnimationFrame(tick);
+  };
+  return {
+    start: () => { if (!raf) { prev = null; raf = requestAnimationFrame(tick); } },
+    stop: () => { cancelAnimationFrame(raf); raf = 0; },
+    running: () => raf !== 0,
+    times: () => times.slice(),
+  };
+}
+
 /// Sizes `canvas` to the width of its card `fig` (or its parent's) and a height of `ratio` of
 /// that within [lo, hi] CSS px, at the display's pixel density. → {width, height} in CSS px.
 export function fitCanvas(canvas, fig, parent, [lo, hi, ratio]) {

@@ -7,7 +7,7 @@
 // while dragged; PNG of the frame and a WebM video of two cycles. No physics here: every
 // displacement is the module's `shape`.
 import { card, eng, frame, niceTicks, palette, uPlot } from './plots.js';
-import { fitCanvas, picturePng, recordCanvas } from './picture.js';
+import { fitCanvas, frameLoop, picturePng, recordCanvas } from './picture.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const TAU = 2 * Math.PI;
@@ -263,25 +263,13 @@ export function shapeAnimation(parent, spec) {
     paint(c, current(), width, height, phiNow(), look);
   };
 
-  // The loop: the phase advances with the display's frames (their times kept for the tests).
-  const times = [];
-  let raf = 0;
-  let prev = null;
-  const tick = (now) => {
-    if (prev !== null) {
-      times.push(now - prev);
-      if (times.length > 600) times.shift();
-      kept.phase = (kept.phase + (TAU * (now - prev)) / (1000 * kept.period)) % TAU;
-    }
-    prev = now;
-    render();
-    raf = requestAnimationFrame(tick);
-  };
-  const moving = () => raf !== 0;
+  // The loop: the phase advances with the display's frames.
+  const loop = frameLoop((ms) => { kept.phase = (kept.phase + (TAU * ms) / (1000 * kept.period)) % TAU; }, render);
+  const moving = loop.running;
   const setPlay = (on) => {
     const can = film ? film.length > 1 : shape.f > 0;
-    if (on && can && !moving()) { prev = null; raf = requestAnimationFrame(tick); }
-    if ((!on || !can) && moving()) { cancelAnimationFrame(raf); raf = 0; }
+    if (on && can) loop.start();
+    else loop.stop();
     play.textContent = moving() ? 'Pause' : 'Play';
     play.setAttribute('aria-pressed', String(moving()));
     play.disabled = step.disabled = videoBtn.disabled = !can;
@@ -349,10 +337,10 @@ export function shapeAnimation(parent, spec) {
     setPlay(true);
     return () => { if (!was) setPlay(false); };
   });
-  const destroy = () => { cancelAnimationFrame(raf); raf = 0; fig.remove(); };
+  const destroy = () => { loop.stop(); fig.remove(); };
   return {
     fig, spec, csvBtn, pngBtn, printBtn, videoBtn, canvas, toCsv, toPng, toVideo, update, destroy,
-    frames: () => times.slice(), playing: moving, phase: () => kept.phase, shape: () => shape,
+    frames: loop.times, playing: moving, phase: () => kept.phase, shape: () => shape,
     resize: () => { size(); render(); },
   };
 }

@@ -6,7 +6,7 @@
 // time runs slowed down over the result (play, pause, step, a scrubber) and moves the force
 // plot's cursor. No physics here: every number is the interaction's result.
 import { eng, frame, palette } from './plots.js';
-import { fitCanvas, picturePng, recordCanvas } from './picture.js';
+import { fitCanvas, frameLoop, picturePng, recordCanvas } from './picture.js';
 
 const css = (name) => getComputedStyle(document.documentElement).getPropertyValue(name).trim();
 const RATES = [0.01, 0.02, 0.05, 0.2]; // simulated seconds per shown second
@@ -198,24 +198,14 @@ export function wheelAnimation(parent, spec) {
     scrub.value = String(at);
     spec.onTime?.(at);
   };
-  const times = [];
-  let raf = 0;
-  let prev = null;
-  const tick = (now) => {
-    if (prev !== null) {
-      times.push(now - prev);
-      if (times.length > 600) times.shift();
-      at += ((now - prev) / 1000) * Number(rate.value);
-      if (at > t1) at = t0 + ((at - t0) % (t1 - t0 || 1));
-    }
-    prev = now;
-    render();
-    raf = requestAnimationFrame(tick);
-  };
-  const moving = () => raf !== 0;
+  const loop = frameLoop((ms) => {
+    at += (ms / 1000) * Number(rate.value);
+    if (at > t1) at = t0 + ((at - t0) % (t1 - t0 || 1));
+  }, render);
+  const moving = loop.running;
   const setPlay = (on) => {
-    if (on && !moving() && t1 > t0) { prev = null; raf = requestAnimationFrame(tick); }
-    if (!on && moving()) { cancelAnimationFrame(raf); raf = 0; }
+    if (on && t1 > t0) loop.start();
+    else loop.stop();
     play.textContent = moving() ? 'Pause' : 'Play';
     play.setAttribute('aria-pressed', String(moving()));
     play.disabled = step.disabled = videoBtn.disabled = !(t1 > t0 && spec.setup.speed > 0);
@@ -241,10 +231,10 @@ export function wheelAnimation(parent, spec) {
     setPlay(true);
     return () => { if (!was) setPlay(false); };
   });
-  const destroy = () => { cancelAnimationFrame(raf); raf = 0; fig.remove(); };
+  const destroy = () => { loop.stop(); fig.remove(); };
   return {
     fig, spec, csvBtn, pngBtn, printBtn, videoBtn, canvas, toCsv, toPng, toVideo, destroy,
-    time: () => at, forcesAt, playing: moving, frames: () => times.slice(),
+    time: () => at, forcesAt, playing: moving, frames: loop.times,
     seek: (tt) => { setPlay(false); at = Math.min(t1, Math.max(t0, tt)); render(); },
   };
 }
