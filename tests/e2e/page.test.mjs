@@ -643,6 +643,7 @@ test('wheel–rail view: contact force, wheel and rail equal the CLI\'s interact
     const v = line.split(',').map(Number);
     assert.ok(Math.abs(v[2] - c.rows[i][2]) <= 1e-9 * peakForce && Math.abs(v[4] - c.rows[i][4]) <= 1e-9 * Math.abs(c.rows[i][4]) + 1e-18, `row ${i}`);
   });
+  await page.check('#wdef-astext'); // the defects as text (the rows are tests/e2e/forms.test.mjs's)
   await after_(page, () => page.fill('#wdef', '20:E*2'));
   assert.match(await page.textContent('#wdef-msg'), /rail/);
   assert.equal(await page.inputValue('#wdef'), '20:E*2');
@@ -683,6 +684,7 @@ test('wheel–rail view as a train: further wheels and impacts, every wheel\'s f
   assert.match(await page.textContent('#wimp-msg'), /wheel radius/);
   assert.equal(await page.inputValue('#wimp'), 'flat:3');
   await after_(page, () => page.fill('#wimp', ''));
+  await page.check('#waxles-astext');
   await after_(page, () => page.fill('#waxles', '-1'));
   assert.match(await page.textContent('#waxles-msg'), /behind the first/);
   await after_(page, () => page.fill('#waxles', ''));
@@ -706,6 +708,7 @@ test('wheel–rail view as a train: further wheels and impacts, every wheel\'s f
   // text kept.
   assert.match(await page.textContent('#wvrows'), /k11\.173e\+6N\/m1000 … 1e\+10primary/);
   await after_(page, () => page.fill('#wcars', '2'));
+  await page.check('#wvset-astext');
   await after_(page, () => page.fill('#wvset', 'coupler_k=2e6,coupler_c=2e4'));
   assert.match(await page.textContent('#wvrows'), /coupler_k2e\+6N\/m/);
   const joined = await page.evaluate(() => Array.from(window.trackvib.last.results[0].axles[4].force));

@@ -240,7 +240,7 @@ test('a moving load: the frames are the CLI\'s moving-shape, the bowl lags behin
   assert.deepEqual([...errors, ...l.errors], []);
 });
 
-test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces and the force plot\'s cursor is there; reduced motion is a still', async () => {
+test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces, the force plot\'s cursor is there, the body and bogies at their bounce and pitch; a WebM; reduced motion is a still', async () => {
   const { page, errors } = await open('#view=wheel&wT=0.2&wband=1000&wveh=coach');
   await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   const sel = '#plot-wheel-anim canvas';
@@ -274,6 +274,37 @@ test('the wheel–rail picture: draws, moves, pauses; at its time the bars are t
   assert.equal(check.got.length, 4);
   check.got.forEach((f, k) => assert.ok(Math.abs(f - check.want[k]) <= 1e-9 * Math.abs(check.want[k]), `wheel ${k + 1}`));
   assert.ok(Math.abs(check.cursor - check.t) <= check.dt, `cursor ${check.cursor} at ${check.t}`);
+  // The body and both bogie frames at the result's bounce and pitch, on one vertical scale:
+  // each frame's centre moves by the scale times its bounce (down on the screen), and its
+  // rear (drawn to the left) is lowered by a positive pitch, by the scale over px per m
+  // times the pitch and its length.
+  const scales = await page.evaluate(() => {
+    const anim = window.trackvib.plots[0];
+    const r = window.trackvib.last.results[0];
+    // Two sample times of the result (the picture reads between samples linearly).
+    const [ia, ib] = [0.12, 0.19].map((t) => Math.round((t - r.t[0]) / r.dt));
+    const [ta, tb] = [r.t[ia], r.t[ib]];
+    const at = (y, t) => y[t === ta ? ia : ib];
+    const series = [r.bodies[0], ...r.bodies[0].bogies];
+    const [fa, fb] = [anim.framesAt(ta), anim.framesAt(tb)];
+    return fa.map((f, k) => {
+      const centre = (g) => (g.front[1] + g.rear[1]) / 2;
+      return {
+        kind: f.kind,
+        bounce: (centre(fb[k]) - centre(f)) / (at(series[k].bounce, tb) - at(series[k].bounce, ta)),
+        pitch: (fb[k].rear[1] - fb[k].front[1]) / (at(series[k].pitch, tb) * (fb[k].front[0] - fb[k].rear[0])),
+      };
+    });
+  });
+  assert.deepEqual(scales.map((f) => f.kind), ['body', 'bogie', 'bogie']);
+  for (const f of scales) {
+    assert.ok(f.bounce > 0 && Math.abs(f.bounce / scales[0].bounce - 1) < 1e-6, `${f.kind} bounce scale ${f.bounce}`);
+    assert.ok(f.pitch > 0 && Math.abs(f.pitch / scales[0].pitch - 1) < 1e-6, `${f.kind} pitch scale ${f.pitch}`);
+  }
+  // Four seconds of it as a WebM video.
+  const video = await download(page, '#plot-wheel-anim .video');
+  assert.equal(video.name, 'trackvib-wheel-anim.webm');
+  assert.equal((await readFile(video.path)).readUInt32BE(0), 0x1a45dfa3, 'a WebM (EBML) file');
   const r = await open('#view=wheel&wT=0.1', { reducedMotion: 'reduce' });
   await r.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   assert.equal(await r.page.evaluate(() => window.trackvib.plots[0].playing()), false);

@@ -6,6 +6,7 @@
 //! - `limits`: the static limit, wheels too far apart to feel each other;
 //! - `linear_limit`, `linear_limit_trains`: small roughness against Hill's method in the
 //!   frequency domain (one wheel; two wheels, coupled cars);
+//! - `bogies`: the bogie frames' recorded motion against their equations of motion;
 //! - `impacts`: wheel flats and dipped joints against the FE and the literature, the sleeper
 //!   loads near a flat;
 //! - `node_aligned`: the node-aligned FE reference (one wheel, a coach, defects, two wheels,
@@ -17,6 +18,7 @@ mod independent;
 #[path = "../common/stored.rs"]
 mod stored;
 
+mod bogies;
 mod impacts;
 mod limits;
 mod linear_limit;

@@ -5,7 +5,6 @@ import * as solver from './solver.js';
 import { tv } from './solver.js';
 import { toSI, fromSI, VIEWS, KEYS, isNum, MAX_LINK, parseHash, formatHash } from './state.js';
 import { VIEW_DEFS, inputsFor, numList } from './views.js';
-import { wheelSetup } from './wheel-form.js';
 import { palette, symbolHtml, symbolText } from './plots.js';
 
 const $ = (id) => document.getElementById(id);
@@ -364,7 +363,7 @@ async function computeView(gen) {
     ctx.onFrequency = liveFrequency;
   }
   if (view === 'wheel') {
-    try { ctx.setup = wheelSetup(ctx, roughnessFile); } catch (e) { showError(e.message, e.ids); return; }
+    try { ctx.setup = ctx.lib.wheelSetup(ctx, roughnessFile); } catch (e) { showError(e.message, e.ids); return; }
   }
   $('cli').textContent = def.cli(ctx);
   const calls = def.lists ? def.lists(ctx) : def.calls(ctx);
@@ -594,15 +593,17 @@ function showView(name, focus = false) {
   $('at2').value = $('at').value;
   showInputsFor(name);
   showTry();
-  if (name === 'wheel') showImpactRows();
+  if (name === 'wheel') showWheelLists();
 }
 
-/// The Wheel–rail view's impacts as rows (loaded when the view first shows), drawn again from
-/// the text field whenever the link sets it.
-let impactRows = null;
-async function showImpactRows() {
-  impactRows ??= import('./impact-rows.js').then((m) => m.attachImpactRows($('wimp')));
-  (await impactRows).refresh();
+/// The Wheel–rail view's lists as rows (loaded when the view first shows, with the full
+/// module that names the vehicle's parameters), drawn again from the text fields whenever the
+/// link sets them.
+let wheelLists = null;
+async function showWheelLists() {
+  wheelLists ??= Promise.all([import('./wheel-lists.js'), solver.loadFull()])
+    .then(([m]) => m.attachWheelLists(document, table, tv.vehicleFields()));
+  (await wheelLists).refresh();
 }
 
 // Which shared inputs a view reads: the others are hidden there (a frequency grid on the time
@@ -625,6 +626,11 @@ function showInputsFor(name) {
   for (const id of ['shv', 'shfr']) field(id).hidden = !moving;
   const kind = $('wr').value;
   for (const id of ['wl', 'wa', 'wcls', 'wseed', 'wfile']) field(id).hidden = !(ROUGHNESS_FIELDS[kind] || []).includes(id);
+  // A vehicle's cars and changes only with a vehicle, which has its own unsprung mass and
+  // load (further wheels stay: the module says there if they are typed with a vehicle).
+  const car = $('wveh').value !== 'none';
+  for (const id of ['wcars', 'wvset']) field(id).hidden = !car;
+  for (const id of ['wM', 'wP']) field(id).hidden = car;
 }
 
 /// The view's "Try this" experiments (loaded after the first plot): links to this state with
@@ -692,7 +698,7 @@ async function main() {
   sel.addEventListener('change', () => { loadPreset(sel.value); compute(); });
   $('reset').addEventListener('click', () => { loadPreset(sel.value); compute(); });
   for (const k of INPUTS) $(k).addEventListener(SELECTS.includes(k) ? 'change' : 'input', schedule);
-  $('wr').addEventListener('change', () => showInputsFor(view));
+  for (const id of ['wr', 'wveh']) $(id).addEventListener('change', () => showInputsFor(view));
   $('shm').addEventListener('change', () => showInputsFor(view));
   $('sparam').addEventListener('change', () => syncSweepUnit(true));
   const readMeasured = async () => {

@@ -374,7 +374,8 @@ const peakNote = (peaks) => {
 
 VIEW_DEFS.wheel = {
   full: true, // needs the full module (interactionSetup, interaction)
-  load: () => import('./wheel-anim.js'), // the picture of the wheels rolling
+  // The form's assembly (wheel-form.js) and the picture of the wheels rolling.
+  load: () => Promise.all([import('./wheel-form.js'), import('./wheel-anim.js')]).then(([form, anim]) => ({ ...form, ...anim })),
   calls: (ctx) => [
     { fn: 'interaction', arg: { model: ctx.model, setup: ctx.setup } },
     // With impacts: what the sleeper nearest the first one passes on (the run once more).

@@ -1,7 +1,7 @@
 // The Wheel–rail view's picture, loaded with the view: the wheels rolling over the track in
 // the train's frame (the sleepers pass under them), each wheel and the rail under it at their
 // computed displacements, the contact force of each wheel as a bar, a flat turning with its
-// wheel, the car bodies bouncing and pitching on their suspensions. All vertical displacements
+// wheel, the car bodies and bogie frames bouncing and pitching on their springs. All vertical displacements
 // are drawn on one scale, exaggerated by a stated factor; the wheels are drawn to scale. The
 // time runs slowed down over the result (play, pause, step, a scrubber) and moves the force
 // plot's cursor. No physics here: every number is the interaction's result.
@@ -36,15 +36,50 @@ function control(tag, props, text) {
 /// The wheels of the result: their place behind the first (m) and their series.
 const wheelsOf = (r) => [{ behind: 0, force: r.force, wheel: r.wheel, rail: r.rail }, ...r.axles];
 
+/// The picture's geometry for a canvas of `width` CSS px: px per m (wheels and track to
+/// scale), x of a place `rel` m behind the first wheel (the train runs to the right), the
+/// rail's rest line.
+function layout(view, width, height) {
+  const wheels = wheelsOf(view.r);
+  const pad = 12;
+  const span = Math.max(...wheels.map((w) => w.behind)) + 4;
+  const px = (width - 2 * pad) / span;
+  return { wheels, pad, span, px, xOf: (rel) => width - pad - (2 + rel) * px, base: height * 0.45 };
+}
+
+/// A frame's ends as drawn at `at`: `front`, `rear` (x, CSS px) at the height `level` (its
+/// rest, CSS px) moved by its bounce (down positive) and by its pitch times each end's
+/// distance from the centre (the pitch lowers the rear, which is drawn to the left).
+function ends(view, g, front, rear, level, bounce, pitch, at) {
+  const { r } = view;
+  const y = level + view.vscale * sample(r.t, bounce, at);
+  const half = (front - rear) / (2 * g.px); // m
+  const dy = view.vscale * sample(r.t, pitch, at) * half;
+  return { front: [front, y - dy], rear: [rear, y + dy] };
+}
+
+/// Every car body and bogie frame as drawn at `at`: {kind, car, front: [x, y], rear: [x, y]}
+/// (CSS px; the bogies over their two wheels, the body over its four).
+export function framesAt(view, at, width, height) {
+  const g = layout(view, width, height);
+  const { r, radius } = view;
+  const out = [];
+  r.bodies.forEach((b, car) => {
+    const own = g.wheels.slice(4 * car, 4 * car + 4);
+    if (own.length < 4) return;
+    const x = own.map((w) => g.xOf(w.behind));
+    out.push({ kind: 'body', car, ...ends(view, g, x[0] + 1.2 * g.px, x[3] - 1.2 * g.px, g.base - (2 * radius + 0.25) * g.px, b.bounce, b.pitch, at) });
+    b.bogies?.forEach((f, k) => {
+      out.push({ kind: 'bogie', car, ...ends(view, g, x[2 * k] + 0.3 * g.px, x[2 * k + 1] - 0.3 * g.px, g.base - (radius + 0.15) * g.px, f.bounce, f.pitch, at) });
+    });
+  });
+  return out;
+}
+
 /// One frame at simulated time `at` on a context scaled to CSS px.
 function paint(c, view, at, width, height) {
   const { r, radius, flats, look, d } = view;
-  const wheels = wheelsOf(r);
-  const pad = 12;
-  const span = Math.max(...wheels.map((w) => w.behind)) + 4;
-  const px = (width - 2 * pad) / span; // px per m, wheels and track to scale
-  const xOf = (rel) => width - pad - (2 + rel) * px; // rel: m behind the first wheel
-  const base = height * 0.45; // the rail's rest line
+  const { wheels, pad, span, px, xOf, base } = layout(view, width, height);
   const vs = view.vscale; // px per m of vertical displacement
   c.fillStyle = look.panel;
   c.fillRect(0, 0, width, height);
@@ -108,7 +143,7 @@ function paint(c, view, at, width, height) {
     c.textAlign = 'center';
     if (k === 0 || wheels.length < 6) c.fillText(`${(f / 1e3).toFixed(1)} kN`, x, top + h + 12);
   });
-  paintBodies(c, view, at, xOf, base, px);
+  paintFrames(c, view, at, width, height, px);
   c.textAlign = 'left';
   c.fillStyle = look.fg;
   c.fillText(`t = ${at.toFixed(4)} s · x = ${x1.toFixed(3)} m · V = ${view.speed} m/s`, pad, 14);
@@ -117,27 +152,51 @@ function paint(c, view, at, width, height) {
   c.fillText(`vertical displacements ×${view.exaggeration.toFixed(0)}; wheels and track to scale`, width - pad, 14);
 }
 
-/// The car bodies: each over its four wheels, at its bounce (down positive) and pitch.
-function paintBodies(c, view, at, xOf, base, px) {
-  const { r, radius, look } = view;
-  const wheels = wheelsOf(r);
-  r.bodies.forEach((b, k) => {
-    const own = wheels.slice(4 * k, 4 * k + 4);
-    if (own.length < 4) return;
-    const [front, rear] = [xOf(own[0].behind) + 1.2 * px, xOf(own[3].behind) - 1.2 * px];
-    const y = base - (2 * radius + 0.25) * px + view.vscale * sample(r.t, b.bounce, at); // its underside
-    const tilt = Math.atan((view.vscale / px) * sample(r.t, b.pitch, at));
-    c.save();
-    c.translate((front + rear) / 2, y);
-    c.rotate(tilt);
-    c.fillStyle = look.colors[4];
+/// A spring drawn as a zigzag from (x, y0) down to (x, y1).
+function spring(c, x, y0, y1, w) {
+  c.beginPath();
+  c.moveTo(x, y0);
+  for (let i = 1; i < 8; i++) c.lineTo(x + (i % 2 ? w : -w), y0 + ((y1 - y0) * i) / 8);
+  c.lineTo(x, y1);
+  c.stroke();
+}
+
+/// The car bodies and bogie frames at their bounce and pitch (`framesAt`), each bogie on
+/// its primary springs over the wheel centres and under the body's secondary springs.
+function paintFrames(c, view, at, width, height, px) {
+  const { look, radius } = view;
+  const g = layout(view, width, height);
+  const frames = framesAt(view, at, width, height);
+  const yAt = (f, x) => f.rear[1] + ((x - f.rear[0]) / (f.front[0] - f.rear[0])) * (f.front[1] - f.rear[1]);
+  c.lineWidth = 1.5;
+  for (const f of frames) {
+    const thick = (f.kind === 'body' ? 0.7 : 0.22) * px;
+    const color = f.kind === 'body' ? look.colors[4] : look.colors[2];
+    c.beginPath();
+    c.moveTo(f.front[0], f.front[1]);
+    c.lineTo(f.rear[0], f.rear[1]);
+    c.lineTo(f.rear[0], f.rear[1] - thick);
+    c.lineTo(f.front[0], f.front[1] - thick);
+    c.closePath();
+    c.fillStyle = color;
     c.globalAlpha = 0.35;
-    c.fillRect((rear - front) / 2, -0.7 * px, front - rear, 0.7 * px);
+    c.fill();
     c.globalAlpha = 1;
-    c.strokeStyle = look.colors[4];
-    c.strokeRect((rear - front) / 2, -0.7 * px, front - rear, 0.7 * px);
-    c.restore();
-  });
+    c.strokeStyle = color;
+    c.stroke();
+    if (f.kind !== 'bogie') continue;
+    // The secondary spring from the bogie's centre up to the body; the primary ones from the
+    // wheel centres (at their displacements) up to the frame.
+    const body = frames.find((b) => b.kind === 'body' && b.car === f.car);
+    const mid = (f.front[0] + f.rear[0]) / 2;
+    c.strokeStyle = look.muted;
+    if (body) spring(c, mid, yAt(body, mid), yAt(f, mid) - thick, 0.12 * px);
+    const k = frames.filter((b) => b.kind === 'bogie' && b.car === f.car).indexOf(f);
+    for (const w of g.wheels.slice(4 * f.car + 2 * k, 4 * f.car + 2 * k + 2)) {
+      const x = g.xOf(w.behind);
+      spring(c, x, yAt(f, x), g.base - radius * px + view.vscale * sample(view.r.t, w.wheel, at), 0.06 * px);
+    }
+  }
 }
 
 /// The picture as a plot card. spec: {id, title, r (the interaction's result), setup (its
@@ -181,12 +240,11 @@ export function wheelAnimation(parent, spec) {
   };
   const size = () => {
     ({ width, height } = fitCanvas(canvas, fig, parent, [200, 300, 0.3]));
-    // One vertical scale: the largest wheel or rail displacement (or body bounce) at 12 % of
+    // One vertical scale: the largest wheel or rail displacement (or frame bounce) at 12 % of
     // the height; the factor over the horizontal scale is stated on the picture.
-    const span = Math.max(...wheels.map((w) => w.behind)) + 4;
-    const amax = Math.max(most([...wheels.flatMap((w) => [w.wheel, w.rail]), ...r.bodies.map((b) => b.bounce)], Math.abs), 1e-9);
+    const amax = Math.max(most([...wheels.flatMap((w) => [w.wheel, w.rail]), ...r.bodies.flatMap((b) => [b.bounce, ...(b.bogies ?? []).map((f) => f.bounce)])], Math.abs), 1e-9);
     view.vscale = (0.12 * height) / amax;
-    view.exaggeration = view.vscale / ((width - 24) / span);
+    view.exaggeration = view.vscale / layout(view, width, height).px;
   };
   size();
   let at = t0;
@@ -234,7 +292,7 @@ export function wheelAnimation(parent, spec) {
   const destroy = () => { loop.stop(); fig.remove(); };
   return {
     fig, spec, csvBtn, pngBtn, printBtn, videoBtn, canvas, toCsv, toPng, toVideo, destroy,
-    time: () => at, forcesAt, playing: moving, frames: loop.times,
+    time: () => at, forcesAt, framesAt: (tt) => framesAt(view, tt, width, height), playing: moving, frames: loop.times,
     seek: (tt) => { setPlay(false); at = Math.min(t1, Math.max(t0, tt)); render(); },
   };
 }
@@ -243,5 +301,5 @@ export function wheelAnimation(parent, spec) {
 export function describeWheels(r) {
   const wheels = wheelsOf(r);
   const parts = wheels.map((w, k) => `wheel ${k + 1}${k ? ` (${w.behind.toFixed(2)} m behind)` : ''} ${eng(-most([w.force], (v) => -v) / 1e3)} … ${eng(most([w.force]) / 1e3)} kN`);
-  return `${wheels.length} wheel${wheels.length > 1 ? 's' : ''} rolling at the result's speed over the sleepers, each with its contact force as a bar: ${parts.join('; ')}${r.bodies.length ? `; ${r.bodies.length} car bod${r.bodies.length > 1 ? 'ies' : 'y'} bouncing on the suspensions` : ''}. The bogie frames are not drawn (the result does not carry them).`;
+  return `${wheels.length} wheel${wheels.length > 1 ? 's' : ''} rolling at the result's speed over the sleepers, each with its contact force as a bar: ${parts.join('; ')}${r.bodies.length ? `; ${r.bodies.length} car bod${r.bodies.length > 1 ? 'ies' : 'y'} and their bogie frames bouncing and pitching on the suspensions` : ''}.`;
 }

@@ -1,8 +1,9 @@
 // The Wheel–rail view's form as the module's inputs: the fields by the command line's option
 // names and in its syntaxes (`interactionSetup` assembles the setup, as the CLI does), and the
-// vehicle's parameters as rolled.
+// vehicle's parameters as rolled. Loaded with the view (views.js).
 import { tv } from './solver.js';
 import { toSI } from './state.js';
+import { schemas } from './wheel-lists.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -61,14 +62,29 @@ export function wheelSetup(ctx, roughnessFile) {
   try {
     setup = tv.interactionSetup(ctx.specs, ctx.model);
   } catch (e) {
-    // A bad impact: the first row the module refuses on its own (the Impacts rows' ids).
-    if (/^--impact/.test(e.message)) {
-      const i = ctx.specs.impact.findIndex((item) => { try { tv.interactionSetup({ ...ctx.specs, impact: [item] }, ctx.model); return false; } catch { return true; } });
-      if (i >= 0) e.ids = $('wimp').hidden ? [`wimp-row-${i}`] : ['wimp']; // at the row, or the text
-    }
+    badRow(e, ctx);
     throw e;
   }
   ctx.specsLine = tv.interactionCommandLine(ctx.specs);
   showVehicle(setup.vehicle);
   return setup;
+}
+
+// The list each option's message is about (a bad vehicle change is named by --vehicle).
+const LISTS = { '--impact': 'wimp', '--wheel-mode': 'wmodes', '--axles': 'waxles', '--defect': 'wdef', '--vehicle-set': 'wvset', '--vehicle': 'wvset' };
+
+/// A list's error at its row: the first row the module refuses on its own, when the list
+/// without its rows is accepted (else the fault is elsewhere: the message stays at its field).
+/// Marks the row, or the text field where "as text" shows it (`e.ids`).
+function badRow(e, ctx) {
+  const id = LISTS[/^--[\w-]+/.exec(e.message)?.[0]];
+  const schema = id && schemas()[id];
+  const rows = schema?.read(ctx.s[id]);
+  if (!rows?.length) return;
+  const refused = (value) => {
+    try { tv.interactionSetup({ ...ctx.specs, [schema.key]: value }, ctx.model); return false; } catch { return true; }
+  };
+  if (refused(schema.alone(null))) return;
+  const i = rows.findIndex((row) => refused(schema.alone(row)));
+  if (i >= 0) e.ids = $(id).hidden ? [`${id}-row-${i}`] : [id];
 }

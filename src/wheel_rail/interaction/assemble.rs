@@ -2,7 +2,7 @@
 //! and error figure, the impact peaks, the first wheel's harmonics and spectra.
 
 use super::figure::band_errors;
-use super::result::{Axle, Body, Interaction, Spectra};
+use super::result::{Axle, Body, Bogie, Interaction, Spectra};
 use super::roll::Rolled;
 use super::setup::Setup;
 use super::step::Run;
@@ -136,10 +136,15 @@ fn wheel_summary(
     }
 }
 
-/// A car body's bounce and pitch at every step.
-fn body(b: Vec<[f64; 2]>) -> Body {
+/// A car's body and bogies, bounce and pitch at every step.
+fn body(b: Vec<[f64; 6]>) -> Body {
+    let history = |i: usize| b.iter().map(|x| x[i]).collect();
     Body {
-        bounce: b.iter().map(|x| x[0]).collect(),
-        pitch: b.iter().map(|x| x[1]).collect(),
+        bounce: history(0),
+        pitch: history(1),
+        bogies: [2, 4].map(|i| Bogie {
+            bounce: history(i),
+            pitch: history(i + 1),
+        }),
     }
 }

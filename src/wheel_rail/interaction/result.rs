@@ -104,9 +104,18 @@ pub struct Peak {
     pub t_p2: f64,
 }
 
-/// A car body's motion: bounce (m, down positive) and pitch (rad, lowering its rear).
+/// A car body's motion: bounce (m, down positive) and pitch (rad, lowering its rear); and
+/// its bogie frames', the front one first.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Body {
+    pub bounce: Vec<f64>,
+    pub pitch: Vec<f64>,
+    pub bogies: [Bogie; 2],
+}
+
+/// A bogie frame's motion: bounce (m, down positive) and pitch (rad, lowering its rear).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Bogie {
     pub bounce: Vec<f64>,
     pub pitch: Vec<f64>,
 }

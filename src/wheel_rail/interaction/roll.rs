@@ -76,8 +76,8 @@ pub(super) fn kernel_key(p: &Params, setup: &Setup, scale: f64, res: Resolution)
 #[derive(Clone)]
 pub(super) struct Rolled {
     pub(super) runs: Vec<Run>,
-    /// Per car (with a vehicle): body bounce and pitch per step.
-    pub(super) bodies: Vec<Vec<[f64; 2]>>,
+    /// Per car (with a vehicle): body bounce and pitch, then each bogie's, per step.
+    pub(super) bodies: Vec<Vec<[f64; 6]>>,
     pub(super) kernel: Arc<Kernel>,
     pub(super) roughness: Vec<Vec<f64>>,
     pub(super) train: Arc<Train>,

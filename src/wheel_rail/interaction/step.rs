@@ -22,8 +22,8 @@ pub(super) struct Run {
 }
 
 /// Rolls the wheels of `train` (one for a single wheel) over their roughness `r[a]` (one
-/// sample per step): per wheel its run, and per car (with a vehicle) the body's bounce and
-/// pitch at every step.
+/// sample per step): per wheel its run, and per car (with a vehicle) the body's and its
+/// bogies' bounce and pitch at every step.
 pub(super) fn run(
     k: &Kernel,
     setup: &Setup,
@@ -31,7 +31,7 @@ pub(super) fn run(
     r: &[Vec<f64>],
     steps: usize,
     defects: Option<DefectPath>,
-) -> (Vec<Run>, Vec<Vec<[f64; 2]>>) {
+) -> (Vec<Run>, Vec<Vec<[f64; 6]>>) {
     let mut s = Stepping::new(k, setup, train, r, steps, defects);
     let (mut out, v0) = s.start(steps);
     // The wheels' own dynamics: lone wheels (mass and modes each), or the cars above them.
@@ -43,8 +43,8 @@ pub(super) fn run(
         ),
         Some(v) => Carriage::Cars(VehicleState::new(v, k.dt, &v0)),
     };
-    let mut bodies: Vec<Vec<[f64; 2]>> = match &carriage {
-        Carriage::Cars(c) => (0..s.w / 4).map(|car| vec![c.body(car).into()]).collect(),
+    let mut bodies: Vec<Vec<[f64; 6]>> = match &carriage {
+        Carriage::Cars(c) => (0..s.w / 4).map(|car| vec![c.body(car)]).collect(),
         Carriage::Wheels(_) => Vec::new(),
     };
     for n in 1..steps {
@@ -58,7 +58,7 @@ pub(super) fn run(
             Carriage::Cars(cars) => {
                 let forces = s.car_forces(n, &known, cars);
                 for (car, b) in bodies.iter_mut().enumerate() {
-                    b.push(cars.body(car).into());
+                    b.push(cars.body(car));
                 }
                 forces
             }

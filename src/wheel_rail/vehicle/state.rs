@@ -135,10 +135,11 @@ impl VehicleState {
         self.x[a / self.wheels][self.row(a)]
     }
 
-    /// Body bounce and pitch of car `car` (m, rad).
-    pub(crate) fn body(&self, car: usize) -> (f64, f64) {
+    /// Car `car`'s body bounce and pitch, then each bogie's (m, rad; the first 6 dofs of
+    /// its 10).
+    pub(crate) fn body(&self, car: usize) -> [f64; 6] {
         let per = self.wheels / 4;
-        let o = 10 * (car % per);
-        (self.x[car / per][o], self.x[car / per][o + 1])
+        let (x, o) = (&self.x[car / per], 10 * (car % per));
+        std::array::from_fn(|i| x[o + i])
     }
 }
