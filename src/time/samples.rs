@@ -64,6 +64,28 @@ impl Partition {
     }
 }
 
+impl Partition {
+    /// The partition with its steps per bay raised to the next multiple of `multiple` (a
+    /// shorter step), if that is at most [`crate::time::kernel::COMMENSURATE_SLACK`] times
+    /// as many; else unchanged.
+    pub(crate) fn commensurate(self, multiple: usize, v: f64, d: f64) -> Self {
+        match self.per_bay {
+            Some(n) if multiple > 1 => {
+                let m = n.div_ceil(multiple) * multiple;
+                if m as f64 <= crate::time::kernel::COMMENSURATE_SLACK * n as f64 {
+                    Partition {
+                        dt: d / (v * m as f64),
+                        per_bay: Some(m),
+                    }
+                } else {
+                    self
+                }
+            }
+            _ => self,
+        }
+    }
+}
+
 /// dt [Σ_{j=0}^{lags} e^{iνj dt} − ½]: the trapezoid sum (c_0 = ½) of e^{iν t_j} dt over
 /// lags 0..=`lags`, in closed form — the kernel of the lag-0 corrections.
 pub(crate) fn trapezoid_phasor_sum(nu: f64, dt: f64, lags: f64) -> C64 {

@@ -328,52 +328,114 @@ impl Roughness {
 
     /// Heights at x0 + i·ds, i < n, m.
     pub fn profile(&self, x0: f64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
+        Ok(self.profiles(&[x0], ds, n)?.remove(0))
+    }
+
+    /// Heights at `starts[a]` + i·ds, i < n, m: one rail under wheels at any places (a
+    /// random profile is one realization for all, anchored at the first place on the rail,
+    /// read between its samples exactly by the Fourier shift).
+    pub fn profiles(&self, starts: &[f64], ds: f64, n: usize) -> Result<Vec<Vec<f64>>, Error> {
         self.validate()?;
-        let at = |i: usize| x0 + i as f64 * ds;
-        Ok(match self {
-            Roughness::Smooth => vec![0.0; n],
-            Roughness::Harmonic {
-                wavelength,
-                amplitude,
-                phase,
-            } => (0..n)
-                .map(|i| amplitude * (2.0 * PI * at(i) / wavelength + phase).cos())
-                .collect(),
-            Roughness::Samples { x, r } => {
-                let end = at(n.saturating_sub(1));
-                if x0 < x[0] || end > x[x.len() - 1] {
-                    return Err(Error::input(
-                        "roughness",
-                        format!(
-                            "the samples cover {} to {} m but the wheel runs from {x0} to {end} m",
-                            x[0],
-                            x[x.len() - 1]
-                        ),
-                    ));
-                }
-                let mut j = 0;
-                (0..n)
-                    .map(|i| {
-                        let xi = at(i);
-                        while j + 2 < x.len() && x[j + 1] < xi {
-                            j += 1;
-                        }
-                        let s = (xi - x[j]) / (x[j + 1] - x[j]);
-                        r[j] + s.clamp(0.0, 1.0) * (r[j + 1] - r[j])
-                    })
-                    .collect()
-            }
-            Roughness::Random { spectrum, seed } => random_profile(spectrum, *seed, ds, n)?,
-        })
+        let each = |x0: f64| -> Result<Vec<f64>, Error> {
+            let at = |i: usize| x0 + i as f64 * ds;
+            Ok(match self {
+                Roughness::Smooth => vec![0.0; n],
+                Roughness::Harmonic {
+                    wavelength,
+                    amplitude,
+                    phase,
+                } => (0..n)
+                    .map(|i| amplitude * (2.0 * PI * at(i) / wavelength + phase).cos())
+                    .collect(),
+                Roughness::Samples { x, r } => sampled(x, r, x0, ds, n)?,
+                Roughness::Random { .. } => unreachable!("read below"),
+            })
+        };
+        match self {
+            Roughness::Random { spectrum, seed } => random_profiles(spectrum, *seed, starts, ds, n),
+            _ => starts.iter().map(|&x0| each(x0)).collect(),
+        }
     }
 }
 
-/// A random profile on n samples of step ds by inverse FFT (periodic over the grid, which is
-/// at least twice the path so the profile does not repeat along it).
-fn random_profile(s: &RoughnessSpectrum, seed: u64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
+/// A measured profile (x, r) read at x0 + i·ds, i < n, linearly between its samples.
+fn sampled(x: &[f64], r: &[f64], x0: f64, ds: f64, n: usize) -> Result<Vec<f64>, Error> {
+    let end = x0 + n.saturating_sub(1) as f64 * ds;
+    if x0 < x[0] || end > x[x.len() - 1] {
+        return Err(Error::input(
+            "roughness",
+            format!(
+                "the samples cover {} to {} m but the wheel runs from {x0} to {end} m",
+                x[0],
+                x[x.len() - 1]
+            ),
+        ));
+    }
+    let mut j = 0;
+    Ok((0..n)
+        .map(|i| {
+            let xi = x0 + i as f64 * ds;
+            while j + 2 < x.len() && x[j + 1] < xi {
+                j += 1;
+            }
+            let s = (xi - x[j]) / (x[j + 1] - x[j]);
+            r[j] + s.clamp(0.0, 1.0) * (r[j + 1] - r[j])
+        })
+        .collect())
+}
+
+/// A random profile's windows from `starts` (one realization on the grid of `ds` from the
+/// first start, long enough for all): a start a whole number of samples on is read by index,
+/// one between samples from the spectrum shifted by its fraction (e^{ik·δ}: exact for the
+/// band-limited profile). One inverse FFT per distinct fraction.
+fn random_profiles(
+    s: &RoughnessSpectrum,
+    seed: u64,
+    starts: &[f64],
+    ds: f64,
+    n: usize,
+) -> Result<Vec<Vec<f64>>, Error> {
+    let first = starts.iter().copied().fold(f64::INFINITY, f64::min);
+    let places: Vec<(usize, f64)> = starts
+        .iter()
+        .map(|&x| {
+            let steps = ((x - first) / ds + 1e-9).floor().max(0.0);
+            (steps as usize, x - first - steps * ds)
+        })
+        .collect();
+    let reach = places.iter().map(|p| p.0).max().unwrap_or(0);
+    let spec = random_spectrum(s, seed, ds, n + reach)?;
+    if spec.is_empty() {
+        return Ok(vec![vec![0.0; n]; starts.len()]); // a standing wheel sees one height
+    }
+    let mut read: Vec<(u64, Vec<f64>)> = Vec::new();
+    places
+        .iter()
+        .map(|&(whole, frac)| {
+            let frac = if frac.abs() < 1e-12 * ds { 0.0 } else { frac };
+            let key = frac.to_bits();
+            let k = match read.iter().position(|(f, _)| *f == key) {
+                Some(k) => k,
+                None => {
+                    read.push((key, shifted(&spec, ds, frac)));
+                    read.len() - 1
+                }
+            };
+            Ok(read[k].1[whole..whole + n].to_vec())
+        })
+        .collect()
+}
+
+/// The random profile's Fourier coefficients on a grid of m ≥ 2n samples of `ds` (one
+/// realization per seed, step and length); empty for a standing wheel (ds = 0).
+fn random_spectrum(
+    s: &RoughnessSpectrum,
+    seed: u64,
+    ds: f64,
+    n: usize,
+) -> Result<Vec<num_complex::Complex64>, Error> {
     if !(ds.is_finite() && ds > 0.0) {
-        // A standing wheel sees one height.
-        return Ok(vec![0.0; n]);
+        return Ok(Vec::new());
     }
     let (lmin, lmax) = s.range();
     let m = (2 * n).max((lmax / ds).ceil() as usize).next_power_of_two();
@@ -397,9 +459,25 @@ fn random_profile(s: &RoughnessSpectrum, seed: u64, ds: f64, n: usize) -> Result
         let amp = (2.0 * s.density(k) * dk).sqrt();
         *c = num_complex::Complex64::from_polar(amp, phase);
     }
+    Ok(spec)
+}
+
+/// The profile of coefficients `spec` at δ + i·ds (the real part of the inverse FFT, each
+/// coefficient turned by e^{ik_j δ}).
+fn shifted(spec: &[num_complex::Complex64], ds: f64, delta: f64) -> Vec<f64> {
+    let m = spec.len();
+    let dk = 2.0 * PI / (m as f64 * ds);
+    let mut line: Vec<num_complex::Complex64> = if delta == 0.0 {
+        spec.to_vec()
+    } else {
+        spec.iter()
+            .enumerate()
+            .map(|(j, c)| c * num_complex::Complex64::from_polar(1.0, j as f64 * dk * delta))
+            .collect()
+    };
     use rustfft::Fft;
-    rustfft::algorithm::Radix4::<f64>::new(m, rustfft::FftDirection::Inverse).process(&mut spec);
-    Ok(spec.iter().take(n).map(|c| c.re).collect())
+    rustfft::algorithm::Radix4::<f64>::new(m, rustfft::FftDirection::Inverse).process(&mut line);
+    line.iter().map(|c| c.re).collect()
 }
 
 /// Two numeric columns of a CSV text (the row rule of [`crate::table`]: comma, semicolon, tab

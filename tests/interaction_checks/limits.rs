@@ -70,8 +70,10 @@ fn static_limit_is_hertz_plus_static_deflection() {
     assert!(devs[0] < 1e-3 && ratios.iter().all(|r| (1.8..4.2).contains(r)));
 }
 
-/// Issue 15 (d): two wheels 200 m apart do not feel each other (the pair kernel at 200 m is
-/// below the cut and left out): each rolls as a lone wheel from its own start.
+/// Issue 15 (d): two wheels 200.4 m apart do not feel each other (the pair kernel there is
+/// below the cut and left out): each rolls as a lone wheel from its own start. 334 bays:
+/// the step is the lone wheel's (a spacing of 200 m = 333⅓ bays shortens it to a multiple of
+/// 3 steps per bay, and the lone wheels would be compared at another step).
 #[test]
 fn wheels_far_apart_roll_as_lone_wheels() {
     let p = Params::default();
@@ -83,7 +85,7 @@ fn wheels_far_apart_roll_as_lone_wheels() {
         },
         vec![],
     );
-    s.axles = vec![200.0];
+    s.axles = vec![200.4];
     let two = interaction(&p, &s).unwrap();
     let mut one = s.clone();
     one.axles.clear();
@@ -100,11 +102,11 @@ fn wheels_far_apart_roll_as_lone_wheels() {
         diff(&two.axles[0].force, &second.force),
     );
     println!(
-        "200 m apart: {} pair kernels (cut below {:.1e}); first wheel vs lone {d1:.1e} N, second {d2:.1e} N; rounding {:.1e} m",
+        "200.4 m apart: {} pair kernels (cut below {:.1e}); first wheel vs lone {d1:.1e} N, second {d2:.1e} N; rounding {:.1e} m",
         two.pair_kernels, two.pair_cut, two.axle_rounding
     );
     assert_eq!(two.pair_kernels, 0);
-    assert!(two.pair_cut < 1e-4 && two.axle_rounding <= 0.5 * s.speed * two.dt);
+    assert!(two.pair_cut < 1e-4 && two.axle_rounding == 0.0 && two.dt == first.dt);
     assert!(
         d1 <= 1e-9 * s.wheel.load && d2 <= 1e-9 * s.wheel.load,
         "{d1}, {d2}"

@@ -9,6 +9,7 @@
 //! - `bogies`: the bogie frames' recorded motion against their equations of motion;
 //! - `impacts`: wheel flats and dipped joints against the FE and the literature, the sleeper
 //!   loads near a flat;
+//! - `spacing`: a train's force whatever the step's division of its spacing;
 //! - `node_aligned`: the node-aligned FE reference (one wheel, a coach, defects, two wheels,
 //!   the band study);
 //! - here: the FE runs and comparisons they share.
@@ -24,6 +25,7 @@ mod limits;
 mod linear_limit;
 mod linear_limit_trains;
 mod node_aligned;
+mod spacing;
 
 use independent as ind;
 use std::f64::consts::PI;

@@ -162,10 +162,19 @@ fn further_wheels_part(r: &Interaction) -> String {
             )
         })
         .collect();
+    // The wheels sit where asked; only where a spacing is no whole number of steps at any
+    // step this band allows do their receivers of the track (the sleepers under them) round.
+    let rounded = if r.axle_rounding > 0.0 {
+        format!(
+            "; each wheel's place on the bay within {:.2} mm (its roughness, impacts and pair kernels where asked)",
+            r.axle_rounding * 1e3
+        )
+    } else {
+        String::new()
+    };
     format!(
-        "; {}; positions rounded to whole steps by at most {:.1} mm; {} pair kernels (left out: those below {:.1e} of a wheel's own)",
+        "; {}{rounded}; {} pair kernels (left out: those below {:.1e} of a wheel's own)",
         each.join("; "),
-        r.axle_rounding * 1e3,
         r.pair_kernels,
         r.pair_cut.max(crate::wheel_rail::interaction::PAIR_CUT)
     )

@@ -93,7 +93,14 @@ pub(crate) struct Steps {
     /// The kernel is read as the wheel–rail stepping reads it ([`CoarseLags`]): the entries it
     /// skips are not built (0), nor are its pair kernels'.
     pub(crate) coarse: bool,
+    /// The steps per bay a multiple of this where that costs at most [`COMMENSURATE_SLACK`]
+    /// more steps (1: any): a train's wheels then sit at whole steps from each other and
+    /// from the sleepers (see `commensurate` in the interaction's train).
+    pub(crate) multiple: usize,
 }
+
+/// Steps per bay raised to a multiple of [`Steps::multiple`] only up to this factor.
+pub const COMMENSURATE_SLACK: f64 = 1.12;
 
 impl Default for Steps {
     fn default() -> Self {
@@ -104,6 +111,7 @@ impl Default for Steps {
             contact: 0.0,
             nodes: 0.0,
             coarse: false,
+            multiple: 1,
         }
     }
 }

@@ -154,7 +154,7 @@ impl StepPlan {
             reach = (reach * 0.95).max(1.0);
         }
         let window = scale.map_or(full, |s| full.narrowed(s));
-        let at = |r: f64, win: &Window| Trial::new(v, p.d, memory, reach, r, win);
+        let at = |r: f64, win: &Window| Trial::new(v, p.d, memory, reach, r, win, steps.multiple);
         let mut r = steps.refine;
         for _ in 0..8 {
             let work = at(r, &full).work;
@@ -202,10 +202,19 @@ impl Trial {
     /// The partition, memory, receivers and work of steps r times finer than `win` needs,
     /// the window widened by up to `reach` (at most [`WIDEN_NYQUIST`] of the step's Nyquist
     /// frequency) over its [`wide_cycles`].
-    fn new(v: f64, d: f64, memory: f64, reach: f64, r: f64, win: &Window) -> Trial {
+    fn new(
+        v: f64,
+        d: f64,
+        memory: f64,
+        reach: f64,
+        r: f64,
+        win: &Window,
+        multiple: usize,
+    ) -> Trial {
         let x = reach.min(WIDEN_NYQUIST * r).max(1.0);
         // Force a periodic partition (per_bay) for every V > 0, however slow.
-        let part = Partition::new(win.dt_max() / r, v, d, usize::MAX / 4);
+        let part =
+            Partition::new(win.dt_max() / r, v, d, usize::MAX / 4).commensurate(multiple, v, d);
         let lags = (memory / part.dt).floor() as usize;
         let receivers = part.per_bay.unwrap_or(1);
         let cycles = wide_cycles(receivers, part.dt);

@@ -48,9 +48,7 @@ pub(super) fn interaction_from(
         .zip(r)
         .zip(errors)
         .enumerate()
-        .map(|(a, ((run, rough), e))| {
-            wheel_summary(run, rough, s0, dt, e, train.behind[a] as f64 * v * dt)
-        })
+        .map(|(a, ((run, rough), e))| wheel_summary(run, rough, s0, dt, e, train.at[a]))
         .collect();
     let peaks = if v > 0.0 {
         impact_passes(setup, &axles, dt)

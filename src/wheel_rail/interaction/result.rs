@@ -65,7 +65,8 @@ pub struct Interaction {
     /// The further wheels of `Setup::axles`, in that order (the fields above are the first
     /// wheel's; `band_error` is the largest of all).
     pub axles: Vec<Axle>,
-    /// Largest shift of a further wheel to whole steps of V·dt, m.
+    /// Largest distance between a further wheel's place and its receiver of the track's
+    /// kernels (whole steps of V·dt), m.
     pub axle_rounding: f64,
     /// Per car (with a vehicle): the body's motion.
     pub bodies: Vec<Body>,
@@ -123,7 +124,8 @@ pub struct Bogie {
 /// One further wheel of a train: its histories and summary, as the first wheel's.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Axle {
-    /// Distance behind the first wheel as rolled (whole steps of V·dt), m.
+    /// Distance behind the first wheel as asked, m (its roughness and impacts are read
+    /// there; its receiver of the track's kernels is within `axle_rounding` of it).
     pub behind: f64,
     pub force: Vec<f64>,
     pub wheel: Vec<f64>,

@@ -66,6 +66,7 @@ pub(super) fn kernel_key(p: &Params, setup: &Setup, scale: f64, res: Resolution)
             contact: setup.wheel.contact_stiffness(),
             nodes: crate::time::kernel::OWN_NODES,
             coarse: true,
+            multiple: super::train::commensurate(&setup.axles, p.d),
         },
         speed: setup.speed,
         axles: setup.axles.clone(),
@@ -83,37 +84,32 @@ pub(super) struct Rolled {
     pub(super) train: Arc<Train>,
 }
 
-/// Per wheel, the roughness under it at each step: the rail's (one profile for all wheels,
-/// from the last wheel's start) plus the impacts it meets (the rail's, and its own flats).
+/// Per wheel, the roughness under it at each step: the rail's (one profile for all wheels)
+/// plus the impacts it meets (the rail's, and its own flats), each read at the wheel's place
+/// as asked (not at its receiver's whole step).
 pub(super) fn wheel_roughness(
     setup: &Setup,
     train: &Train,
     ds: f64,
     steps: usize,
 ) -> Result<Vec<Vec<f64>>, Error> {
-    let last = *train.behind.iter().max().unwrap_or(&0);
-    let rail = setup
-        .roughness
-        .profile(setup.x0 - last as f64 * ds, ds, steps + last)?;
+    let starts: Vec<f64> = train.at.iter().map(|b| setup.x0 - b).collect();
+    let rail = setup.roughness.profiles(&starts, ds, steps)?;
     let radius = setup.wheel.radius;
-    Ok(train
-        .behind
-        .iter()
+    Ok(rail
+        .into_iter()
+        .zip(&starts)
         .enumerate()
-        .map(|(a, &b)| {
-            let from = last - b;
-            (0..steps)
-                .map(|n| {
-                    let x = setup.x0 + (n as f64 - b as f64) * ds;
-                    let s = n as f64 * ds;
-                    let hits: f64 = setup
-                        .impacts
-                        .iter()
-                        .map(|i| i.at(a + 1, x, s, radius))
-                        .sum();
-                    rail[from + n] + hits
-                })
-                .collect()
+        .map(|(a, (mut r, &x_start))| {
+            for (n, r) in r.iter_mut().enumerate() {
+                let (x, s) = (x_start + n as f64 * ds, n as f64 * ds);
+                *r += setup
+                    .impacts
+                    .iter()
+                    .map(|i| i.at(a + 1, x, s, radius))
+                    .sum::<f64>();
+            }
+            r
         })
         .collect())
 }

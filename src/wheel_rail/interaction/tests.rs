@@ -103,9 +103,11 @@ fn an_error_run_rolled_elsewhere_is_the_one_rolled_here() {
 }
 
 /// The error figure measures the discretisation, not where each run puts its wheels: two
-/// wheels 2.5 m apart on a smooth rail (rounded to whole steps by the run and its coarser
-/// run 0.14 mm apart) get the figure of two wheels 2.4 m apart (four bays: whole steps in
-/// both), within 1.5 times. Compared at the same time it was 6 times that, and a four-axle
+/// wheels 2.5 m apart on a smooth rail (25/6 bays: both runs take a multiple of 6 steps per
+/// bay; until issue 34 each rounded the second wheel to its own whole steps, 0.14 mm apart)
+/// get the figure of two wheels 2.4 m apart (four bays: whole steps in both), within 1.5
+/// times. (A spacing that is no whole number of d/120, 2.4137 m, still rounds its place on
+/// the bay in each run: 1.36e-3 against 2.28e-4, see docs/validation.md.) Compared at the same time it was 6 times that, and a four-axle
 /// power car's 40 times: the steep sleeper-passing force of a wheel shifted by a step's
 /// fraction counted as error.
 #[test]
@@ -120,6 +122,7 @@ fn error_figures_do_not_count_the_wheels_rounding() {
         interaction(&p, &s).unwrap().band_error
     };
     let (whole, rounded) = (figure(2.4), figure(2.5));
+    println!("2.5 m apart: {rounded:.2e}, 2.4 m: {whole:.2e}");
     assert!(
         rounded < 1.5 * whole,
         "2.5 m apart: {rounded:.2e}, 2.4 m: {whole:.2e}"

@@ -1,20 +1,24 @@
-//! The wheels of one run ([`Train`]): their places behind the first in whole steps, and the
-//! pair kernels between them (nearest first, the negligible ones left out).
+//! The wheels of one run ([`Train`]): their places behind the first as asked and, for the
+//! track's kernels, in whole steps; and the pair kernels between them (nearest first, the
+//! negligible ones left out).
 
 use crate::error::Error;
 use crate::params::Params;
 use crate::time::kernel::{pair_kernels, Kernel, PairKernel};
 use crate::time::plan::Plan;
 
-/// The wheels of one run: how many steps of V·dt each one is behind the first, and the pair
-/// kernels between them (`pair[a][b]`: wheel b's force at wheel a; none on the diagonal and
-/// for pairs too far apart to feel each other, see [`Train::new`]).
+/// The wheels of one run: how far each one is behind the first as asked (`at`, m: its
+/// roughness and impacts are read there) and in whole steps of V·dt (`behind`: its receiver
+/// of the track's kernels), and the pair kernels between them (`pair[a][b]`: wheel b's force
+/// at wheel a; none on the diagonal and for pairs too far apart to feel each other, see
+/// [`Train::new`]).
 #[derive(Clone)]
 pub(super) struct Train {
+    pub(super) at: Vec<f64>,
     pub(super) behind: Vec<usize>,
     pub(super) kernels: Vec<PairKernel>,
     pub(super) pair: Vec<Vec<Option<usize>>>,
-    /// Largest rounding of a wheel's position to whole steps, m.
+    /// Largest distance between a wheel's place and its receiver of the kernels, m.
     pub(super) rounding: f64,
     /// Largest pair kernel left out, relative to the contact's own kernel.
     pub(super) cut: f64,
@@ -28,6 +32,38 @@ pub(super) fn whole_steps(axles: &[f64], ds: f64) -> Vec<usize> {
         .collect()
 }
 
+/// Largest denominator tried for a wheel's distance in bays ([`commensurate`]).
+const MAX_DENOMINATOR: usize = 120;
+
+/// The least q such that every distance `axles` is a whole number of d/q (q ≤
+/// [`MAX_DENOMINATOR`] for each, their least common multiple at most that too); 1 if there
+/// is none. With the bay in a multiple of q steps, every wheel sits at whole steps: from the
+/// others (its pair kernels) and from the sleepers (its receiver), as asked. 2.5 m on 0.6 m
+/// bays: 25/6, q = 6; a coach's 2.5, 17.5, 20 m: 6; the power car's 3, 11.46, 14.46 m: 10.
+pub(super) fn commensurate(axles: &[f64], d: f64) -> usize {
+    let gcd = |mut a: usize, mut b: usize| {
+        while b > 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let mut lcm = 1;
+    for &a in axles {
+        let r = a / d;
+        let Some(q) = (1..=MAX_DENOMINATOR).find(|&q| {
+            let x = r * q as f64;
+            (x - x.round()).abs() <= 1e-9 * x.abs().max(1.0)
+        }) else {
+            return 1;
+        };
+        lcm = lcm / gcd(lcm, q) * q;
+        if lcm > MAX_DENOMINATOR {
+            return 1;
+        }
+    }
+    lcm
+}
+
 /// Pair kernels below this fraction of the contact's own kernel (over the memory) are left
 /// out, with all pairs further apart (the coupling falls with distance).
 pub const PAIR_CUT: f64 = 1e-4;
@@ -35,7 +71,44 @@ pub const PAIR_CUT: f64 = 1e-4;
 /// Pair kernels built in one pass over the spectral lines (a four-axle car has 8 distances).
 pub(super) const PAIR_BATCH: usize = 8;
 
+/// A pair's distance in steps of V·dt: `whole` + `frac` (0 ≤ frac < 1; 0 within 1e-9 of a
+/// whole step), the source behind the receiver (ahead if negative).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Offset {
+    whole: i64,
+    frac: f64,
+}
+
+impl Offset {
+    fn new(steps: f64) -> Self {
+        let near = steps.round();
+        if (steps - near).abs() < 1e-9 * steps.abs().max(1.0) {
+            return Offset {
+                whole: near as i64,
+                frac: 0.0,
+            };
+        }
+        let whole = steps.floor();
+        Offset {
+            whole: whole as i64,
+            frac: steps - whole,
+        }
+    }
+
+    /// The whole steps it is read between (one if it is whole).
+    fn ends(self) -> Vec<i64> {
+        match self.frac {
+            0.0 => vec![self.whole],
+            _ => vec![self.whole, self.whole + 1],
+        }
+    }
+}
+
 impl Train {
+    /// The wheels at `axles` m behind the first. Each pair's kernel is for its distance as
+    /// asked: between whole steps, read linearly between the kernels of the two whole steps
+    /// around it ([`interpolate`]); the receivers (each wheel's place in the bay, for its own
+    /// kernel and the defects) are at whole steps, within `rounding` of the places.
     pub(super) fn new(
         p: &Params,
         speed: f64,
@@ -44,69 +117,117 @@ impl Train {
         plan: &Plan,
     ) -> Result<Self, Error> {
         let ds = speed * k.dt;
+        let at: Vec<f64> = std::iter::once(0.0).chain(axles.iter().copied()).collect();
         let behind = whole_steps(axles, ds);
         let rounding = behind[1..]
             .iter()
             .zip(axles)
-            .fold(0.0f64, |m, (&s, &a)| m.max((s as f64 * ds - a).abs()));
-        let w = behind.len();
-        let mut offsets: Vec<i64> = Vec::new();
+            .map(|(&s, &a)| (s as f64 * ds - a).abs())
+            .filter(|e| *e > 1e-9) // whole steps but for round-off
+            .fold(0.0f64, f64::max);
+        let w = at.len();
+        let offset = |a: usize, b: usize| Offset::new((at[b] - at[a]) / ds);
+        let mut wanted: Vec<Offset> = Vec::new();
         for a in 0..w {
-            for b in 0..w {
-                let d = behind[b] as i64 - behind[a] as i64;
-                if a != b && !offsets.contains(&d) {
-                    offsets.push(d);
+            for b in (0..w).filter(|&b| b != a) {
+                if !wanted.contains(&offset(a, b)) {
+                    wanted.push(offset(a, b));
                 }
             }
         }
-        // Nearest first: once a distance's kernel is negligible, the farther ones are too.
-        offsets.sort_by_key(|d| (d.abs(), *d));
-        let (mut kernels, mut index, mut cut) = (Vec::new(), Vec::new(), 0.0f64);
-        let mut far: Option<i64> = None;
-        // In batches of the nearest (one pass over the lines each, see `pair_kernels`).
-        for batch in offsets.chunks(PAIR_BATCH) {
-            let needed = |far: Option<i64>, d: i64| far.is_none_or(|f| d.abs() <= f);
-            let mut built = if batch.iter().any(|&d| needed(far, d)) {
-                pair_kernels(p, k, plan, batch)?.into_iter()
-            } else {
-                Vec::new().into_iter()
-            };
-            for &d in batch {
-                let pk = built.next();
-                let Some(pk) = pk.filter(|_| needed(far, d)) else {
-                    index.push((d, None));
-                    continue;
-                };
-                if pk.peak < PAIR_CUT {
-                    cut = cut.max(pk.peak);
-                    far = Some(d.abs());
-                    index.push((d, None));
-                } else {
-                    index.push((d, Some(kernels.len())));
-                    kernels.push(pk);
-                }
-            }
-        }
+        let mut whole: Vec<i64> = wanted.iter().flat_map(|o| o.ends()).collect();
+        whole.sort_by_key(|d| (d.abs(), *d));
+        whole.dedup();
+        let (built, cut) = whole_kernels(p, k, plan, &whole)?;
+        let found = |d: i64| {
+            whole
+                .iter()
+                .position(|&x| x == d)
+                .and_then(|i| built[i].as_ref())
+        };
+        // Each wanted distance's kernel (none if an end is left out: at the cut, negligible).
+        let mut kernels = Vec::new();
+        let index: Vec<Option<usize>> = wanted
+            .iter()
+            .map(|o| {
+                let ends: Option<Vec<&PairKernel>> = o.ends().into_iter().map(found).collect();
+                ends.map(|e| {
+                    kernels.push(match e[..] {
+                        [one] => one.clone(),
+                        [lo, hi] => interpolate(lo, hi, o.frac),
+                        _ => unreachable!("one or two ends"),
+                    });
+                    kernels.len() - 1
+                })
+            })
+            .collect();
         let pair = (0..w)
             .map(|a| {
                 (0..w)
-                    .map(|b| {
-                        let d = behind[b] as i64 - behind[a] as i64;
-                        if a == b {
-                            None
-                        } else {
-                            index.iter().find(|(x, _)| *x == d).and_then(|(_, i)| *i)
-                        }
+                    .map(|b| match a == b {
+                        true => None,
+                        false => index[wanted.iter().position(|o| *o == offset(a, b))?],
                     })
                     .collect()
             })
             .collect();
         Ok(Train {
+            at,
             behind,
             kernels,
             pair,
             rounding,
             cut,
         })
+    }
+}
+
+/// The pair kernels of whole distances `whole` (nearest first), in batches of
+/// [`PAIR_BATCH`]: none for those below [`PAIR_CUT`] and all farther ones (the coupling falls
+/// with distance). Also the largest one left out.
+fn whole_kernels(
+    p: &Params,
+    k: &Kernel,
+    plan: &Plan,
+    whole: &[i64],
+) -> Result<(Vec<Option<PairKernel>>, f64), Error> {
+    let (mut out, mut cut) = (Vec::with_capacity(whole.len()), 0.0f64);
+    let mut far: Option<i64> = None;
+    for batch in whole.chunks(PAIR_BATCH) {
+        let needed = |far: Option<i64>, d: i64| far.is_none_or(|f| d.abs() <= f);
+        let mut built = if batch.iter().any(|&d| needed(far, d)) {
+            pair_kernels(p, k, plan, batch)?.into_iter()
+        } else {
+            Vec::new().into_iter()
+        };
+        for &d in batch {
+            let pk = built.next().filter(|_| needed(far, d));
+            match pk {
+                Some(pk) if pk.peak < PAIR_CUT => {
+                    cut = cut.max(pk.peak);
+                    far = Some(d.abs());
+                    out.push(None);
+                }
+                pk => out.push(pk),
+            }
+        }
+    }
+    Ok((out, cut))
+}
+
+/// The kernel a fraction `frac` of a step beyond `lo` towards `hi` (one step further): each
+/// entry, static correction and compliance read linearly between the two. The kernel is
+/// smooth in the source's place but at the sleepers (a kink), so the error is of order
+/// (k·V dt)²/8 of the entries for the rail's bending wavenumber k (1e-4 at 2 kHz, 80 m/s).
+fn interpolate(lo: &PairKernel, hi: &PairKernel, frac: f64) -> PairKernel {
+    let mix = |a: &[f64], b: &[f64]| -> Vec<f64> {
+        a.iter().zip(b).map(|(x, y)| x + frac * (y - x)).collect()
+    };
+    let g: Vec<Vec<f64>> = lo.g.iter().zip(&hi.g).map(|(a, b)| mix(a, b)).collect();
+    PairKernel {
+        c: mix(&lo.c, &hi.c),
+        compliance: mix(&lo.compliance, &hi.compliance),
+        peak: lo.peak + frac * (hi.peak - lo.peak),
+        g,
     }
 }
