@@ -92,7 +92,7 @@ fn every_pinned_output_in_wasm_agrees_with_native_and_with_its_own_pin() {
         }
     }
     wasm_bindgen_test::console_log!(
-        "wasm vs native pins: worst {:.1e} of the bar (1e-12 relative, derived fields 1e-8) at {}",
+        "wasm vs native pins: worst {:.1e} of the bar (1e-12 relative, derived fields 1e-8, car frames on the wheels) at {}",
         worst.0,
         worst.1
     );

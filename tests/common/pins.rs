@@ -124,8 +124,13 @@ pub const DERIVED: f64 = 1e-8;
 /// [`DERIVED_FIELDS`] field as said there. Non-numbers must be
 /// equal (else infinite).
 pub fn worst_relative(a: &Value, b: &Value, path: &str, bar: f64) -> (f64, String) {
-    compare(a, b, path, bar, 0.0, false)
+    compare(a, b, path, bar, 0.0, false, 0.0)
 }
+
+/// The fields whose numbers stand on a scale of their own run: a car's body and bogie frames
+/// (their motion, 1e-7 … 1e-4 m, is the small difference of the wheels' that drive it, ~1e-3
+/// m, and carries the wheels' round-off) on the run's largest wheel displacement.
+pub const ON_THE_WHEELS: &str = "bodies";
 
 fn worse(x: (f64, String), y: (f64, String)) -> (f64, String) {
     if y.0 > x.0 {
@@ -146,7 +151,8 @@ fn peak(v: &Value) -> f64 {
 }
 
 /// [`worst_relative`] below `path`; `siblings`: the largest magnitude of the arrays beside this
-/// one; `derived`: inside a [`DERIVED_FIELDS`] field.
+/// one; `derived`: inside a [`DERIVED_FIELDS`] field; `floor`: the least scale (inside
+/// [`ON_THE_WHEELS`], else 0).
 fn compare(
     a: &Value,
     b: &Value,
@@ -154,9 +160,10 @@ fn compare(
     bar: f64,
     siblings: f64,
     derived: bool,
+    floor: f64,
 ) -> (f64, String) {
     match (a, b) {
-        (Value::Object(x), Value::Object(y)) => fields(x, y, path, bar, &|_| 0.0, derived),
+        (Value::Object(x), Value::Object(y)) => fields(x, y, path, bar, &|_| 0.0, derived, floor),
         (Value::Array(x), Value::Array(y)) if x.len() == y.len() => {
             if let Some(rows) = y.iter().map(Value::as_object).collect::<Option<Vec<_>>>() {
                 // Rows (harmonics, peaks, bands): each column on its largest magnitude.
@@ -168,20 +175,25 @@ fn compare(
                 return (0..x.len()).fold((0.0, String::new()), |w, i| {
                     let here = format!("{path}[{i}]");
                     match x[i].as_object() {
-                        Some(r) => worse(w, fields(r, rows[i], &here, bar, &column, derived)),
+                        Some(r) => {
+                            worse(w, fields(r, rows[i], &here, bar, &column, derived, floor))
+                        }
                         None => worse(w, (f64::INFINITY, here)),
                     }
                 });
             }
             let largest = y.iter().map(peak).fold(0.0, f64::max);
             let own = peak(b);
-            let scale = if own < 1e-9 * siblings { siblings } else { own };
+            let scale = if own < 1e-9 * siblings { siblings } else { own }.max(floor);
             (0..x.len()).fold((0.0, String::new()), |w, i| {
                 let here = format!("{path}[{i}]");
                 match (x[i].as_f64(), y[i].as_f64()) {
                     (Some(p), Some(q)) if derived => worse(w, (derived_off(p, q), here)),
                     (Some(p), Some(q)) => worse(w, (off(p, q, scale, bar), here)),
-                    _ => worse(w, compare(&x[i], &y[i], &here, bar, largest, derived)),
+                    _ => worse(
+                        w,
+                        compare(&x[i], &y[i], &here, bar, largest, derived, floor),
+                    ),
                 }
             })
         }
@@ -207,15 +219,22 @@ fn fields(
     bar: f64,
     column: &dyn Fn(&str) -> f64,
     derived: bool,
+    floor: f64,
 ) -> (f64, String) {
     x.iter().fold((0.0, String::new()), |w, (k, v)| {
         let here = format!("{path}.{k}");
         let derived = derived || DERIVED_FIELDS.contains(&k.as_str());
+        let floor = match k.as_str() {
+            ON_THE_WHEELS => y.get("wheel").map_or(floor, peak),
+            _ => floor,
+        };
         match (y.get(k), v.as_f64(), y.get(k).and_then(Value::as_f64)) {
             (None, ..) => worse(w, (f64::INFINITY, here)),
             (Some(_), Some(p), Some(q)) if derived => worse(w, (derived_off(p, q), here)),
-            (Some(_), Some(p), Some(q)) => worse(w, (off(p, q, q.abs().max(column(k)), bar), here)),
-            (Some(u), ..) => worse(w, compare(v, u, &here, bar, 0.0, derived)),
+            (Some(_), Some(p), Some(q)) => {
+                worse(w, (off(p, q, q.abs().max(column(k)).max(floor), bar), here))
+            }
+            (Some(u), ..) => worse(w, compare(v, u, &here, bar, 0.0, derived, floor)),
         }
     })
 }
