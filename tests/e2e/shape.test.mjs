@@ -240,6 +240,42 @@ test('a moving load: the frames are the CLI\'s moving-shape, the bowl lags behin
   assert.deepEqual([...errors, ...l.errors], []);
 });
 
+test('a harmonic moving load: the frames are the CLI\'s moving-shape of a 1 N cos(2πft) load, at most a tenth of its period apart, the standing load dashed', async () => {
+  const started = Date.now();
+  const { page, errors } = await open('#view=shape&shm=moving-harmonic&shf=300&shv=80');
+  await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  console.log(`  harmonic moving load 300 Hz at 80 m/s: full frames after ${((Date.now() - started) / 1000).toFixed(1)} s`);
+  const m = await page.evaluate(() => {
+    const r = window.trackvib.last.results[0];
+    return { freq: r.freq, t: Array.from(r.t), load: Array.from(r.load), x: Array.from(r.x), sleeperX: Array.from(r.sleeperX), w: r.w.map((a) => Array.from(a)) };
+  });
+  const frames = Math.ceil((12 * 300 * 0.6) / 80); // 27 asked: a twelfth of the period apart
+  assert.equal(m.freq, 300);
+  // The module takes them at whole time steps (at most one a step: here 24 a bay).
+  assert.ok(m.t[1] - m.t[0] <= 1 / (10 * 300), `frames ${m.t[1] - m.t[0]} s apart`);
+  assert.match(await page.textContent('#cli'), new RegExp(`trackvib moving-shape --preset mazilu2010 --speed 80 --amplitude 1 --freq 300 --frames ${frames}`));
+  const { rows } = cli('moving-shape', '--speed', '80', '--amplitude', '1', '--freq', '300', '--frames', String(frames));
+  const per = m.x.length + 2 * m.sleeperX.length;
+  assert.equal(rows.length, per * m.load.length);
+  const peak = Math.max(...m.w.flat().map(Math.abs));
+  let worst = 0;
+  m.load.forEach((X, k) => m.x.forEach((x, i) => { worst = Math.max(worst, Math.abs(rows[k * per + i][5] - m.w[k][i]) / peak); }));
+  assert.ok(worst <= 1e-12, `${worst}`);
+  // The standing load dashed at the first frame: Re{H e^{iΩt}} of the CLI's shape there.
+  const drawn = await page.evaluate(() => {
+    const card = window.trackvib.plots.find((p) => p.spec.id === 'shape-moving');
+    return { x: Array.from(card.u.data[0]), y: Array.from(card.u.data[2]) };
+  });
+  const x0 = m.load[0];
+  const sh = cli('shape', '--freq', '300', '--source', String(x0), '--range', `${x0 + drawn.x[0]}:${x0 + drawn.x[drawn.x.length - 1]}`, '--points', String(drawn.x.length));
+  const [c, sn] = [Math.cos(2 * Math.PI * 300 * m.t[0]), Math.sin(2 * Math.PI * 300 * m.t[0])];
+  const want = sh.rows.slice(0, drawn.x.length).map(([, re, im]) => re * c - im * sn);
+  const top = Math.max(...want.map(Math.abs));
+  drawn.y.forEach((v, i) => assert.ok(Math.abs(v - want[i]) <= 1e-9 * top, `point ${i}: ${v} vs ${want[i]}`));
+  assert.match(await page.getAttribute('.shape-canvas', 'aria-label'), /1 N load of 300 Hz/);
+  assert.deepEqual(errors, []);
+});
+
 test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces, the force plot\'s cursor is there, the body and bogies at their bounce and pitch; a WebM; reduced motion is a still', async () => {
   const { page, errors } = await open('#view=wheel&wT=0.2&wband=1000&wveh=coach');
   await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });

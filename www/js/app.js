@@ -527,7 +527,7 @@ function wire(p) {
 function liveFrequency(f) {
   $('shf').value = String(f);
   const def = VIEW_DEFS[view];
-  if (!def.live || last?.view !== view || last.preview || last.ctx.s.shm === 'moving') { schedule(); return; }
+  if (!def.live || last?.view !== view || last.preview || last.ctx.s.shm !== 'harmonic') { schedule(); return; }
   const started = performance.now();
   clearErrors();
   const s = { ...last.ctx.s, shf: String(f) };
@@ -621,8 +621,11 @@ function showInputsFor(name) {
   field('scale').hidden = !USES.scale.includes(name);
   for (const id of ['method', 'bays']) field(id).hidden = !USES.method.includes(name);
   $('freq-inputs').hidden = !USES.freqs.includes(name) && !USES.scale.includes(name);
-  const moving = $('shm').value === 'moving'; // the Shape view's load: harmonic or moving
-  for (const id of ['shf', 'shx']) field(id).hidden = moving;
+  // The Shape view's load: harmonic standing at ξ, constant or harmonic moving at V.
+  const load = $('shm').value;
+  const moving = load !== 'harmonic';
+  field('shx').hidden = moving;
+  field('shf').hidden = load === 'moving';
   for (const id of ['shv', 'shfr']) field(id).hidden = !moving;
   const kind = $('wr').value;
   for (const id of ['wl', 'wa', 'wcls', 'wseed', 'wfile']) field(id).hidden = !(ROUGHNESS_FIELDS[kind] || []).includes(id);

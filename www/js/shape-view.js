@@ -420,8 +420,9 @@ function cards(ctx, s) {
 
 /// The picture's frames of a moving load `m` (the module's movingShape): in the track's frame
 /// (the load moves) or the load's (the track moves past it, the window ±bays·d about the
-/// load), each with the static bowl of a load standing where it is (dashed, the module's
-/// shape at f = 0).
+/// load), each with the same load standing where it is (dashed, the module's shape): for a
+/// constant load its static bowl, for a harmonic one cos(Ω t) its steady shape at that time,
+/// Re{H(x, X, f) e^{iΩt}}.
 function movingFrames(ctx, m, inLoadFrame) {
   const half = Math.trunc(Number(ctx.s.shb)) * ctx.d;
   const atSleeper = Array.from(m.sleeperX, (xs) => nearest(m.x, xs));
@@ -431,13 +432,14 @@ function movingFrames(ctx, m, inLoadFrame) {
     const sl = [...m.sleeperX.keys()].filter((n) => keep(m.sleeperX[n]));
     const shift = inLoadFrame ? X : 0;
     const zeros = (n) => new Array(n).fill(0);
-    const still = ctx.tv.shape({ model: ctx.model, freq: 0, source: X, from: m.x[idx[0]], to: m.x[idx[idx.length - 1]], points: idx.length });
+    const still = ctx.tv.shape({ model: ctx.model, freq: m.freq, source: X, from: m.x[idx[0]], to: m.x[idx[idx.length - 1]], points: idx.length });
+    const [c, s] = [Math.cos(2 * Math.PI * m.freq * m.t[k]), Math.sin(2 * Math.PI * m.freq * m.t[k])];
     return {
       f: 0, source: X - shift, x: idx.map((i) => m.x[i] - shift), wRe: idx.map((i) => m.w[k][i]), wIm: zeros(idx.length),
       sleeperX: sl.map((n) => m.sleeperX[n] - shift), railRe: sl.map((n) => m.w[k][atSleeper[n]]), railIm: zeros(sl.length),
       sleeperRe: sl.map((n) => m.z[k][n]), sleeperIm: zeros(sl.length), ballastRe: sl.map((n) => m.u[k][n]), ballastIm: zeros(sl.length),
-      reference: Array.from(still.wRe),
-      caption: `V = ${m.speed} m/s · the load at x = ${X.toFixed(3)} m${inLoadFrame ? ' (the track moves past it)' : ''}`,
+      reference: Array.from(still.wRe, (re, i) => re * c - still.wIm[i] * s),
+      caption: `V = ${m.speed} m/s${m.freq > 0 ? ` · ${m.freq} Hz` : ''} · the load at x = ${X.toFixed(3)} m${inLoadFrame ? ' (the track moves past it)' : ''}`,
       aside: 'dashed: the same load standing there',
     };
   });
@@ -456,6 +458,7 @@ function deepest(f) {
 }
 
 function describeMoving(m, frames) {
+  if (m.freq > 0) return describeMovingHarmonic(m, frames);
   const lags = frames.map(deepest);
   const mean = lags.reduce((a, b) => a + b, 0) / lags.length;
   const top = Math.max(...frames.flatMap((f) => f.wRe));
@@ -465,10 +468,19 @@ function describeMoving(m, frames) {
     + `Green's functions band-limit error ≤ ${(100 * m.bandError).toFixed(2)} % of the largest deflection.`;
 }
 
+/// A harmonic moving load's text alternative: its largest deflection moving and standing.
+function describeMovingHarmonic(m, frames) {
+  const top = Math.max(...frames.flatMap((f) => f.wRe.map(Math.abs)));
+  const still = Math.max(...frames.flatMap((f) => f.reference.map(Math.abs)));
+  return `A 1 N load of ${m.freq} Hz (cos 2πft) moving at ${m.speed} m/s, ${frames.length} frames over a bay: the rail deflects at most ${eng(top)} m/N, the same load standing at its place at most ${eng(still)} m/N (dashed). `
+    + `Green's functions band-limit error ≤ ${(100 * m.bandError).toFixed(2)} % of the largest deflection.`;
+}
+
 function renderMoving(ctx, m) {
   const frames = movingFrames(ctx, m, ctx.s.shfr === 'load');
   const first = ctx.s.shfr === 'load' ? frames[0] : movingFrames(ctx, m, true)[0];
-  const anim = shapeAnimation(ctx.root, { id: 'shape', title: `The track around a 1 N load moving at ${m.speed} m/s`, frames, alt: describeMoving(m, frames) });
+  const load = m.freq > 0 ? `1 N load of ${m.freq} Hz` : '1 N load';
+  const anim = shapeAnimation(ctx.root, { id: 'shape', title: `The track around a ${load} moving at ${m.speed} m/s`, frames, alt: describeMoving(m, frames) });
   return [anim, card(ctx.root, {
     id: 'shape-moving', title: 'The rail around the load: moving and standing (the load above a sleeper)', xLabel: 'x − load (m)', yLabel: 'w (m/N)', x: first.x,
     series: [{ label: `moving at ${m.speed} m/s`, y: first.wRe, color: ctx.colors[0] }, { label: 'standing', y: first.reference, color: ctx.colors[4], dash: [5, 3] }],
@@ -479,7 +491,7 @@ function renderMoving(ctx, m) {
 /// The view's plots for [shape, the load point's receptance] (a harmonic load) or [the
 /// moving load's frames].
 export function render(ctx, [s, r]) {
-  if (ctx.s.shm === 'moving') return renderMoving(ctx, s);
+  if (ctx.s.shm !== 'harmonic') return renderMoving(ctx, s);
   const anim = shapeAnimation(ctx.root, {
     id: 'shape', title: `Deflection shape under a unit harmonic load at ξ = ${s.source} m`, shape: s, alt: describe(s),
     snaps: snapsOf(ctx, r), fmax: Math.max(2000, Math.ceil(s.f)), onFrequency: ctx.onFrequency,

@@ -95,7 +95,7 @@ export const KEYS = {
   shf: [isNum, 'a frequency in Hz'],
   shx: [isNum, 'a load position in m'],
   shb: [(s) => /^\d{1,2}$/.test(s), 'a whole number of bays'],
-  shm: [(s) => ['harmonic', 'moving'].includes(s), 'harmonic or moving'],
+  shm: [(s) => ['harmonic', 'moving', 'moving-harmonic'].includes(s), 'harmonic, moving or moving-harmonic'],
   shv: [isNum, 'a speed in m/s'],
   shfr: [(s) => ['track', 'load'].includes(s), 'track or load'],
   embed: [(s) => s === '1', '1'],

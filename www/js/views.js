@@ -482,12 +482,22 @@ function shapeRequest(ctx) {
   return { ...r, from: source - bays * ctx.d, to: source + bays * ctx.d, points: 40 * bays + 1 };
 }
 
-const movingShapeRequest = (ctx) => ({ model: ctx.model, speed: num(ctx.s.shv), bays: Math.trunc(num(ctx.s.shb)) });
+/// The moving load's frames: a 1 N constant load, or a 1 N harmonic one (f Hz) with frames
+/// asked a twelfth of its period apart (at least 24 a bay, at most the module's 200; it takes
+/// them at whole time steps, at most one a step).
+function movingShapeRequest(ctx) {
+  const r = { model: ctx.model, speed: num(ctx.s.shv), bays: Math.trunc(num(ctx.s.shb)) };
+  if (ctx.s.shm !== 'moving-harmonic') return r;
+  const f = num(ctx.s.shf);
+  const frames = Math.min(200, Math.max(24, Math.ceil((12 * f * ctx.d) / num(ctx.s.shv))));
+  return { ...r, static: 0, amplitude: 1, freq: f, ...(Number.isFinite(frames) && frames !== 24 ? { frames } : {}) };
+}
+const isMoving = (ctx) => ctx.s.shm !== 'harmonic';
 
 VIEW_DEFS.shape = {
   full: true, // `shape` is in the full module (the first view keeps its weight)
   load: () => import('./shape-view.js'),
-  calls: (ctx) => (ctx.s.shm === 'moving' ? [{ fn: 'movingShape', arg: movingShapeRequest(ctx) }] : [
+  calls: (ctx) => (isMoving(ctx) ? [{ fn: 'movingShape', arg: movingShapeRequest(ctx) }] : [
     { fn: 'shape', arg: shapeRequest(ctx) },
     // The load point's receptance: its notable frequencies are the slider's snap points.
     { fn: 'receptance', arg: { model: ctx.model, fmin: 1, fmax: Math.max(2000, Math.ceil(num(ctx.s.shf))), df: 1, at: [num(ctx.s.shx)] } },
@@ -495,10 +505,14 @@ VIEW_DEFS.shape = {
   render: (ctx, results) => ctx.lib.render(ctx, results),
   // A frequency from the slider: the shape on the main thread (0.2 ms), the plots kept.
   live: (ctx, f, plots) => ctx.lib.live(ctx, { ...shapeRequest(ctx), freq: f }, plots),
-  dataCsv: (ctx) => (ctx.s.shm === 'moving' ? { fn: 'movingShapeCsv', arg: movingShapeRequest(ctx), name: 'trackvib-moving-shape.csv' }
+  dataCsv: (ctx) => (isMoving(ctx) ? { fn: 'movingShapeCsv', arg: movingShapeRequest(ctx), name: 'trackvib-moving-shape.csv' }
     : { fn: 'shapeCsv', arg: shapeRequest(ctx), name: 'trackvib-shape.csv' }),
   cli(ctx) {
-    if (ctx.s.shm === 'moving') return `trackvib moving-shape ${cliModel(ctx)} --speed ${ctx.s.shv}${ctx.s.shb === '5' ? '' : ` --bays ${ctx.s.shb}`}`;
+    if (isMoving(ctx)) {
+      const m = movingShapeRequest(ctx);
+      const harmonic = m.freq === undefined ? '' : ` --amplitude 1 --freq ${ctx.s.shf}${m.frames ? ` --frames ${m.frames}` : ''}`;
+      return `trackvib moving-shape ${cliModel(ctx)} --speed ${ctx.s.shv}${harmonic}${ctx.s.shb === '5' ? '' : ` --bays ${ctx.s.shb}`}`;
+    }
     const r = shapeRequest(ctx);
     return `trackvib shape ${cliModel(ctx)} --freq ${ctx.s.shf} --source ${ctx.s.shx}${r.from === undefined ? '' : ` --range ${r.from}:${r.to} --points ${r.points}`}`;
   },
