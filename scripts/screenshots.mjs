@@ -38,6 +38,22 @@ try {
     await wa.page.screenshot({ path: `${root}docs/screenshots/wheel-anim-desktop.png` });
     assert.deepEqual(wa.errors, []);
     await wa.page.close();
+    // The wheel-rail picture on a phone and in the dark too (issue 33: each new picture).
+    for (const [name, options] of [['phone', { width: 390, height: 844 }], ['dark', { context: dark }]]) {
+      const w = await open('#view=wheel&wveh=coach&wT=0.5', options);
+      await w.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+      await w.page.evaluate(() => document.getElementById('plots').scrollIntoView());
+      await w.page.screenshot({ path: `${root}docs/screenshots/wheel-anim-${name}.png` });
+      assert.deepEqual(w.errors, []);
+      await w.page.close();
+    }
+    // About half a minute: past the opener's wait for a first result.
+    const mh = await open('#view=shape&shm=moving-harmonic&shf=1074', { width: 1280, height: 860, wait: false });
+    await mh.page.waitForFunction(() => window.trackvib.done > 0 && !window.trackvib.last.preview, null, { timeout: 180_000 });
+    await mh.page.evaluate(() => document.getElementById('results').scrollIntoView());
+    await mh.page.screenshot({ path: `${root}docs/screenshots/shape-moving-harmonic-desktop.png` });
+    assert.deepEqual(mh.errors, []);
+    await mh.page.close();
     const mv = await open('#view=shape&shm=moving', { width: 1280, height: 860 });
     await mv.page.waitForFunction(() => !window.trackvib.last.preview);
     await mv.page.evaluate(() => document.getElementById('results').scrollIntoView());

@@ -276,7 +276,7 @@ test('a harmonic moving load: the frames are the CLI\'s moving-shape of a 1 N co
   assert.deepEqual(errors, []);
 });
 
-test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces, the force plot\'s cursor is there, the body and bogies at their bounce and pitch; a WebM; reduced motion is a still', async () => {
+test('the wheel–rail picture: draws, moves, pauses; at its time the bars are the interaction\'s forces, the force plot\'s cursor is there, the body and bogies at their bounce and pitch; a WebM; reduced motion is a still; it embeds at 720×520', async () => {
   const { page, errors } = await open('#view=wheel&wT=0.2&wband=1000&wveh=coach');
   await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   const sel = '#plot-wheel-anim canvas';
@@ -344,5 +344,15 @@ test('the wheel–rail picture: draws, moves, pauses; at its time the bars are t
   const r = await open('#view=wheel&wT=0.1', { reducedMotion: 'reduce' });
   await r.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   assert.equal(await r.page.evaluate(() => window.trackvib.plots[0].playing()), false);
-  assert.deepEqual([...errors, ...r.errors], []);
+  // Embedded at 720×520: it animates with its controls, without scrolling.
+  const e = await open('#view=wheel&wT=0.1&wband=1000&wveh=coach&embed=1', { width: 720, height: 520 });
+  await e.page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  await e.page.evaluate(() => window.trackvib.embedFit);
+  assert.ok(await e.page.evaluate(() => document.documentElement.scrollHeight) <= 520, 'no scrolling');
+  assert.equal(await e.page.isVisible('#plot-wheel-anim .anim-controls'), true);
+  assert.equal(await e.page.evaluate(() => window.trackvib.plots[0].playing()), true);
+  const before = await e.page.evaluate(() => window.trackvib.plots[0].time());
+  await e.page.waitForTimeout(200);
+  assert.notEqual(await e.page.evaluate(() => window.trackvib.plots[0].time()), before, 'it moves');
+  assert.deepEqual([...errors, ...r.errors, ...e.errors], []);
 });

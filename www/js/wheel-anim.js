@@ -99,6 +99,7 @@ function paint(c, view, at, width, height) {
   c.stroke();
   c.setLineDash([]);
   const fmax = most(wheels.map((w) => w.force));
+  let labelled = Infinity; // x of the last force label drawn (right to left: the first wheel first)
   wheels.forEach((w, k) => {
     const x = xOf(w.behind);
     const rail = base + vs * sample(r.t, w.rail, at);
@@ -141,15 +142,23 @@ function paint(c, view, at, width, height) {
     if (f <= 0) { c.strokeStyle = look.bad; c.lineWidth = 2; c.strokeRect(x - 5, top, 10, 10); }
     c.fillStyle = look.fg;
     c.textAlign = 'center';
-    if (k === 0 || wheels.length < 6) c.fillText(`${(f / 1e3).toFixed(1)} kN`, x, top + h + 12);
+    // A label where it does not run into the last one (a phone's narrow picture).
+    if (labelled - x >= 52) {
+      c.fillText(`${(f / 1e3).toFixed(1)} kN`, x, top + h + 12);
+      labelled = x;
+    }
   });
   paintFrames(c, view, at, width, height, px);
   c.textAlign = 'left';
   c.fillStyle = look.fg;
-  c.fillText(`t = ${at.toFixed(4)} s · x = ${x1.toFixed(3)} m · V = ${view.speed} m/s`, pad, 14);
+  const when = `t = ${at.toFixed(4)} s · x = ${x1.toFixed(3)} m · V = ${view.speed} m/s`;
+  c.fillText(when, pad, 14);
   c.textAlign = 'right';
   c.fillStyle = look.muted;
-  c.fillText(`vertical displacements ×${view.exaggeration.toFixed(0)}; wheels and track to scale`, width - pad, 14);
+  // The scale under the time where both do not fit on one line.
+  const scale = `vertical displacements ×${view.exaggeration.toFixed(0)}; wheels and track to scale`;
+  const oneLine = c.measureText(when).width + c.measureText(scale).width + 24 <= width - 2 * pad;
+  c.fillText(scale, width - pad, oneLine ? 14 : 28);
 }
 
 /// A spring drawn as a zigzag from (x, y0) down to (x, y1).
