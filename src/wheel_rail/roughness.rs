@@ -336,24 +336,27 @@ impl Roughness {
     /// read between its samples exactly by the Fourier shift).
     pub fn profiles(&self, starts: &[f64], ds: f64, n: usize) -> Result<Vec<Vec<f64>>, Error> {
         self.validate()?;
-        let each = |x0: f64| -> Result<Vec<f64>, Error> {
-            let at = |i: usize| x0 + i as f64 * ds;
-            Ok(match self {
-                Roughness::Smooth => vec![0.0; n],
-                Roughness::Harmonic {
-                    wavelength,
-                    amplitude,
-                    phase,
-                } => (0..n)
-                    .map(|i| amplitude * (2.0 * PI * at(i) / wavelength + phase).cos())
-                    .collect(),
-                Roughness::Samples { x, r } => sampled(x, r, x0, ds, n)?,
-                Roughness::Random { .. } => unreachable!("read below"),
-            })
-        };
         match self {
+            Roughness::Smooth => Ok(vec![vec![0.0; n]; starts.len()]),
+            Roughness::Harmonic {
+                wavelength,
+                amplitude,
+                phase,
+            } => Ok(starts
+                .iter()
+                .map(|&x0| {
+                    (0..n)
+                        .map(|i| {
+                            let x = x0 + i as f64 * ds;
+                            amplitude * (2.0 * PI * x / wavelength + phase).cos()
+                        })
+                        .collect()
+                })
+                .collect()),
+            Roughness::Samples { x, r } => {
+                starts.iter().map(|&x0| sampled(x, r, x0, ds, n)).collect()
+            }
             Roughness::Random { spectrum, seed } => random_profiles(spectrum, *seed, starts, ds, n),
-            _ => starts.iter().map(|&x0| each(x0)).collect(),
         }
     }
 }

@@ -148,7 +148,7 @@ function paint(c, view, at, width, height) {
       labelled = x;
     }
   });
-  paintFrames(c, view, at, width, height, px);
+  paintFrames(c, view, at, width, height);
   c.textAlign = 'left';
   c.fillStyle = look.fg;
   const when = `t = ${at.toFixed(4)} s · x = ${x1.toFixed(3)} m · V = ${view.speed} m/s`;
@@ -172,9 +172,10 @@ function spring(c, x, y0, y1, w) {
 
 /// The car bodies and bogie frames at their bounce and pitch (`framesAt`), each bogie on
 /// its primary springs over the wheel centres and under the body's secondary springs.
-function paintFrames(c, view, at, width, height, px) {
+function paintFrames(c, view, at, width, height) {
   const { look, radius } = view;
   const g = layout(view, width, height);
+  const { px } = g;
   const frames = framesAt(view, at, width, height);
   const yAt = (f, x) => f.rear[1] + ((x - f.rear[0]) / (f.front[0] - f.rear[0])) * (f.front[1] - f.rear[1]);
   c.lineWidth = 1.5;

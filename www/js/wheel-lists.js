@@ -51,6 +51,18 @@ function readChange(text) {
 const writeChange = (row) => `${row.name}${row.op}${String(row.value ?? '').trim()}`;
 const OPS = [{ value: '*', label: '× a factor' }, { value: '=', label: '= a value' }];
 
+/// A change's fields: one of the parameters `named` ({name, description, unit}), × a factor
+/// or = a value in its SI unit (`factor`: the unit shown for a factor), starting at
+/// `name` `*` `value`.
+function changeFields(named, { name, value, factor }) {
+  const unit = (row) => (row.op === '=' ? named.find((p) => p.name === row.name)?.unit ?? 'SI' : factor);
+  return [
+    { name: 'name', label: 'parameter', choices: named.map((p) => ({ value: p.name, label: `${p.name} — ${p.description}` })), value: name },
+    { name: 'op', label: '', aria: 'times a factor or set to a value', choices: OPS, value: '*' },
+    { name: 'value', label: '', aria: 'the factor or the value', unit, value },
+  ];
+}
+
 // Impacts: the kinds and their fields in the spec's order.
 export const IMPACTS = positional({
   noun: 'impact',
@@ -125,7 +137,6 @@ export const WHEELS = positional({
 /// support, not the rail).
 export function defects(params = []) {
   const support = params.filter((p) => p.group !== 'rail' && p.name !== 'eta_rail');
-  const unit = (row) => (row.op === '=' ? support.find((p) => p.name === row.name)?.unit ?? 'SI' : '× (0 removes it)');
   return {
     noun: 'defect',
     add: 'Add a change to a sleeper',
@@ -135,9 +146,7 @@ export function defects(params = []) {
         label: 'change',
         fields: [
           { name: 'sleeper', label: 'sleeper', unit: 'n (at n·d)', value: '12' },
-          { name: 'name', label: 'parameter', choices: support.map((p) => ({ value: p.name, label: `${p.name} — ${p.description}` })), value: 'kb' },
-          { name: 'op', label: '', aria: 'times a factor or set to a value', choices: OPS, value: '*' },
-          { name: 'value', label: '', aria: 'the factor or the value', unit, value: '0.01' },
+          ...changeFields(support, { name: 'kb', value: '0.01', factor: '× (0 removes it)' }),
         ],
       },
     },
@@ -168,7 +177,6 @@ export function defects(params = []) {
 
 /// The vehicle's changes `NAME=VALUE,NAME*FACTOR`; `fields`: the module's vehicle parameters.
 export function vehicleChanges(fields = []) {
-  const unit = (row) => (row.op === '=' ? fields.find((f) => f.name === row.name)?.unit ?? 'SI' : '×');
   return {
     noun: 'vehicle change',
     add: 'Add a change to the vehicle',
@@ -176,11 +184,7 @@ export function vehicleChanges(fields = []) {
     kinds: {
       change: {
         label: 'change',
-        fields: [
-          { name: 'name', label: 'parameter', choices: fields.map((f) => ({ value: f.name, label: `${f.name} — ${f.description}` })), value: 'c2' },
-          { name: 'op', label: '', aria: 'times a factor or set to a value', choices: OPS, value: '*' },
-          { name: 'value', label: '', aria: 'the factor or the value', unit, value: '2' },
-        ],
+        fields: changeFields(fields, { name: 'c2', value: '2', factor: '×' }),
       },
     },
     read(text) {
