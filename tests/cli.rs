@@ -513,7 +513,7 @@ fn impact_peaks_are_written_per_wheel_and_impact() {
     let mut lines = out.lines();
     assert_eq!(
         lines.next(),
-        Some("wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s")
+        Some("wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s,p1_error_N,p2_error_N")
     );
     let rows: Vec<Vec<String>> = lines
         .map(|l| l.split(',').map(String::from).collect())
@@ -532,6 +532,11 @@ fn impact_peaks_are_written_per_wheel_and_impact() {
         assert!((num(4) - (10.8 / 30.0 + lag)).abs() < tol, "{row:?}");
         assert!(num(5) >= num(7) && num(7) > 98.1e3, "{row:?}");
         assert!(num(6) >= num(3) && num(8) >= num(3), "{row:?}");
+        // Each peak carries its error figure: finite at full resolution, and smaller than
+        // the dynamic peak it bounds.
+        for (e, f) in [(9, 5), (10, 7)] {
+            assert!(num(e) >= 0.0 && num(e) < num(f) - 98.1e3, "{row:?}");
+        }
     }
     assert!(
         err.contains("impacts (P2 low-passed at 200 Hz): wheel 1 joint"),

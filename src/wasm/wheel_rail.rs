@@ -9,7 +9,8 @@ use super::*;
 /// wheel, rail, roughness, spectra: {f, force, wheel, rail}, harmonics: [{n, f, amplitude,
 /// phase}], minForce, maxForce, lossTime, lossTimeWindow, firstLoss, staticCompression,
 /// contactStiffness, settle, bandError, tail, axles, axleRounding, bodies, pairKernels,
-/// pairCut, peaks: [{wheel, impact, kind, enter, leave, p1, tP1, p2, tP2}]}`, see `to_page`)
+/// pairCut, peaks: [{wheel, impact, kind, enter, leave, p1, tP1, p2, tP2, p1Error, p2Error}]}`, see
+/// `to_page`)
 /// and the `summary` line.
 #[cfg(feature = "full")]
 #[wasm_bindgen]

@@ -14,11 +14,18 @@ use crate::params::Params;
 use crate::time::moving::Force;
 use crate::time::plan::Resolution;
 use crate::time::support_forces::{moving_history_as, ROWS};
+use crate::wheel_rail::interaction::lowpass::{lowpass_at, LOWPASS_ZEROS};
 use crate::wheel_rail::interaction::{Interaction, Setup};
 
 /// Least run-up before the sleeper and run-out after it, m (the run-up also 0.1 s of travel).
 const RUN_UP: f64 = 3.0;
 const RUN_OUT: f64 = 1.5;
+/// The force's samples for the support histories reach this many times the run's stop
+/// frequency (the most their work limits allow for a 30 mm flat at 20 m/s and 3 kHz): picking
+/// one step in three (one sample per sample of the run's g) left the support history no more
+/// than that band, and the flat's pad force 2.8e-2 of its dynamic part off the FE's; resampled
+/// at 1.2, 2.2e-2.
+const SAMPLES_NYQUIST: f64 = 1.2;
 
 /// The sleeper nearest the first impact's P1 and its support's response.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -70,13 +77,15 @@ pub fn sleeper_loads_as(
     let pos = |a: usize, t: f64| setup.x0 - behind[a] + v * t;
     let sleeper = (pos(first.wheel - 1, first.t_p1) / p.d).round() as i64;
     let xs = sleeper as f64 * p.d;
-    // The force on every m-th step of the run: one sample per sample of the run's band-limited
-    // g (the run steps STEP_REFINE times finer, for the contact's sake; the support history
-    // resolves the samples' Nyquist band, and would resolve twice the run's band for nothing).
+    // The force resampled to SAMPLES_NYQUIST × the run's stop frequency (the run steps
+    // STEP_REFINE times finer, for the contact's sake; the support history resolves the
+    // samples' Nyquist band, and would resolve three times the run's band for nothing) by the
+    // windowed sinc, its stop edge at the samples' Nyquist frequency: an impact's force has
+    // content far above the band, which picking samples would fold back into it.
     let f_stop = crate::time::plan::Window::for_load(setup.band, v, p.d, 0.0).f_stop;
-    let m = ((0.5 / (f_stop * r.dt) + 1e-9).floor() as usize).max(1);
-    let dt = r.dt * m as f64;
-    let last_t = ((r.t.len() - 1) / m) as f64 * dt;
+    let dt = 0.5 / (SAMPLES_NYQUIST * f_stop);
+    let fc = 0.5 / dt * (1.0 - 1.0 / LOWPASS_ZEROS as f64);
+    let last_t = (r.t.len() - 1) as f64 * r.dt;
     // From the first wheel `run_up` before the sleeper to the last `RUN_OUT` past it, on the
     // run's steps (n < 0: before the run).
     let run_up = RUN_UP.max(0.1 * v);
@@ -92,7 +101,10 @@ pub fn sleeper_loads_as(
     let (mut t, mut rows, mut band_error) = (Vec::new(), Vec::new(), 0.0f64);
     for (a, f) in forces.iter().enumerate() {
         let values: Vec<f64> = (n0..=n1)
-            .map(|n| if n < 0 { f[0] } else { f[n as usize * m] })
+            .map(|n| match n {
+                n if n < 0 => f[0],
+                n => lowpass_at(f, r.dt, fc, n as f64 * dt),
+            })
             .collect();
         let h = moving_history_as(
             p,

@@ -111,10 +111,18 @@ pub fn first_difference(a: &Value, b: &Value, path: &str) -> Option<String> {
 }
 
 /// Fields computed as differences of two runs, or ill-conditioned where their value is small
-/// (the band and tail error figures, a small harmonic's phase, a fit's standard errors from its
-/// Jacobian): round-off of 1e-16 of a history is amplified there, so they are compared with
-/// |a − b| ≤ [`DERIVED`] · max(|b|, 1) (they are fractions or angles).
-pub const DERIVED_FIELDS: [&str; 4] = ["band_error", "tail", "phase", "rel_std_error"];
+/// (the band and tail error figures, the impact peaks' error figures, a small harmonic's
+/// phase, a fit's standard errors from its Jacobian): round-off of 1e-16 of a history is
+/// amplified there, so they are compared with |a − b| ≤ [`DERIVED`] · max(|b|, 1) (fractions
+/// or angles; the peaks' figures in N, of forces of 1e5 N).
+pub const DERIVED_FIELDS: [&str; 6] = [
+    "band_error",
+    "tail",
+    "phase",
+    "rel_std_error",
+    "p1_error",
+    "p2_error",
+];
 pub const DERIVED: f64 = 1e-8;
 
 /// The largest difference of `a` from `b` (same shape) and where, as a multiple of the bar

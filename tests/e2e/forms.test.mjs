@@ -103,14 +103,14 @@ test('the rows show what the link carries, write what is typed into the link and
   assert.deepEqual([...errors, ...again.errors], []);
 });
 
-test('the result as tables: each wheel\'s extremes, contact loss and error figure, each impact\'s P1 and P2, as the result has them', async () => {
+test('the result as tables: each wheel\'s extremes, contact loss and error figure, each impact\'s P1 and P2 with their error figures, as the result has them', async () => {
   const { page, errors } = await open('#view=wheel&wv=27.78&wr=smooth&wT=0.15&waxles=2.5&wimp=flat:0.05');
   await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
   const [wheels, impacts, want] = await page.evaluate(() => {
     const cells = (t) => [...t.querySelectorAll('tbody tr')].map((tr) => [...tr.children].map((td) => td.textContent));
     const [a, b] = document.querySelectorAll('#wtable table');
     const r = window.trackvib.last.results[0];
-    return [cells(a), b ? cells(b) : [], { min: [r.minForce, ...r.axles.map((x) => x.minForce)], max: [r.maxForce, ...r.axles.map((x) => x.maxForce)], peaks: r.peaks.map((k) => [k.wheel, k.p1, k.p2]) }];
+    return [cells(a), b ? cells(b) : [], { min: [r.minForce, ...r.axles.map((x) => x.minForce)], max: [r.maxForce, ...r.axles.map((x) => x.maxForce)], peaks: r.peaks.map((k) => [k.wheel, k.p1, k.p1Error, k.p2, k.p2Error]) }];
   });
   assert.equal(wheels.length, 2);
   wheels.forEach((row, k) => {
@@ -118,7 +118,13 @@ test('the result as tables: each wheel\'s extremes, contact loss and error figur
     assert.equal(row[3], (want.max[k] / 1e3).toFixed(2));
   });
   assert.ok(impacts.length >= 1 && impacts.length === want.peaks.length, `${impacts.length} impacts`);
-  impacts.forEach((row, i) => assert.deepEqual([Number(row[0]), row[3], row[4]], [want.peaks[i][0], (want.peaks[i][1] / 1e3).toFixed(2), (want.peaks[i][2] / 1e3).toFixed(2)]));
+  const kn = (f) => (f / 1e3).toFixed(2);
+  impacts.forEach((row, i) => {
+    const [wheel, ...forces] = want.peaks[i];
+    // The full result's figures are finite: shown, not 'preview'.
+    assert.ok(forces.every(Number.isFinite), `${forces}`);
+    assert.deepEqual([Number(row[0]), ...row.slice(3, 7)], [wheel, ...forces.map(kn)]);
+  });
   assert.deepEqual(errors, []);
 });
 

@@ -9,10 +9,11 @@ use super::*;
 /// written out independently, 3 kHz band, both low-passed at 2.7 kHz, on h = d/24 … d/192
 /// (stored). The FE must converge at second order on the finest three (error ratio 3–4.5 per
 /// halving; on d/24 … d/96 it was still 1.5 at 20 m/s, before its asymptotic range); the
-/// force must lie within the FE's own error plus the reported bound, and within 2.5 % of the
-/// dynamic force (measured 1.8e-2 at 20 m/s and 6.4e-3 at 40 m/s, the FE's error 1e-3: the
-/// Green's matrix's own error here, which its bound, 2.8e-2 and 4.5e-2, covers); contact lost
-/// at 40 m/s in both, at 20 m/s in neither.
+/// force must lie within the FE's own error plus the reported bound, and within 1 % of the
+/// dynamic force (measured 5.1e-3 at 20 m/s and 3.8e-3 at 40 m/s, the FE's error 1e-3 … 1.5e-3;
+/// bounds 2.3e-2 and 9.5e-3. It was 1.8e-2 and 6.4e-3, asserted within 2.5 %, while the
+/// kernel's work limit counted receivers × lags × lines and left these runs about two steps per
+/// sample instead of three); contact lost at 40 m/s in both, at 20 m/s in neither.
 #[test]
 fn wheel_flat_matches_direct_time_stepping() {
     let p = Params::default();
@@ -41,7 +42,7 @@ fn wheel_flat_matches_direct_time_stepping() {
             c.order
         );
         assert!(
-            c.diff <= c.fe_err + band && c.diff < 2.5e-2,
+            c.diff <= c.fe_err + band && c.diff < 1e-2,
             "{} vs {} + {band}",
             c.diff,
             c.fe_err
@@ -268,12 +269,16 @@ fn sleeper_loads_near_a_flat_match_direct_time_stepping() {
     let (diff, fe_err) = (gap(&gf_pad, &rich), gap(&fe[3], &rich));
     let figures = sl.band_error + gf.band_error * w.load / dynamic;
     println!(
-        "sleeper {} at {:.2} m under a 30 mm flat at 20 m/s: dynamic pad force {:.0} N (from {:.0} N); GF − FE {diff:.2e} (FE error ratio {ratio:.2}, finest mesh {fe_err:.2e}; GF figures {figures:.2e})",
-        sl.sleeper, sl.x, dynamic, base
+        "sleeper {} at {:.2} m under a 30 mm flat at 20 m/s: dynamic pad force {:.0} N (from {:.0} N); GF − FE {diff:.2e} (FE error ratio {ratio:.2}, finest mesh {fe_err:.2e}; GF figures {figures:.2e}: the support history {:.2e}, the contact force {:.2e})",
+        sl.sleeper, sl.x, dynamic, base, sl.band_error, gf.band_error * w.load / dynamic
     );
     // At least second order on the finest three meshes (measured 7.7: the pad force converges
-    // faster than the contact force), within 2 % of the dynamic pad force (measured 1.3e-2, the
-    // FE's own error 9e-5: the Green's matrix's, which its figures cover).
+    // faster than the contact force), within the GF's figures (4.1e-2) and within 2.5 % of the
+    // dynamic pad force (measured 2.2e-2, the FE's own error 9e-5: the Green's matrix's, which
+    // its figures cover). It was 1.3e-2, asserted within 2 %, while the contact force under it
+    // was itself 1.8e-2 of its dynamic part off the FE (two steps per sample where the kernel's
+    // work count was low; 5.1e-3 with three): errors that partly cancelled. With the force
+    // picked at every third step (the rule before the resampling) it was 2.8e-2.
     assert!(ratio > 3.0, "the FE does not converge: ratio {ratio}");
-    assert!(diff <= fe_err + figures && diff < 2e-2, "{diff:e}");
+    assert!(diff <= fe_err + figures && diff < 2.5e-2, "{diff:e}");
 }

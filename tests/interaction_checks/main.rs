@@ -20,6 +20,7 @@ mod independent;
 mod stored;
 
 mod bogies;
+mod impact_peaks;
 mod impacts;
 mod limits;
 mod linear_limit;

@@ -364,12 +364,16 @@ export const VIEW_DEFS = {
 };
 
 
+// A peak in kN with its error figure (none for a preview).
+const withError = (f, e) => `${(f / 1e3).toFixed(1)}${Number.isFinite(e) ? ` ± ${(e / 1e3).toFixed(2)}` : ''}`;
+
 // P1 and P2 of the first impacts met (all of them: `--output peaks` on the CLI line).
-const peakNote = (peaks) => {
+const peakNote = (peaks, advice) => {
   if (!peaks.length) return '';
-  const each = peaks.slice(0, 6).map((k) => `wheel ${k.wheel} ${k.kind} at ${Math.max(k.enter, 0).toFixed(3)} s: P1 ${(k.p1 / 1e3).toFixed(1)} kN, P2 ${(k.p2 / 1e3).toFixed(1)} kN`);
+  const raise = advice ? ` A P1's error figure is above 0.5 % of its dynamic peak P1 − P: a band of ${advice} Hz brings it within.` : '';
+  const each = peaks.slice(0, 6).map((k) => `wheel ${k.wheel} ${k.kind} at ${Math.max(k.enter, 0).toFixed(3)} s: P1 ${withError(k.p1, k.p1Error)} kN, P2 ${withError(k.p2, k.p2Error)} kN`);
   const more = peaks.length > 6 ? ` (${peaks.length - 6} more)` : '';
-  return ` Impacts (P2: the force low-passed at 200 Hz): ${each.join('; ')}${more}.`;
+  return ` Impacts (P2: the force low-passed at 200 Hz): ${each.join('; ')}${more}.${raise}`;
 };
 
 VIEW_DEFS.wheel = {
@@ -417,7 +421,7 @@ VIEW_DEFS.wheel = {
           ...r.axles.map((a, k) => ({ label: `wheel ${k + 2} (${a.behind.toFixed(2)} m behind)`, y: kn(a.force), color: ctx.colors[(k + 1) % 6], dash: k % 2 ? [5, 3] : undefined })),
         ],
         csvHeader: ['t_s', 'force_kN', ...r.axles.map((_, k) => `force_kN_${k + 2}`)],
-        note: `${r.axles.length ? 'wheel 1: ' : ''}F ${(r.minForce / 1e3).toFixed(2)} … ${(r.maxForce / 1e3).toFixed(2)} kN ${settle}; ${lost}; ${Number.isFinite(r.bandError) ? `estimated error ≤ ${(100 * r.bandError).toFixed(2)} % of P${r.axles.length ? ' (the wheels\' largest)' : ''}` : 'preview to half the band, the full result follows'}.${r.axles.map((a, k) => ` Wheel ${k + 2}: ${(a.minForce / 1e3).toFixed(2)} … ${(a.maxForce / 1e3).toFixed(2)} kN${a.firstLoss === null ? '' : `, contact lost for ${(1e3 * a.lossTimeWindow).toFixed(2)} ms`}${Number.isFinite(a.bandError) ? `, error ≤ ${(100 * a.bandError).toFixed(2)} %` : ''}.`).join('')}${peakNote(r.peaks)}`,
+        note: `${r.axles.length ? 'wheel 1: ' : ''}F ${(r.minForce / 1e3).toFixed(2)} … ${(r.maxForce / 1e3).toFixed(2)} kN ${settle}; ${lost}; ${Number.isFinite(r.bandError) ? `estimated error ≤ ${(100 * r.bandError).toFixed(2)} % of P${r.axles.length ? ' (the wheels\' largest)' : ''}` : 'preview to half the band, the full result follows'}.${r.axles.map((a, k) => ` Wheel ${k + 2}: ${(a.minForce / 1e3).toFixed(2)} … ${(a.maxForce / 1e3).toFixed(2)} kN${a.firstLoss === null ? '' : `, contact lost for ${(1e3 * a.lossTimeWindow).toFixed(2)} ms`}${Number.isFinite(a.bandError) ? `, error ≤ ${(100 * a.bandError).toFixed(2)} %` : ''}.`).join('')}${peakNote(r.peaks, r.bandAdvice)}`,
       }),
       card(ctx.root, {
         id: 'wheel-disp', title: 'Wheel and rail under the wheel (down positive), roughness', xLabel: 'time (s)', yLabel: 'displacement (mm)', x: t,
@@ -549,8 +553,9 @@ function resultTables(box, r) {
   ]);
   const tables = [table(`Each wheel after ${r.settle} s`, ['wheel', 'behind the first (m)', 'least F (kN)', 'largest F (kN)', 'contact lost', 'error ≤ (of P)'], perWheel)];
   if (r.peaks.length) {
-    tables.push(table('Each impact met (P2: the force low-passed at 200 Hz)', ['wheel', 'impact', 'at (s)', 'P1 (kN)', 'P2 (kN)'],
-      r.peaks.map((k) => [String(k.wheel), k.kind, Math.max(k.enter, 0).toFixed(4), kn(k.p1), kn(k.p2)])));
+    const within = (e) => (Number.isFinite(e) ? kn(e) : 'preview');
+    tables.push(table('Each impact met (P2: the force low-passed at 200 Hz)', ['wheel', 'impact', 'at (s)', 'P1 (kN)', 'P1 error ≤ (kN)', 'P2 (kN)', 'P2 error ≤ (kN)'],
+      r.peaks.map((k) => [String(k.wheel), k.kind, Math.max(k.enter, 0).toFixed(4), kn(k.p1), within(k.p1Error), kn(k.p2), within(k.p2Error)])));
   }
   box.replaceChildren(...tables);
 }

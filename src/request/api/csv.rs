@@ -195,14 +195,28 @@ pub fn interaction_harmonics_csv(r: &crate::wheel_rail::interaction::Interaction
     out
 }
 
-/// CSV `wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s`: the largest forces of every
-/// wheel at every impact ([`crate::wheel_rail::interaction::Peak`]; P2 low-passed at 200 Hz).
+/// CSV `wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s,p1_error_N,p2_error_N`: the
+/// largest forces of every wheel at every impact and their error figures
+/// ([`crate::wheel_rail::interaction::Peak`]; P2 low-passed at 200 Hz; an error figure is
+/// `inf` without the error figure's run).
 pub fn interaction_peaks_csv(r: &crate::wheel_rail::interaction::Interaction) -> String {
-    let mut out = String::from("wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s\n");
+    let mut out = String::from(
+        "wheel,impact,kind,enter_s,leave_s,p1_N,t_p1_s,p2_N,t_p2_s,p1_error_N,p2_error_N\n",
+    );
     for k in &r.peaks {
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{}\n",
-            k.wheel, k.impact, k.kind, k.enter, k.leave, k.p1, k.t_p1, k.p2, k.t_p2
+            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            k.wheel,
+            k.impact,
+            k.kind,
+            k.enter,
+            k.leave,
+            k.p1,
+            k.t_p1,
+            k.p2,
+            k.t_p2,
+            k.p1_error,
+            k.p2_error
         ));
     }
     out

@@ -115,13 +115,22 @@ fn impacts_part(r: &Interaction) -> String {
         .iter()
         .take(4)
         .map(|k| {
+            let within = |e: f64| {
+                if e.is_finite() {
+                    format!(" ± {:.2}", e / 1e3)
+                } else {
+                    String::new()
+                }
+            };
             format!(
-                "wheel {} {} at {:.4} s P1 {:.1} kN, P2 {:.1} kN",
+                "wheel {} {} at {:.4} s P1 {:.1}{} kN, P2 {:.1}{} kN",
                 k.wheel,
                 k.kind,
                 k.enter.max(0.0),
                 k.p1 / 1e3,
-                k.p2 / 1e3
+                within(k.p1_error),
+                k.p2 / 1e3,
+                within(k.p2_error)
             )
         })
         .collect();
@@ -130,8 +139,14 @@ fn impacts_part(r: &Interaction) -> String {
     } else {
         String::new()
     };
+    let advice = r.band_advice.map_or(String::new(), |b| {
+        format!(
+            "; a P1's error figure is above {:.0e} of its dynamic peak P1 − P: --band {b:.0} brings it within",
+            crate::wheel_rail::interaction::PEAK_TARGET
+        )
+    });
     format!(
-        "impacts (P2 low-passed at {:.0} Hz): {}{more}; ",
+        "impacts (P2 low-passed at {:.0} Hz): {}{more}{advice}; ",
         crate::wheel_rail::interaction::P2_CUTOFF,
         each.join("; ")
     )

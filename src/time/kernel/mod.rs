@@ -20,7 +20,7 @@ mod sums;
 mod tests;
 mod thinned;
 
-pub(crate) use own::kernel_and_plan;
+pub(crate) use own::{kernel_and_plan, plan_fits};
 pub(crate) use pair::{pair_kernels, PairKernel};
 pub use read::CoarseLags;
 
@@ -125,8 +125,14 @@ impl Default for Steps {
 /// a 50 mm flat's 266 kN impact at 100 km/h by 0.16 N.
 pub const OWN_NODES: f64 = 0.007;
 
-/// Most receivers × lags × spectral lines of one kernel (about a second of work natively).
-pub const MAX_KERNEL_WORK: f64 = 6e8;
+/// Most multiply-adds of one kernel's sums over the lines (`own::products_per_lag`: the
+/// products the thinned sums compute, not receivers × lags × lines): about 2 s natively on
+/// two cores (a wheel at 10 m/s with a 4 kHz band needs 4.5e9).
+pub const MAX_KERNEL_WORK: f64 = 6e9;
+
+/// Most entries (receivers × lags) of one kernel: the sums and their layouts hold about 45 B
+/// per entry at their peak (a wheel at 10 m/s with a 4 kHz band: 9.7e6 entries, 420 MB).
+pub const MAX_KERNEL_ENTRIES: f64 = 1.2e7;
 
 /// Kernel steps per sample of the band-limited g (dt = 1/(2 f_stop · r)), where the work
 /// allows. Against the node-aligned FE reference (docs/validation.md) the smooth-rail force at

@@ -96,6 +96,14 @@ pub(crate) fn kernel_and_plan(
     Ok((kernel, plan))
 }
 
+/// Whether [`kernel_and_plan`] would build a rolling kernel for these inputs: accepted, and
+/// its plan within the work and entry limits (the plan alone, nothing summed).
+pub(crate) fn plan_fits(p: &Params, v: f64, x0: f64, memory: f64, band: f64, steps: Steps) -> bool {
+    let p = &p.for_time_domain();
+    check(p, v, x0, memory, band).is_ok()
+        && StepPlan::new(p, v, memory, band, steps, Some(steps.scale)).is_ok()
+}
+
 /// The model (in causal form), speed, start, memory and band a kernel accepts.
 fn check(p: &Params, v: f64, x0: f64, memory: f64, f_band: f64) -> Result<(), Error> {
     p.validate()?;
@@ -154,23 +162,24 @@ impl StepPlan {
             reach = (reach * 0.95).max(1.0);
         }
         let window = scale.map_or(full, |s| full.narrowed(s));
-        let at = |r: f64, win: &Window| Trial::new(v, p.d, memory, reach, r, win, steps.multiple);
+        let at = |r: f64, win: &Window| Trial::new(v, p.d, memory, reach, r, win, steps);
+        // Work and entries grow as r² or faster.
         let mut r = steps.refine;
         for _ in 0..8 {
-            let work = at(r, &full).work;
-            if work <= MAX_KERNEL_WORK || r <= 1.0 {
+            let over = at(r, &full).over();
+            if over <= 1.0 || r <= 1.0 {
                 break;
             }
-            // The work grows as r².
-            r = (r * (MAX_KERNEL_WORK / work).sqrt() * 0.98).max(1.0);
+            r = (r / over.sqrt() * 0.98).max(1.0);
         }
         let t = at(r, &window);
-        if at(r, &full).work > MAX_KERNEL_WORK {
+        let f = at(r, &full);
+        if f.over() > 1.0 {
             return Err(Error::input(
                 "speed",
                 format!(
-                    "at V = {v} m/s the wheel crosses a bay in {} steps of {:.3e} s: the kernel needs {:.2e} operations (at most {MAX_KERNEL_WORK:.0e}); raise the speed, lower `band` or `memory`",
-                    t.receivers, t.part.dt, t.work
+                    "at V = {v} m/s the wheel crosses a bay in {} steps of {:.3e} s: the kernel needs {:.2e} products (at most {MAX_KERNEL_WORK:.0e}) and {:.2e} entries (at most {MAX_KERNEL_ENTRIES:.1e}); raise the speed, lower `band` or `memory`",
+                    f.receivers, f.part.dt, f.work, f.entries
                 ),
             ));
         }
@@ -194,6 +203,7 @@ struct Trial {
     lags: usize,
     receivers: usize,
     work: f64,
+    entries: f64,
     widen: f64,
     cycles: usize,
 }
@@ -202,37 +212,62 @@ impl Trial {
     /// The partition, memory, receivers and work of steps r times finer than `win` needs,
     /// the window widened by up to `reach` (at most [`WIDEN_NYQUIST`] of the step's Nyquist
     /// frequency) over its [`wide_cycles`].
-    fn new(
-        v: f64,
-        d: f64,
-        memory: f64,
-        reach: f64,
-        r: f64,
-        win: &Window,
-        multiple: usize,
-    ) -> Trial {
+    fn new(v: f64, d: f64, memory: f64, reach: f64, r: f64, win: &Window, steps: Steps) -> Trial {
         let x = reach.min(WIDEN_NYQUIST * r).max(1.0);
         // Force a periodic partition (per_bay) for every V > 0, however slow.
-        let part =
-            Partition::new(win.dt_max() / r, v, d, usize::MAX / 4).commensurate(multiple, v, d);
+        let part = Partition::new(win.dt_max() / r, v, d, usize::MAX / 4).commensurate(
+            steps.multiple,
+            v,
+            d,
+        );
         let lags = (memory / part.dt).floor() as usize;
         let receivers = part.per_bay.unwrap_or(1);
         let cycles = wide_cycles(receivers, part.dt);
-        // Receivers × lags × lines: the base band over the memory, the widening's part over
-        // its cycles.
         let base = (win.f_stop / win.df).ceil();
         let extra = ((x - 1.0) * win.f_stop / win.df).ceil();
         let wide_lags = (cycles * receivers).min(lags + 1);
-        let work = receivers as f64 * ((lags + 1) as f64 * base + wide_lags as f64 * extra);
+        let sparse = if steps.coarse && v > 0.0 {
+            CoarseLags::new(receivers, part.dt, lags, win.f_stop)
+                .sparse()
+                .map_or(0, |(lo, hi)| hi.saturating_sub(lo) + 1)
+        } else {
+            0
+        };
+        let per_lag = products_per_lag(receivers, Thinned::every(steps.nodes, v * part.dt), v);
+        // The base band over the memory (the sparse lags at half), the widening's part over
+        // its cycles.
+        let lags_built = (lags + 1) as f64 - 0.5 * sparse as f64;
+        let work = per_lag * (lags_built * base + wide_lags as f64 * extra);
         Trial {
             part,
             lags,
             receivers,
             work,
+            entries: receivers as f64 * (lags + 1) as f64,
             widen: x,
             cycles,
         }
     }
+
+    /// How far the trial is over the limits of work and entries (≤ 1: within).
+    fn over(&self) -> f64 {
+        (self.work / MAX_KERNEL_WORK).max(self.entries / MAX_KERNEL_ENTRIES)
+    }
+}
+
+/// Multiply-adds of the sums over the lines (`sums`) per spectral line and lag of a kernel of
+/// `n` receivers per bay, its sources summed every `thin`-th: per bay cycle (n lags) each
+/// line's four real terms times the summed sources' rows (every `thin`-th and the last) and,
+/// thinned, the first and last `thin` receivers' columns for every source (the diagonals'
+/// ends), over the n receivers. One receiver for a standing load.
+fn products_per_lag(n: usize, thin: usize, v: f64) -> f64 {
+    if v <= 0.0 || n <= 1 {
+        return 4.0;
+    }
+    let thin = thin.clamp(1, n);
+    let rows = n.div_ceil(thin) + usize::from(thin > 1);
+    let ends = if thin > 1 { (2 * thin).min(n) } else { 0 };
+    4.0 * (rows + ends).min(2 * n) as f64
 }
 
 /// Receivers by local position from the sleeper, l_s = r0' + s·ds, s < N, r0' = r0 mod ds:
@@ -354,4 +389,47 @@ fn kernel_matrix(
         full.clone()
     };
     (vec![full, narrow], hsum)
+}
+
+#[cfg(test)]
+mod limits {
+    use super::*;
+
+    /// The wheel–rail kernel's steps for speed v and band `band`: its plan, and the step the
+    /// full refinement gives.
+    fn plan(v: f64, band: f64) -> (Result<StepPlan, Error>, f64) {
+        let p = Params::default().for_time_domain();
+        let steps = Steps {
+            widen: WINDOW_WIDEN,
+            contact: 1.5e9,
+            nodes: OWN_NODES,
+            coarse: true,
+            ..Steps::default()
+        };
+        let dt = Window::for_load(band, v, p.d, 0.12).dt_max() / STEP_REFINE;
+        (StepPlan::new(&p, v, 0.12, band, steps, Some(1.0)), dt)
+    }
+
+    /// Issue 34 (3): the limits count what a kernel costs (the products of the thinned sums
+    /// and the entries they hold), so twice the default band keeps the full step refinement
+    /// at every speed from 10 to 100 m/s, where a count of receivers × lags × lines refused
+    /// 13.9 m/s (7.3e8 of 6e8). Slower, the steps coarsen until r = 1, and beyond that the
+    /// request is refused naming the speed and both counts.
+    #[test]
+    fn twice_the_default_band_keeps_its_steps_from_10_m_s() {
+        for v in [10.0, 13.9, 20.0, 30.0, 50.0, 70.0, 100.0] {
+            let (sp, dt) = plan(v, 4000.0);
+            let sp = sp.unwrap();
+            // The partition shortens the step a little to make a bay whole steps.
+            let ratio = sp.part.dt / dt;
+            assert!((0.97..=1.0 + 1e-12).contains(&ratio), "{v} m/s: {ratio}");
+        }
+        let (sp, dt) = plan(2.0, 4000.0);
+        assert!(sp.unwrap().part.dt > 1.2 * dt, "2 m/s coarsens its steps");
+        let e = plan(0.3, 4000.0).0.err().expect("refused");
+        assert_eq!((e.param.as_str(), e.input), ("speed", true));
+        for part in ["products", "entries", "lower `band`"] {
+            assert!(e.to_string().contains(part), "{e}");
+        }
+    }
 }

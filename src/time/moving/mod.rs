@@ -18,8 +18,8 @@ pub mod receptance;
 
 pub use super::force::{Force, MAX_FORCE};
 pub use super::kernel::{
-    moving_kernel, CoarseLags, Kernel, MAX_KERNEL_WORK, OWN_NODES, SHEAR_STEP_DECAY, STEP_REFINE,
-    STIFF_CONTACT, WIDE_LAGS, WINDOW_WIDEN,
+    moving_kernel, CoarseLags, Kernel, MAX_KERNEL_ENTRIES, MAX_KERNEL_WORK, OWN_NODES,
+    SHEAR_STEP_DECAY, STEP_REFINE, STIFF_CONTACT, WIDE_LAGS, WINDOW_WIDEN,
 };
 pub use super::samples::V_MAX;
 pub use greens_matrix::{greens_matrix, GreensMatrix, MAX_MATRIX};

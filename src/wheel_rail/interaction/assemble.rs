@@ -1,7 +1,7 @@
 //! The result of a run ([`Interaction`]) from its runs: per wheel the extremes, contact loss
 //! and error figure, the impact peaks, the first wheel's harmonics and spectra.
 
-use super::figure::band_errors;
+use super::figure::{band_advice, band_errors, peak_errors};
 use super::result::{Axle, Body, Bogie, Interaction, Spectra};
 use super::roll::Rolled;
 use super::setup::Setup;
@@ -50,11 +50,15 @@ pub(super) fn interaction_from(
         .enumerate()
         .map(|(a, ((run, rough), e))| wheel_summary(run, rough, s0, dt, e, train.at[a]))
         .collect();
-    let peaks = if v > 0.0 {
+    let mut peaks = if v > 0.0 {
         impact_passes(setup, &axles, dt)
     } else {
         Vec::new()
     };
+    if let Some(coarse) = &coarse {
+        let forces: Vec<&[f64]> = axles.iter().map(|a| &a.force[..]).collect();
+        peak_errors(&mut peaks, (&forces, dt), coarse, band);
+    }
     let first = axles.remove(0);
     let band_error = axles
         .iter()
@@ -95,6 +99,7 @@ pub(super) fn interaction_from(
         bodies: bodies.into_iter().map(body).collect(),
         pair_kernels: train.kernels.len(),
         pair_cut: train.cut,
+        band_advice: band_advice(p, setup, band, &peaks),
         peaks,
     })
 }

@@ -1,11 +1,16 @@
 //! The error figure: each wheel's force against the consistent coarser run's, low-passed to
 //! the band both resolve.
 
-use super::lowpass::{lowpass_taps, Taps, LOWPASS_ZEROS};
+use super::lowpass::{lowpass_at, lowpass_taps, Taps, LOWPASS_ZEROS};
+use super::result::{Peak, PEAK_AFTER, PEAK_TARGET};
+use super::roll::kernel_key;
 use super::setup::Setup;
 use super::step::Run;
+use super::summary::impact_peaks;
 use super::train::whole_steps;
 use super::ErrorRun;
+use crate::params::Params;
+use crate::time::plan::Resolution;
 
 /// Per wheel, the error figure of the run (wheels `behind` the first, in steps of dt) against
 /// the coarser one. Each wheel of the coarser run, at its own whole steps, is where the run's is
@@ -92,4 +97,69 @@ fn coarse_errors(
             }
         })
         .collect()
+}
+
+/// Each impact's error figures: [`crate::time::plan::BAND_BOUND`] × what the peak changes by
+/// between the run (forces `fine`, step `dt`) and the error figure's run over the same pass,
+/// at least the largest change of the force there, both low-passed to the band `f_band` (the
+/// histories' rule, over the pass: a P1 within a few steps of a landing, where the two runs'
+/// peaks agreed by chance to 4 N, changed by 57 N around it; P2, the force low-passed further,
+/// changes by at most about as much, and alone it came out at 2 N where the FE differed by
+/// 6 N at 50 km/h). Both runs meet an impact at
+/// the same time: a flat turns with the wheel, and each wheel reads the rail's irregularities
+/// at its own place in both (`Roughness::profiles`). A pass the coarser run does not reach
+/// keeps an infinite figure.
+pub(super) fn peak_errors(
+    peaks: &mut [Peak],
+    (fine, dt): (&[&[f64]], f64),
+    coarse: &ErrorRun,
+    f_band: f64,
+) {
+    let dc = coarse.dt;
+    let bound = crate::time::plan::BAND_BOUND;
+    for k in peaks.iter_mut() {
+        let (x, xc) = (fine[k.wheel - 1], &coarse.forces[k.wheel - 1][..]);
+        let from = (k.enter.max(0.0) / dc).floor() as usize;
+        let to = (((k.leave + PEAK_AFTER) / dc).ceil() as usize + 1).min(xc.len());
+        let (p1, _, p2, _) = impact_peaks(xc, dc, from, to);
+        let last = (x.len() - 1) as f64 * dt;
+        let change = (from..to)
+            .map(|n| n as f64 * dc)
+            .filter(|&t| t <= last)
+            .map(|t| (lowpass_at(x, dt, f_band, t) - lowpass_at(xc, dc, f_band, t)).abs())
+            .fold(0.0f64, f64::max);
+        if p1.is_finite() && p2.is_finite() {
+            k.p1_error = bound * (k.p1 - p1).abs().max(change);
+            k.p2_error = bound * (k.p2 - p2).abs().max(change);
+        }
+    }
+}
+
+/// The band that brings every P1's error figure within [`PEAK_TARGET`] of its dynamic peak
+/// P1 − P (the figures fall at least as 1/band: `band` × the largest ratio, up to the next
+/// 100 Hz), lowered by tenths until its kernel fits the limits; none where every figure is
+/// within (or infinite: a preview), or no higher band fits.
+pub(super) fn band_advice(p: &Params, setup: &Setup, band: f64, peaks: &[Peak]) -> Option<f64> {
+    let load = setup.wheel.load;
+    let ratio = peaks
+        .iter()
+        .filter(|k| k.p1_error.is_finite() && k.p1 > load)
+        .map(|k| k.p1_error / (PEAK_TARGET * (k.p1 - load)))
+        .fold(0.0f64, f64::max);
+    if ratio <= 1.0 {
+        return None;
+    }
+    let mut want = (band * ratio / 100.0).ceil() * 100.0;
+    while want > band {
+        let at = Setup {
+            band: want,
+            ..setup.clone()
+        };
+        let k = kernel_key(p, &at, 1.0, Resolution::Full);
+        if crate::time::kernel::plan_fits(&k.p, k.speed, k.x0, k.memory, k.band, k.steps) {
+            return Some(want);
+        }
+        want = (0.9 * want / 100.0).floor() * 100.0;
+    }
+    None
 }

@@ -4,12 +4,12 @@ use num_complex::Complex64 as C64;
 use std::f64::consts::PI;
 
 /// Zero crossings a side of the windowed-sinc low-pass of [`lowpass_at`].
-pub(super) const LOWPASS_ZEROS: usize = 8;
+pub(crate) const LOWPASS_ZEROS: usize = 8;
 
 /// Samples x (step dt) low-passed to `fc` Hz at time t: Σ x_k h(t − t_k) / Σ h(t − t_k) with
 /// h(τ) = sinc(2 fc τ) × the Lanczos window over [`LOWPASS_ZEROS`] zero crossings a side
 /// (normalised: a constant passes exactly).
-pub(super) fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
+pub(crate) fn lowpass_at(x: &[f64], dt: f64, fc: f64, t: f64) -> f64 {
     lowpass_taps(x.len(), dt, fc, t).apply(x)
 }
 

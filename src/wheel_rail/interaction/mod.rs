@@ -26,7 +26,7 @@ mod assemble;
 mod cache;
 mod figure;
 pub mod linear;
-mod lowpass;
+pub(crate) mod lowpass;
 pub mod result;
 mod roll;
 pub mod setup;
@@ -38,7 +38,9 @@ mod train;
 
 pub use cache::forget_kernels;
 pub use linear::linear_harmonic;
-pub use result::{Axle, Body, Bogie, Harmonic, Interaction, Peak, Spectra, P2_CUTOFF, PEAK_AFTER};
+pub use result::{
+    Axle, Body, Bogie, Harmonic, Interaction, Peak, Spectra, P2_CUTOFF, PEAK_AFTER, PEAK_TARGET,
+};
 pub use setup::{Setup, DEFAULT_BAND, DEFAULT_MEMORY, MAX_AXLES, MAX_ROLLING, MAX_TRAIN, MIN_BAND};
 pub use train::PAIR_CUT;
 

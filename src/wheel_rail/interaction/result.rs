@@ -76,7 +76,15 @@ pub struct Interaction {
     pub pair_cut: f64,
     /// Every wheel's passes over every impact, by time.
     pub peaks: Vec<Peak>,
+    /// Where a P1's error figure is above [`PEAK_TARGET`] of its dynamic peak P1 − P: the band
+    /// that brings every one within it (the figures fall at least as 1/band) and whose kernel
+    /// fits the limits, Hz (none: every P1 is within, or no band that fits would be).
+    pub band_advice: Option<f64>,
 }
+
+/// The share of the dynamic peak P1 − P that a P1's error figure should stay within
+/// (`band_advice`).
+pub const PEAK_TARGET: f64 = 5e-3;
 
 /// Low-pass of the P2 force, Hz: the dipped joint's P2 (the unsprung mass bouncing on the
 /// track's stiffness, 30–100 Hz) passes, the P1 (the wheel and the rail's mass on the Hertz
@@ -103,6 +111,10 @@ pub struct Peak {
     /// P2: the largest force low-passed at [`P2_CUTOFF`], N, and when.
     pub p2: f64,
     pub t_p2: f64,
+    /// Error figures of P1 and P2, N (`figure::peak_errors`; infinite without the error
+    /// figure's run, as a preview's).
+    pub p1_error: f64,
+    pub p2_error: f64,
 }
 
 /// A car body's motion: bounce (m, down positive) and pitch (rad, lowering its rear); and

@@ -34,6 +34,8 @@ pub(super) fn impact_passes(setup: &Setup, axles: &[Axle], dt: f64) -> Vec<Peak>
                     t_p1,
                     p2,
                     t_p2,
+                    p1_error: f64::INFINITY,
+                    p2_error: f64::INFINITY,
                 });
             }
         }
@@ -95,10 +97,25 @@ pub(super) fn band_limited_extremes(x: &[f64], from: usize) -> (f64, f64) {
         // Only away from the ends (the reconstruction needs samples on both sides) and where
         // no sample it uses is clipped at 0 (a clipped signal is not band-limited: the
         // reconstruction would ring, e.g. below 0 next to a loss of contact).
-        if i >= from.max(A) && i + A < n && x[i + 1 - A..=i + A].iter().all(|v| *v != 0.0) {
+        let unclipped = |a: usize, b: usize| x[a..=b].iter().all(|v| *v != 0.0);
+        let local: Option<Box<dyn Fn(f64) -> f64>> =
+            if i >= from.max(A) && i + A < n && unclipped(i + 1 - A, i + A) {
+                Some(Box::new(at))
+            } else if i >= from.max(2) && i + 2 < n && unclipped(i - 2, i + 2) {
+                // Near a clip (the P1 of a wheel landing after contact loss, a few steps
+                // later) the smooth peak between its clean neighbours: the quartic through
+                // the five samples around it (the largest sample alone was up to ⅛ F'' dt²
+                // low, 0.35 kN of a flat's 85 kN P1 at 2 kHz).
+                Some(Box::new(move |t: f64| {
+                    lagrange5(&x[i - 2..=i + 2], t - i as f64 + 2.0)
+                }))
+            } else {
+                None
+            };
+        if let Some(f) = local {
             for j in 0..=2 * SUB {
                 let t = i as f64 - 1.0 + j as f64 / SUB as f64;
-                best = best.max(sign * at(t));
+                best = best.max(sign * f(t));
             }
         }
         sign * best
@@ -107,6 +124,19 @@ pub(super) fn band_limited_extremes(x: &[f64], from: usize) -> (f64, f64) {
     let imax = from + (0..win.len()).fold(0, |b, j| if win[j] > win[b] { j } else { b });
     let imin = from + (0..win.len()).fold(0, |b, j| if win[j] < win[b] { j } else { b });
     (refine(imax, 1.0), refine(imin, -1.0))
+}
+
+/// The polynomial through y[0..5] at the nodes 0 … 4, at u.
+fn lagrange5(y: &[f64], u: f64) -> f64 {
+    (0..5)
+        .map(|k| {
+            let w: f64 = (0..5)
+                .filter(|&m| m != k)
+                .map(|m| (u - m as f64) / (k as f64 - m as f64))
+                .product();
+            w * y[k]
+        })
+        .sum()
 }
 
 /// Time with d < 0 from sample `from` on (d linear between samples, so each sign change is
