@@ -49,29 +49,22 @@ fn passes(radius: f64, length: f64, first: f64, v: f64, duration: f64) -> Vec<(f
         .collect()
 }
 
-/// The largest value of the samples x[range] (step 1), between the samples too: the quartic
-/// through the five samples around the largest, on a fine grid, written out here.
+/// The largest value of the samples x[range] (step 1), between the samples too: the vertex of
+/// the parabola through the largest and its two neighbours (its error is of order F‴ Δt³,
+/// below a newton on these meshes' steps), written out here.
 fn peak_between(x: &[f64], range: std::ops::Range<usize>) -> f64 {
     let i = range
         .clone()
         .fold(range.start, |b, k| if x[k] > x[b] { k } else { b });
-    if i < 2 || i + 2 >= x.len() || x[i - 2..=i + 2].contains(&0.0) {
+    if i < 1 || i + 1 >= x.len() || x[i - 1] == 0.0 || x[i + 1] == 0.0 {
         return x[i];
     }
-    let quartic = |u: f64| -> f64 {
-        (0..5)
-            .map(|k| {
-                let w: f64 = (0..5)
-                    .filter(|&m| m != k)
-                    .map(|m| (u - m as f64) / (k as f64 - m as f64))
-                    .product();
-                w * x[i - 2 + k]
-            })
-            .sum()
-    };
-    (0..=200)
-        .map(|j| quartic(1.0 + j as f64 / 100.0))
-        .fold(x[i], f64::max)
+    let (a, b, c) = (x[i - 1], x[i], x[i + 1]);
+    let curvature = a - 2.0 * b + c;
+    if curvature >= 0.0 {
+        return b;
+    }
+    b - (a - c) * (a - c) / (8.0 * curvature)
 }
 
 /// Per FE mesh and pass: P1 (the largest force over the pass and the 20 ms after it,
