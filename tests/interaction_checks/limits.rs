@@ -112,3 +112,53 @@ fn wheels_far_apart_roll_as_lone_wheels() {
         "{d1}, {d2}"
     );
 }
+
+/// A train whose pair kernels would hold more than the limit (two coaches at 10 m/s: 26 pair
+/// kernels of 2.9e6 entries each with three steps per sample, 2.1 GB) is built again with
+/// coarser steps and runs: its step is longer than a lone wheel's at the same speed and band
+/// (which keeps three steps per sample), each wheel's force stays near its static load on a
+/// smooth rail, and its error figure is finite. Before the limit it held 2.1 GB natively.
+#[test]
+fn a_crowded_train_takes_coarser_steps_instead_of_the_memory() {
+    let p = Params::default();
+    let lone = Setup {
+        speed: 10.0,
+        x0: 0.0,
+        duration: 0.02,
+        band: 2000.0,
+        memory: DEFAULT_MEMORY,
+        settle: Some(0.0),
+        wheel: Wheel::default(),
+        roughness: Roughness::Smooth,
+        defects: vec![],
+        axles: vec![],
+        impacts: vec![],
+        vehicle: None,
+    };
+    let train = Setup {
+        vehicle: Some(trackvib::vehicle::Vehicle {
+            cars: 2,
+            ..trackvib::vehicle::Vehicle::coach()
+        }),
+        ..lone.clone()
+    };
+    let (a, b) = (
+        interaction(&p, &lone).unwrap(),
+        interaction(&p, &train).unwrap(),
+    );
+    println!(
+        "two coaches at 10 m/s: step {:.3e} s (a lone wheel's {:.3e} s), {} pair kernels, error figure {:.1e}",
+        b.dt, a.dt, b.pair_kernels, b.band_error
+    );
+    assert!(b.dt > 1.2 * a.dt, "{} vs {}", b.dt, a.dt);
+    assert!(b.band_error.is_finite());
+    // Each wheel starts at its static load (the vehicle's share) and stays near it.
+    let forces = b.axles.iter().map(|x| &x.force).chain([&b.force]);
+    for f in forces {
+        assert!(
+            f.iter().all(|x| (x / f[0] - 1.0).abs() < 0.05),
+            "{:?}",
+            f.first()
+        );
+    }
+}

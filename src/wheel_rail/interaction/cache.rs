@@ -81,15 +81,7 @@ pub(super) fn kernels(key: KernelKey) -> Result<Kernels, Error> {
     if let Some((_, k)) = kept().kernels.iter().find(|(k, _)| *k == key) {
         return Ok(k.clone());
     }
-    let (k, plan) = kernel_and_plan(
-        &key.p,
-        key.speed,
-        key.x0,
-        key.memory,
-        key.band,
-        Some(key.steps),
-    )?;
-    let train = Train::new(&key.p, key.speed, &key.axles, &k, &plan)?;
+    let (k, plan, train) = built(&key)?;
     let built = Kernels {
         kernel: Arc::new(k),
         plan: Arc::new(plan),
@@ -102,6 +94,36 @@ pub(super) fn kernels(key: KernelKey) -> Result<Kernels, Error> {
         kernels.remove(0);
     }
     Ok(built)
+}
+
+/// The kernel, its plan and the train for `key`: where the train's pair kernels would hold
+/// more than [`super::train::MAX_PAIR_ENTRIES`], all built again with coarser steps: the
+/// entries fall as r² (r steps per sample), and r is divided by the whole excess, as the count
+/// is only a lower bound of what the train needs; down to r = 1, past which the request is
+/// refused.
+fn built(key: &KernelKey) -> Result<(Kernel, Plan, Train), Error> {
+    let mut steps = key.steps;
+    loop {
+        let (k, plan) =
+            kernel_and_plan(&key.p, key.speed, key.x0, key.memory, key.band, Some(steps))?;
+        match Train::new(&key.p, key.speed, &key.axles, &k, &plan)? {
+            Ok(train) => return Ok((k, plan, train)),
+            Err(c) if steps.refine > 1.0 => {
+                let over = (c.wanted * c.entries) as f64 / super::train::MAX_PAIR_ENTRIES;
+                steps.refine = (steps.refine / over * 0.98).max(1.0);
+            }
+            Err(c) => {
+                return Err(Error::input(
+                    "axles",
+                    format!(
+                        "the train's pair kernels would hold {:.1e} entries or more (at most {:.0e}): raise the speed, lower `band` or `memory`, or take fewer wheels",
+                        (c.wanted * c.entries) as f64,
+                        super::train::MAX_PAIR_ENTRIES
+                    ),
+                ))
+            }
+        }
+    }
 }
 
 /// Forgets the kept kernels (benchmarks of a fresh build, tests that compare one).

@@ -71,6 +71,21 @@ pub const PAIR_CUT: f64 = 1e-4;
 /// Pair kernels built in one pass over the spectral lines (a four-axle car has 8 distances).
 pub(super) const PAIR_BATCH: usize = 8;
 
+/// Most entries (receivers × lags) of a train's pair kernels together, about 1 GB natively
+/// (about 24 B each at the peak). The kernels' own limits do not see them (how many there
+/// are, the cut decides while they are built): a train that needs more is built again with
+/// coarser steps ([`Crowded`]). Eight coaches at 80 m/s hold 3.7e7; two coaches at 10 m/s
+/// wanted 7.4e7 (2.1 GB) with three steps per sample.
+pub(super) const MAX_PAIR_ENTRIES: f64 = 4e7;
+
+/// A train's pair kernels would exceed [`MAX_PAIR_ENTRIES`]: at least `wanted` of them, of
+/// `entries` each.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Crowded {
+    pub(super) wanted: usize,
+    pub(super) entries: usize,
+}
+
 /// A pair's distance in steps of V·dt: `whole` + `frac` (0 ≤ frac < 1; 0 within 1e-9 of a
 /// whole step), the source behind the receiver (ahead if negative).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -115,7 +130,7 @@ impl Train {
         axles: &[f64],
         k: &Kernel,
         plan: &Plan,
-    ) -> Result<Self, Error> {
+    ) -> Result<Result<Self, Crowded>, Error> {
         let ds = speed * k.dt;
         let at: Vec<f64> = std::iter::once(0.0).chain(axles.iter().copied()).collect();
         let behind = whole_steps(axles, ds);
@@ -138,7 +153,10 @@ impl Train {
         let mut whole: Vec<i64> = wanted.iter().flat_map(|o| o.ends()).collect();
         whole.sort_by_key(|d| (d.abs(), *d));
         whole.dedup();
-        let (built, cut) = whole_kernels(p, k, plan, &whole)?;
+        let (built, cut) = match whole_kernels(p, k, plan, &whole)? {
+            Ok(b) => b,
+            Err(c) => return Ok(Err(c)),
+        };
         let found = |d: i64| {
             whole
                 .iter()
@@ -171,30 +189,38 @@ impl Train {
                     .collect()
             })
             .collect();
-        Ok(Train {
+        Ok(Ok(Train {
             at,
             behind,
             kernels,
             pair,
             rounding,
             cut,
-        })
+        }))
     }
 }
 
 /// The pair kernels of whole distances `whole` (nearest first), in batches of
 /// [`PAIR_BATCH`]: none for those below [`PAIR_CUT`] and all farther ones (the coupling falls
-/// with distance). Also the largest one left out.
+/// with distance). Also the largest one left out. [`Crowded`] before a batch that would take
+/// them past [`MAX_PAIR_ENTRIES`].
+type Built = (Vec<Option<PairKernel>>, f64);
+
 fn whole_kernels(
     p: &Params,
     k: &Kernel,
     plan: &Plan,
     whole: &[i64],
-) -> Result<(Vec<Option<PairKernel>>, f64), Error> {
+) -> Result<Result<Built, Crowded>, Error> {
     let (mut out, mut cut) = (Vec::with_capacity(whole.len()), 0.0f64);
     let mut far: Option<i64> = None;
+    let entries = k.x.len() * (k.lags + 1);
     for batch in whole.chunks(PAIR_BATCH) {
         let needed = |far: Option<i64>, d: i64| far.is_none_or(|f| d.abs() <= f);
+        let wanted = out.iter().flatten().count() + batch.len();
+        if batch.iter().any(|&d| needed(far, d)) && (wanted * entries) as f64 > MAX_PAIR_ENTRIES {
+            return Ok(Err(Crowded { wanted, entries }));
+        }
         let mut built = if batch.iter().any(|&d| needed(far, d)) {
             pair_kernels(p, k, plan, batch)?.into_iter()
         } else {
@@ -212,7 +238,7 @@ fn whole_kernels(
             }
         }
     }
-    Ok((out, cut))
+    Ok(Ok((out, cut)))
 }
 
 /// The kernel a fraction `frac` of a step beyond `lo` towards `hi` (one step further): each
