@@ -121,20 +121,8 @@ fn wheels_far_apart_roll_as_lone_wheels() {
 #[test]
 fn a_crowded_train_takes_coarser_steps_instead_of_the_memory() {
     let p = Params::default();
-    let lone = Setup {
-        speed: 10.0,
-        x0: 0.0,
-        duration: 0.02,
-        band: 2000.0,
-        memory: DEFAULT_MEMORY,
-        settle: Some(0.0),
-        wheel: Wheel::default(),
-        roughness: Roughness::Smooth,
-        defects: vec![],
-        axles: vec![],
-        impacts: vec![],
-        vehicle: None,
-    };
+    let mut lone = fe_case(Roughness::Smooth, vec![]);
+    (lone.speed, lone.x0, lone.duration, lone.settle) = (10.0, 0.0, 0.02, Some(0.0));
     let train = Setup {
         vehicle: Some(trackvib::vehicle::Vehicle {
             cars: 2,
