@@ -6,7 +6,7 @@
 // Run: scripts/dist.sh && node --test tests/e2e/
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { pageSession } from './harness.mjs';
+import { cli, pageSession } from './harness.mjs';
 import { IMPACTS, MODES, WHEELS, defects, vehicleChanges } from '../../www/js/wheel-lists.js';
 
 const session = pageSession();
@@ -125,6 +125,25 @@ test('the result as tables: each wheel\'s extremes, contact loss and error figur
     assert.ok(forces.every(Number.isFinite), `${forces}`);
     assert.deepEqual([Number(row[0]), ...row.slice(3, 7)], [wheel, ...forces.map(kn)]);
   });
+  assert.deepEqual(errors, []);
+});
+
+test('an impact whose P1 figure is above 0.5 % of its dynamic peak offers the CLI\'s band that brings it within, and one click runs it', async () => {
+  // The worn 50 mm flat at 130 km/h: the second impact's figure is 7.9e-3 of its dynamic peak.
+  const { page, errors } = await open('#view=wheel&wv=36.111&wT=0.161&wr=smooth&wimp=flat:0.05:worn:2.025');
+  await page.waitForFunction(() => !window.trackvib.last.preview, null, { timeout: 120_000 });
+  const advice = await page.evaluate(() => window.trackvib.last.results[0].bandAdvice);
+  const c = cli('interaction', '--preset', 'mazilu2010', '--speed', '36.111', '--duration', '0.161', '--roughness', 'smooth', '--impact', 'flat:0.05:worn:2.025');
+  assert.match(c.stderr, new RegExp(`--band ${advice} brings it within`));
+  assert.match(await page.textContent('#wband-advice'), new RegExp(`${advice} Hz`));
+  await page.click('#wband-advice');
+  await page.waitForFunction(() => !window.trackvib.last.preview && window.trackvib.last.results[0].bandAdvice === null, null, { timeout: 120_000 });
+  assert.equal(await page.inputValue('#wband'), String(advice));
+  assert.match(page.url(), new RegExp(`wband=${advice}`));
+  const figures = await page.evaluate(() => window.trackvib.last.results[0].peaks.map((k) => k.p1Error / (k.p1 - 98_100)));
+  console.log(`  band ${advice} Hz offered and run: P1 figures ${figures.map((f) => f.toExponential(1)).join(', ')} of the dynamic peaks`);
+  assert.ok(figures.every((f) => f <= 5e-3), `${figures}`);
+  assert.equal(await page.$('#wband-advice'), null);
   assert.deepEqual(errors, []);
 });
 

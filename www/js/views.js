@@ -557,7 +557,25 @@ function resultTables(box, r) {
     tables.push(table('Each impact met (P2: the force low-passed at 200 Hz)', ['wheel', 'impact', 'at (s)', 'P1 (kN)', 'P1 error ≤ (kN)', 'P2 (kN)', 'P2 error ≤ (kN)'],
       r.peaks.map((k) => [String(k.wheel), k.kind, Math.max(k.enter, 0).toFixed(4), kn(k.p1), within(k.p1Error), kn(k.p2), within(k.p2Error)])));
   }
+  if (r.bandAdvice) tables.push(bandAdvice(r.bandAdvice));
   box.replaceChildren(...tables);
+}
+
+/// The band that brings every P1's error figure within 0.5 % of its dynamic peak, as a button
+/// that puts it in the Band field (which recomputes, as typing it would).
+function bandAdvice(band) {
+  const p = document.createElement('p');
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.id = 'wband-advice';
+  b.textContent = `Use a band of ${band} Hz`;
+  b.addEventListener('click', () => {
+    const field = document.getElementById('wband');
+    field.value = String(band);
+    field.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  p.append(`A P1's error figure is above 0.5 % of its dynamic peak P1 − P. `, b);
+  return p;
 }
 
 function fitRequest(ctx) {
