@@ -2,6 +2,7 @@
 // answer. No physics here: every number comes from the wasm module.
 import { card, heatmap, symbolText, uPlot } from './plots.js';
 import { fromSI } from './state.js';
+import { peakNote, resultTables } from './wheel-result.js';
 
 const num = (s) => (String(s).trim() === '' ? NaN : Number(s));
 export const numList = (s) => String(s).split(',').map((x) => num(x.trim()));
@@ -364,18 +365,6 @@ export const VIEW_DEFS = {
 };
 
 
-// A peak in kN with its error figure (none for a preview).
-const withError = (f, e) => `${(f / 1e3).toFixed(1)}${Number.isFinite(e) ? ` ± ${(e / 1e3).toFixed(2)}` : ''}`;
-
-// P1 and P2 of the first impacts met (all of them: `--output peaks` on the CLI line).
-const peakNote = (peaks, advice) => {
-  if (!peaks.length) return '';
-  const raise = advice ? ` A P1's error figure is above 0.5 % of its dynamic peak P1 − P: a band of ${advice} Hz brings it within.` : '';
-  const each = peaks.slice(0, 6).map((k) => `wheel ${k.wheel} ${k.kind} at ${Math.max(k.enter, 0).toFixed(3)} s: P1 ${withError(k.p1, k.p1Error)} kN, P2 ${withError(k.p2, k.p2Error)} kN`);
-  const more = peaks.length > 6 ? ` (${peaks.length - 6} more)` : '';
-  return ` Impacts (P2: the force low-passed at 200 Hz): ${each.join('; ')}${more}.${raise}`;
-};
-
 VIEW_DEFS.wheel = {
   full: true, // needs the full module (interactionSetup, interaction)
   // The form's assembly (wheel-form.js) and the picture of the wheels rolling.
@@ -521,62 +510,6 @@ VIEW_DEFS.shape = {
     return `trackvib shape ${cliModel(ctx)} --freq ${ctx.s.shf} --source ${ctx.s.shx}${r.from === undefined ? '' : ` --range ${r.from}:${r.to} --points ${r.points}`}`;
   },
 };
-
-/// A table of `rows` under `headers` (text cells).
-function table(caption, headers, rows) {
-  const t = document.createElement('table');
-  t.className = 'params';
-  const c = document.createElement('caption');
-  c.textContent = caption;
-  const row = (cells, tag) => {
-    const tr = document.createElement('tr');
-    for (const text of cells) { const td = document.createElement(tag); td.textContent = text; tr.append(td); }
-    return tr;
-  };
-  const head = document.createElement('thead');
-  head.append(row(headers, 'th'));
-  const body = document.createElement('tbody');
-  body.append(...rows.map((r) => row(r, 'td')));
-  t.append(c, head, body);
-  return t;
-}
-
-/// The Wheel–rail result as tables: per wheel its extremes, contact loss and error figure;
-/// per impact met, P1 and P2 (the numbers of the summary and of `--output peaks`).
-function resultTables(box, r) {
-  const kn = (f) => (f / 1e3).toFixed(2);
-  const wheels = [{ behind: 0, minForce: r.minForce, maxForce: r.maxForce, lossTimeWindow: r.lossTimeWindow, firstLoss: r.firstLoss, bandError: r.bandError }, ...r.axles];
-  const perWheel = wheels.map((w, k) => [
-    String(k + 1), w.behind.toFixed(3), kn(w.minForce), kn(w.maxForce),
-    w.firstLoss === null ? 'never' : `${(1e3 * w.lossTimeWindow).toFixed(2)} ms`,
-    Number.isFinite(w.bandError) ? `${(100 * w.bandError).toFixed(2)} %` : 'preview',
-  ]);
-  const tables = [table(`Each wheel after ${r.settle} s`, ['wheel', 'behind the first (m)', 'least F (kN)', 'largest F (kN)', 'contact lost', 'error ≤ (of P)'], perWheel)];
-  if (r.peaks.length) {
-    const within = (e) => (Number.isFinite(e) ? kn(e) : 'preview');
-    tables.push(table('Each impact met (P2: the force low-passed at 200 Hz)', ['wheel', 'impact', 'at (s)', 'P1 (kN)', 'P1 error ≤ (kN)', 'P2 (kN)', 'P2 error ≤ (kN)'],
-      r.peaks.map((k) => [String(k.wheel), k.kind, Math.max(k.enter, 0).toFixed(4), kn(k.p1), within(k.p1Error), kn(k.p2), within(k.p2Error)])));
-  }
-  if (r.bandAdvice) tables.push(bandAdvice(r.bandAdvice));
-  box.replaceChildren(...tables);
-}
-
-/// The band that brings every P1's error figure within 0.5 % of its dynamic peak, as a button
-/// that puts it in the Band field (which recomputes, as typing it would).
-function bandAdvice(band) {
-  const p = document.createElement('p');
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.id = 'wband-advice';
-  b.textContent = `Use a band of ${band} Hz`;
-  b.addEventListener('click', () => {
-    const field = document.getElementById('wband');
-    field.value = String(band);
-    field.dispatchEvent(new Event('input', { bubbles: true }));
-  });
-  p.append(`A P1's error figure is above 0.5 % of its dynamic peak P1 − P. `, b);
-  return p;
-}
 
 function fitRequest(ctx) {
   return { model: ctx.model, data: { f: Array.from(ctx.measured.f), mag: Array.from(ctx.measured.mag) }, x: num(ctx.s.fx), free: ctx.freeSI };

@@ -98,17 +98,16 @@ pub(super) fn band_limited_extremes(x: &[f64], from: usize) -> (f64, f64) {
         // no sample it uses is clipped at 0 (a clipped signal is not band-limited: the
         // reconstruction would ring, e.g. below 0 next to a loss of contact).
         let unclipped = |a: usize, b: usize| x[a..=b].iter().all(|v| *v != 0.0);
-        let local: Option<Box<dyn Fn(f64) -> f64>> =
+        // Near a clip (the P1 of a wheel landing after contact loss, a few steps later) the
+        // smooth peak between its clean neighbours: the quartic through the five samples
+        // around it (the largest sample alone was up to ⅛ F'' dt² low, 0.43 kN of a worn
+        // flat's 85 kN dynamic P1 at 130 km/h and 2 kHz).
+        let quartic = |t: f64| lagrange5(&x[i - 2..=i + 2], t - i as f64 + 2.0);
+        let local: Option<&dyn Fn(f64) -> f64> =
             if i >= from.max(A) && i + A < n && unclipped(i + 1 - A, i + A) {
-                Some(Box::new(at))
+                Some(&at)
             } else if i >= from.max(2) && i + 2 < n && unclipped(i - 2, i + 2) {
-                // Near a clip (the P1 of a wheel landing after contact loss, a few steps
-                // later) the smooth peak between its clean neighbours: the quartic through
-                // the five samples around it (the largest sample alone was up to ⅛ F'' dt²
-                // low, 0.35 kN of a flat's 85 kN P1 at 2 kHz).
-                Some(Box::new(move |t: f64| {
-                    lagrange5(&x[i - 2..=i + 2], t - i as f64 + 2.0)
-                }))
+                Some(&quartic)
             } else {
                 None
             };
